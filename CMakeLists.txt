@@ -1,0 +1,107 @@
+cmake_minimum_required(VERSION 3.25)
+project(pssray VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PSSRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PSSRAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------- dependencies
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(OpenEXR 3.1 REQUIRED CONFIG)
+find_package(TinyGLTF REQUIRED CONFIG)
+find_package(doctest 2.4 REQUIRED CONFIG)
+include(doctest)
+find_package(TBB 2021 REQUIRED CONFIG)
+find_package(embree 3.13 REQUIRED CONFIG)
+find_package(nanoflann 1.4 REQUIRED CONFIG)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Our code never uses PCL's VTK-based parts; skipping the VTK search avoids a broken
+# VTK::mpi link interface on Debian and saves configure time.
+set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
+find_package(PCL 1.13 REQUIRED QUIET COMPONENTS common io kdtree search features)
+
+set(PSSRAY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+# ---------------------------------------------------------------- libraries
+# One library per folder; a new source file in a folder needs no CMake change.
+function(pssray_library name glob)
+  file(GLOB sources CONFIGURE_DEPENDS ${glob})
+  if(NOT sources)  # a folder still being written: keep the target so dependents configure
+    set(sources ${CMAKE_CURRENT_SOURCE_DIR}/core/empty_unit.cpp)
+  endif()
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${PSSRAY_WARNINGS})
+endfunction()
+
+pssray_library(pssray_core "core/*.cpp")
+target_link_libraries(pssray_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
+
+pssray_library(pssray_shapes "core/shapes/*.cpp")
+target_link_libraries(pssray_shapes PUBLIC pssray_core)
+
+# Point clouds: loaders (PLY/PCD via PCL, glTF via tinygltf, XYZ) and normal estimation.
+pssray_library(pssray_pointcloud "core/pointcloud/*.cpp")
+target_link_libraries(pssray_pointcloud PUBLIC pssray_core
+  PRIVATE TinyGLTF::TinyGLTF nanoflann::nanoflann pcl_common pcl_io pcl_kdtree pcl_search pcl_features)
+
+# Point set surfaces: MLS/APSS projection and the ray intersector.
+pssray_library(pssray_pss "core/pss/*.cpp")
+target_link_libraries(pssray_pss PUBLIC pssray_pointcloud pssray_core PRIVATE embree nanoflann::nanoflann)
+
+pssray_library(pssray_csg "csg/*.cpp")
+target_link_libraries(pssray_csg PUBLIC pssray_core)
+
+pssray_library(pssray_parser "parser/*.cpp")
+target_link_libraries(pssray_parser PUBLIC pssray_csg pssray_shapes pssray_pss pssray_core)
+
+# ---------------------------------------------------------------- the command
+add_executable(pssray app/main.cpp app/cli.cpp app/stats_report.cpp)
+target_include_directories(pssray PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(pssray PRIVATE ${PSSRAY_WARNINGS})
+target_link_libraries(pssray PRIVATE pssray_parser CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# ---------------------------------------------------------------- tests
+# tests/test_<module>_*.cpp; pssray_tests holds them all (the one binary ctest runs).
+# For work on one module, -DPSSRAY_DEV_MODULE=<module> adds dev_tests with only that
+# module's tests, linked against only that module's library.
+enable_testing()
+add_library(pssray_doctest_main STATIC tests/doctest_main.cpp)
+target_link_libraries(pssray_doctest_main PUBLIC doctest::doctest)
+function(pssray_test_binary name glob)
+  file(GLOB sources CONFIGURE_DEPENDS ${glob})
+  add_executable(${name} ${sources} tests/test_support.cpp)
+  target_compile_options(${name} PRIVATE ${PSSRAY_WARNINGS})
+  target_compile_definitions(${name} PRIVATE PSSRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE pssray_doctest_main ${ARGN})
+endfunction()
+pssray_test_binary(pssray_tests "tests/test_*_*.cpp" pssray_parser)
+target_compile_definitions(pssray_tests PRIVATE PSSRAY_BINARY="$<TARGET_FILE:pssray>")
+add_dependencies(pssray_tests pssray)
+add_test(NAME pssray_tests COMMAND pssray_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set(PSSRAY_DEV_MODULE "" CACHE STRING "module whose tests alone go into dev_tests")
+if(PSSRAY_DEV_MODULE)
+  pssray_test_binary(dev_tests "tests/test_${PSSRAY_DEV_MODULE}_*.cpp" pssray_${PSSRAY_DEV_MODULE})
+endif()
+
+# ---------------------------------------------------------------- benchmarks
+file(GLOB PSSRAY_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.cpp)
+foreach(src ${PSSRAY_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE ${PSSRAY_WARNINGS})
+  target_link_libraries(${name} PRIVATE pssray_parser)
+endforeach()

@@ -1,0 +1,91 @@
+#include "app/stats_report.h"
+
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace pss {
+
+long peak_memory_kib() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss;  // Linux reports KiB
+}
+
+namespace {
+
+double mean_projections_per_hit(const TraceStats& t) {
+  uint64_t hits = 0, weighted = 0;
+  for (int i = 0; i < TraceStats::kProjHistogram; ++i) {
+    hits += t.pss_projections_per_hit[size_t(i)];
+    weighted += uint64_t(i) * t.pss_projections_per_hit[size_t(i)];
+  }
+  return hits ? double(weighted) / double(hits) : 0.0;
+}
+
+}  // namespace
+
+std::string stats_summary(const RenderStats& s, const RunTimes& times) {
+  const TraceStats& t = s.trace;
+  std::ostringstream o;
+  const uint64_t rays = t.camera_rays + t.shadow_rays + t.reflected_rays + t.refracted_rays;
+  o << "pixels " << s.pixels << " (" << s.supersampled_pixels << " supersampled), threads " << s.threads << "\n"
+    << "rays: camera " << t.camera_rays << ", shadow " << t.shadow_rays << ", reflected " << t.reflected_rays
+    << ", refracted " << t.refracted_rays << "\n"
+    << "shape tests " << t.shape_tests << ", with crossings " << t.shape_hits << "\n";
+  if (t.pss_rays > 0) {
+    o << "point sets: rays " << t.pss_rays << ", hits " << t.pss_hits << ", projections " << t.pss_projections
+      << ", per hit " << mean_projections_per_hit(t) << ", cache hits " << t.pss_cache_hits << ", misses "
+      << t.pss_cache_misses << ", non-converged " << t.pss_non_converged << "\n";
+    o << "projections per hit histogram:";
+    for (int i = 0; i < TraceStats::kProjHistogram; ++i)
+      o << " " << i << (i + 1 == TraceStats::kProjHistogram ? "+" : "") << ":" << t.pss_projections_per_hit[size_t(i)];
+    o << "\n";
+  }
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "time: parse %.3f s, prepare %.3f s, render %.3f s (%.2f Mrays/s), write %.3f s; peak memory %.1f MiB\n",
+                times.parse_seconds, s.seconds_prepare, s.seconds_render,
+                s.seconds_render > 0 ? double(rays) / s.seconds_render / 1e6 : 0.0, times.write_seconds,
+                double(peak_memory_kib()) / 1024.0);
+  o << buf;
+  return o.str();
+}
+
+void write_stats_json(const std::string& path, const RenderStats& s, const RunTimes& times) {
+  const TraceStats& t = s.trace;
+  nlohmann::json j;
+  j["pixels"] = s.pixels;
+  j["supersampled_pixels"] = s.supersampled_pixels;
+  j["threads"] = s.threads;
+  j["rays"] = {{"camera", t.camera_rays}, {"shadow", t.shadow_rays}, {"reflected", t.reflected_rays},
+               {"refracted", t.refracted_rays}};
+  j["intersections"] = {{"shape_tests", t.shape_tests}, {"shape_hits", t.shape_hits},
+                        {"bvh_node_visits", t.bvh_node_visits}};
+  j["point_sets"] = {{"rays", t.pss_rays},
+                     {"balls_crossed", t.pss_balls_crossed},
+                     {"balls_tried", t.pss_balls_tried},
+                     {"hits", t.pss_hits},
+                     {"projections", t.pss_projections},
+                     {"projections_per_hit_mean", mean_projections_per_hit(t)},
+                     {"projections_per_hit_histogram", t.pss_projections_per_hit},
+                     {"cache_hits", t.pss_cache_hits},
+                     {"cache_misses", t.pss_cache_misses},
+                     {"non_converged", t.pss_non_converged}};
+  j["seconds"] = {{"parse", times.parse_seconds}, {"prepare", s.seconds_prepare}, {"render", s.seconds_render},
+                  {"write", times.write_seconds}};
+  j["peak_memory_bytes"] = peak_memory_kib() * 1024L;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(path + ": cannot write statistics file");
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error(path + ": cannot write statistics file");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot write statistics file");
+}
+
+}  // namespace pss

@@ -1,0 +1,20 @@
+// The end-of-render statistics: a human summary on stderr and the same figures as JSON.
+#pragma once
+
+#include <string>
+
+#include "core/render.h"
+
+namespace pss {
+
+struct RunTimes {
+  double parse_seconds = 0;
+  double write_seconds = 0;
+};
+
+std::string stats_summary(const RenderStats& stats, const RunTimes& times);
+// Throws std::runtime_error naming the file when it cannot be written.
+void write_stats_json(const std::string& path, const RenderStats& stats, const RunTimes& times);
+long peak_memory_kib();
+
+}  // namespace pss

@@ -1,0 +1,2 @@
+// Placeholder translation unit for a library folder that has no sources yet (see CMakeLists.txt).
+namespace pss {}

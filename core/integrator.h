@@ -1,0 +1,52 @@
+// Whitted-style recursive ray tracing with POV-Ray 3.7's finish model: ambient, diffuse,
+// phong and specular highlights, shadows filtered by transparent occluders, reflection,
+// refraction with an interior stack and total internal reflection, trace level and ADC.
+#pragma once
+
+#include <vector>
+
+#include "core/scene.h"
+#include "core/scene_bvh.h"
+
+namespace pss {
+
+// What one camera ray brings back: colour, plus the first hit for the AOVs.
+struct TraceResult {
+  RGB color = RGB::Zero();
+  double transmit = 0;  // how much of the background shows (1 on a miss)
+  double depth = kInfinity;
+  Vec3 normal = Vec3::Zero();
+};
+
+class Integrator {
+ public:
+  Integrator(const Scene& scene, const SceneBvh& bvh) : scene_(scene), bvh_(bvh) {}
+
+  TraceResult trace_camera_ray(const Ray& ray, RenderContext& ctx) const;
+
+ private:
+  // The interiors a ray is inside, innermost last (POV-Ray's interior list). An object
+  // without an interior statement is its own medium of ior 1.
+  struct Medium {
+    const void* key;
+    double ior;
+  };
+  using InteriorStack = std::vector<Medium>;
+
+  RGB trace(const Ray& ray, int level, double weight, InteriorStack& stack, RenderContext& ctx,
+            TraceResult* first_hit) const;
+  RGB shade(const Ray& ray, const Hit& hit, int level, double weight, InteriorStack& stack,
+            RenderContext& ctx) const;
+  RGB transmit(const Ray& ray, const Vec3& p, const Vec3& d, const Vec3& n, const Primitive& prim,
+               int level, double weight, InteriorStack& stack, RenderContext& ctx) const;
+  // Light reaching `p` from the light sample at `light_pos`, filtered by what lies between.
+  RGB light_visibility(const Vec3& p, const Vec3& light_pos, RenderContext& ctx) const;
+  RGB area_light_visibility(const Vec3& p, const Light& light, RenderContext& ctx) const;
+  RGB area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2,
+                  std::vector<RGB>& grid, std::vector<char>& done, RenderContext& ctx) const;
+
+  const Scene& scene_;
+  const SceneBvh& bvh_;
+};
+
+}  // namespace pss

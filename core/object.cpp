@@ -1,0 +1,57 @@
+#include "core/object.h"
+
+namespace pss {
+
+bool Object::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {
+  const size_t mark = ctx.lists.mark();
+  CrossingList& list = ctx.lists.acquire();
+  intersect(ray, tmin, tmax, list, ctx);
+  const bool hit = !list.crossings.empty();
+  ctx.lists.release(ctx.lists.mark() - mark);
+  return hit;
+}
+
+Primitive::Primitive(std::unique_ptr<Shape> shape, Transform object_to_world)
+    : shape_(std::move(shape)), xf_(object_to_world) {
+  update_bounds();
+}
+
+void Primitive::update_bounds() { bounds_ = inverted_ ? AABB::infinite() : xf_.box(shape_->bounds()); }
+
+void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
+                          RenderContext& ctx) const {
+  ++ctx.stats.shape_tests;
+  const Ray local_ray = xf_.inv_ray(ray);
+  ctx.local.clear();
+  const bool inside_start = shape_->intersect(local_ray, tmin, tmax, ctx.local, ctx);
+  out.inside_at_start = inside_start != inverted_;
+  out.crossings.clear();
+  if (!ctx.local.empty()) ++ctx.stats.shape_hits;
+  for (const LocalCrossing& c : ctx.local) {
+    Vec3 n = xf_.normal(c.normal);
+    if (inverted_) n = -n;
+    const bool entering = c.entering != inverted_;
+    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering});
+  }
+}
+
+bool Primitive::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {
+  ++ctx.stats.shape_tests;
+  return shape_->occluded(xf_.inv_ray(ray), tmin, tmax, ctx);
+}
+
+bool Primitive::inside(const Vec3& p) const { return shape_->inside(xf_.inv_point(p)) != inverted_; }
+
+AABB Primitive::bounds() const { return bounds_; }
+
+bool Primitive::blocks_all_light() const {
+  if (no_shadow) return false;
+  if (!texture || !texture->pigment) return true;
+  const Pigment& p = *texture->pigment;
+  if (p.kind == Pigment::Kind::Solid) return p.color.filter == 0 && p.color.transmit == 0;
+  for (const auto& e : p.entries)
+    if (e->kind != Pigment::Kind::Solid || e->color.filter != 0 || e->color.transmit != 0) return false;
+  return true;
+}
+
+}  // namespace pss

@@ -1,0 +1,99 @@
+// Scene objects: a tree whose leaves are primitives (a Shape placed in the world with a
+// texture) and whose inner nodes are CSG operators (csg/csg_node.h). Every object answers a
+// ray with a CrossingList (core/crossing.h), so CSG nodes combine their children's lists.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/crossing.h"
+#include "core/material.h"
+#include "core/shape.h"
+#include "core/transform.h"
+
+namespace pss {
+
+// Per-thread pool of crossing lists, so CSG nodes need no allocation per ray.
+class CrossingListPool {
+ public:
+  CrossingList& acquire() {
+    if (top_ == lists_.size()) lists_.emplace_back(std::make_unique<CrossingList>());
+    return *lists_[top_++];
+  }
+  void release(size_t n) { top_ -= n; }
+  size_t mark() const { return top_; }
+
+ private:
+  std::vector<std::unique_ptr<CrossingList>> lists_;
+  size_t top_ = 0;
+};
+
+struct RenderContext : ThreadContext {
+  CrossingListPool lists;
+  std::vector<LocalCrossing> local;  // scratch for Primitive::intersect
+};
+
+class Object {
+ public:
+  virtual ~Object() = default;
+  // All crossings of the world-space ray in (tmin, tmax), sorted, with the start state.
+  virtual void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
+                         RenderContext& ctx) const = 0;
+  // Shadow query: does any surface that casts shadows lie in (tmin, tmax)? Used for opaque
+  // occluders only; transparent ones are walked with intersect().
+  virtual bool occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const;
+  // Strict inside test at a world-space point.
+  virtual bool inside(const Vec3& p) const = 0;
+  // World-space bounds (AABB::infinite() when unbounded).
+  virtual AABB bounds() const = 0;
+  // Whether every surface in this subtree is opaque and casts shadows (no no_shadow), so a
+  // shadow ray may stop at any hit. Evaluated once per top-level object when rendering starts.
+  virtual bool blocks_all_light() const = 0;
+  // Flip inside and outside (POV-Ray `inverse`), in place.
+  virtual void invert() = 0;
+  // Visit the primitives of this subtree (for texture propagation and statistics).
+  virtual void for_each_primitive(const std::function<void(class Primitive&)>& fn) = 0;
+};
+
+// A shape placed in the world: object-to-world transform, inverse flag, appearance.
+class Primitive final : public Object {
+ public:
+  Primitive(std::unique_ptr<Shape> shape, Transform object_to_world = {});
+
+  void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
+                 RenderContext& ctx) const override;
+  bool occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const override;
+  bool inside(const Vec3& p) const override;
+  AABB bounds() const override;
+  bool blocks_all_light() const override;
+  void invert() override {
+    inverted_ = !inverted_;
+    update_bounds();
+  }
+  void for_each_primitive(const std::function<void(Primitive&)>& fn) override { fn(*this); }
+
+  // Appearance. texture may be null until the builder propagates a default.
+  std::shared_ptr<const Texture> texture;
+  std::shared_ptr<const Interior> interior;  // null = no interior given (ior 1)
+  bool no_shadow = false;
+  bool hollow = false;
+
+  const Shape& shape() const { return *shape_; }
+  const Transform& transform() const { return xf_; }
+  void set_transform(const Transform& t) {
+    xf_ = t;
+    update_bounds();
+  }
+  bool inverted() const { return inverted_; }
+
+ private:
+  std::unique_ptr<Shape> shape_;
+  Transform xf_;
+  bool inverted_ = false;
+  AABB bounds_;  // cached world bounds
+
+  void update_bounds();
+};
+
+}  // namespace pss

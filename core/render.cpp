@@ -1,0 +1,188 @@
+#include "core/render.h"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <unistd.h>
+
+#include "core/integrator.h"
+#include "core/scene_bvh.h"
+
+namespace pss {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Deterministic jitter in [-0.5, 0.5) from the sample's integer coordinates, so the image
+// does not depend on thread count or scheduling (POV-Ray 3.7 also hashes the position).
+double hash_jitter(uint32_t x, uint32_t y, uint32_t s) {
+  uint32_t h = x * 0x8da6b343u ^ y * 0xd8163841u ^ s * 0xcb1ab31fu;
+  h ^= h >> 16;
+  h *= 0x7feb352du;
+  h ^= h >> 15;
+  h *= 0x846ca68bu;
+  h ^= h >> 16;
+  return double(h) / 4294967296.0 - 0.5;
+}
+
+struct Tile {
+  int x0, y0, x1, y1;
+};
+
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, uint64_t total) : enabled_(enabled), total_(total), start_(Clock::now()) {}
+  void advance(uint64_t units, uint64_t rays) {
+    const uint64_t done = done_.fetch_add(units) + units;
+    rays_.fetch_add(rays);
+    if (!enabled_) return;
+    const double now = seconds_since(start_);
+    double last = last_print_.load();
+    if (now - last < 0.25 && done < total_) return;
+    if (!last_print_.compare_exchange_strong(last, now)) return;  // another thread prints
+    const double frac = double(done) / double(total_);
+    const double left = frac > 0 ? now * (1 - frac) / frac : 0;
+    std::fprintf(stderr, "\r%5.1f%% | %.2f Mrays/s | %.1f s elapsed, %.1f s left   ", 100 * frac,
+                 double(rays_.load()) / std::max(now, 1e-9) / 1e6, now, left);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  uint64_t total_;
+  Clock::time_point start_;
+  std::atomic<uint64_t> done_{0}, rays_{0};
+  std::atomic<double> last_print_{-1.0};
+};
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
+  const auto t_prepare = Clock::now();
+  const SceneBvh bvh(scene.objects);
+  const Integrator integrator(scene, bvh);
+  stats.seconds_prepare = seconds_since(t_prepare);
+
+  const int w = opt.width, h = opt.height;
+  Image img(w, h);
+  if (opt.want_depth) img.depth.assign(size_t(w) * size_t(h), std::numeric_limits<float>::infinity());
+  if (opt.want_normal) img.normal.assign(size_t(w) * size_t(h), Vec3::Zero());
+  std::vector<float> transmit(size_t(w) * size_t(h), 0.0f);
+
+  const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
+  stats.threads = threads;
+  tbb::task_arena arena(threads);
+  tbb::enumerable_thread_specific<RenderContext> contexts;
+
+  std::vector<Tile> tiles;
+  const int ts = std::max(1, opt.tile_size);
+  for (int y = 0; y < h; y += ts)
+    for (int x = 0; x < w; x += ts) tiles.push_back({x, y, std::min(x + ts, w), std::min(y + ts, h)});
+
+  const bool aa = opt.aa_threshold >= 0;
+  const auto t_render = Clock::now();
+  // Progress counts pixel rows of work: one pass without AA, plus the supersampling pass.
+  ProgressLine progress(opt.progress, uint64_t(w) * uint64_t(h) * (aa ? 2 : 1));
+
+  auto camera_sample = [&](double px, double py, RenderContext& ctx) {
+    const double x0 = px / w - 0.5, y0 = 0.5 - py / h;
+    return integrator.trace_camera_ray(scene.camera.ray(x0, y0), ctx);
+  };
+
+  // Pass 1: one ray through each pixel centre.
+  arena.execute([&] {
+    tbb::parallel_for(size_t(0), tiles.size(), [&](size_t ti) {
+      RenderContext& ctx = contexts.local();
+      const Tile& t = tiles[ti];
+      const uint64_t rays_before = ctx.stats.camera_rays;
+      for (int y = t.y0; y < t.y1; ++y)
+        for (int x = t.x0; x < t.x1; ++x) {
+          const TraceResult r = camera_sample(x + 0.5, y + 0.5, ctx);
+          const size_t i = img.index(x, y);
+          img.color[i] = r.color;
+          transmit[i] = float(r.transmit);
+          if (opt.want_depth) img.depth[i] = float(r.depth);
+          if (opt.want_normal) img.normal[i] = r.normal;
+        }
+      progress.advance(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0), ctx.stats.camera_rays - rays_before);
+    });
+  });
+  stats.pixels = uint64_t(w) * uint64_t(h);
+
+  if (aa) {
+    // Pass 2: POV-Ray's method 1 decision. A pixel differing from its left or top neighbour
+    // by at least the threshold (sum of |delta| over r,g,b and transmit on colours encoded
+    // with gamma 2.5) is supersampled, and so is that neighbour. Unlike POV-Ray, the
+    // comparison uses the whole image rather than 32x32 blocks, so the result does not
+    // depend on the tile size or thread count.
+    auto encoded = [&](size_t i, int c) {
+      const double v = c < 3 ? img.color[i][c] : transmit[i];
+      return std::pow(std::clamp(v, 0.0, 1.0), 1.0 / 2.5);
+    };
+    auto differs = [&](size_t a, size_t b) {
+      double sum = 0;
+      for (int c = 0; c < 4; ++c) sum += std::abs(encoded(a, c) - encoded(b, c));
+      return sum >= opt.aa_threshold;
+    };
+    std::vector<char> marked(size_t(w) * size_t(h), 0);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const size_t i = img.index(x, y);
+        if (x > 0 && differs(i, img.index(x - 1, y))) marked[i] = marked[img.index(x - 1, y)] = 1;
+        if (y > 0 && differs(i, img.index(x, y - 1))) marked[i] = marked[img.index(x, y - 1)] = 1;
+      }
+    // Pass 3: an R x R grid of jittered samples, averaged with the centre sample.
+    const int r = std::max(1, opt.aa_depth);
+    std::atomic<uint64_t> supersampled{0};
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), tiles.size(), [&](size_t ti) {
+        RenderContext& ctx = contexts.local();
+        const Tile& t = tiles[ti];
+        const uint64_t rays_before = ctx.stats.camera_rays;
+        uint64_t count = 0;
+        for (int y = t.y0; y < t.y1; ++y)
+          for (int x = t.x0; x < t.x1; ++x) {
+            const size_t i = img.index(x, y);
+            if (!marked[i]) continue;
+            ++count;
+            RGB sum = img.color[i];
+            double tsum = transmit[i];
+            for (int sy = 0; sy < r; ++sy)
+              for (int sx = 0; sx < r; ++sx) {
+                const uint32_t s = uint32_t(sy * r + sx);
+                const double jx = hash_jitter(uint32_t(x), uint32_t(y), 2 * s) / r;
+                const double jy = hash_jitter(uint32_t(x), uint32_t(y), 2 * s + 1) / r;
+                const double px = x + (sx + 0.5) / r + jx, py = y + (sy + 0.5) / r + jy;
+                const TraceResult tr = camera_sample(px, py, ctx);
+                sum += tr.color;
+                tsum += tr.transmit;
+              }
+            img.color[i] = sum / double(r * r + 1);
+            transmit[i] = float(tsum / double(r * r + 1));
+          }
+        supersampled += count;
+        progress.advance(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0), ctx.stats.camera_rays - rays_before);
+      });
+    });
+    stats.supersampled_pixels = supersampled.load();
+  }
+  progress.finish();
+  stats.seconds_render = seconds_since(t_render);
+  for (const RenderContext& ctx : contexts) stats.trace.add(ctx.stats);
+  return img;
+}
+
+}  // namespace pss

@@ -1,0 +1,34 @@
+// A render-ready scene: what the parser's evaluator builds and the integrator reads.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/light.h"
+#include "core/object.h"
+
+namespace pss {
+
+struct GlobalSettings {
+  int max_trace_level = 5;
+  double adc_bailout = 1.0 / 255.0;
+  RGB ambient_light = RGB::Ones();
+  // Output encoding: POV-Ray 3.7 with assumed_gamma 1 writes sRGB; a legacy scene (no
+  // #version, language 3.62) writes linear values unencoded (gamma correction off).
+  bool legacy_gamma = false;   // true: write values un-encoded
+  double assumed_gamma = 1.0;  // 3.7 scenes: display gamma = sRGB; assumed_gamma 2.2 writes raw
+  double language_version = 3.62;
+};
+
+struct Scene {
+  Camera camera;
+  std::vector<Light> lights;
+  Color background;  // black unless a background statement says otherwise
+  GlobalSettings globals;
+  std::vector<std::unique_ptr<Object>> objects;  // top-level objects
+  std::vector<std::string> warnings;             // parse warnings, already formatted
+};
+
+}  // namespace pss
