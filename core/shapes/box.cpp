@@ -1,0 +1,72 @@
+// box { <corner1>, <corner2> }: any two opposite corners (POV-Ray swaps components so that
+// lo <= hi). Inside strictly between the faces. surface_id = face: 0/1 = -x/+x, 2/3 = -y/+y,
+// 4/5 = -z/+z.
+#include <cmath>
+
+#include "core/shapes/shape_util.h"
+#include "core/shapes/shapes.h"
+
+namespace pss {
+namespace {
+
+using namespace shapes_detail;
+
+class Box final : public Shape {
+ public:
+  Box(const Vec3& lo, const Vec3& hi) : lo_(lo), hi_(hi) {}
+
+  bool intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
+                 ThreadContext&) const override {
+    // Slab method over all t (not clipped to [tmin, tmax]) so both crossings are known.
+    double t_in = -kInfinity, t_out = kInfinity;
+    int face_in = 0, face_out = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double o = ray.origin[a], d = ray.dir[a];
+      if (d == 0) {
+        if (!(lo_[a] < o && o < hi_[a])) return false;  // parallel and outside the slab
+        continue;
+      }
+      double t0 = (lo_[a] - o) / d, t1 = (hi_[a] - o) / d;
+      int f0 = 2 * a, f1 = 2 * a + 1;
+      if (d < 0) {
+        std::swap(t0, t1);
+        std::swap(f0, f1);
+      }
+      if (t0 > t_in) t_in = t0, face_in = f0;
+      if (t1 < t_out) t_out = t1, face_out = f1;
+    }
+    auto normal_at = [](double, int face) {
+      Vec3 n = Vec3::Zero();
+      n[face / 2] = (face & 1) ? 1.0 : -1.0;
+      return n;
+    };
+    return append_span(t_in, t_out, tmin, tmax, normal_at, face_in, face_out, out);
+  }
+
+  bool inside(const Vec3& p) const override {
+    return (p.array() > lo_.array()).all() && (p.array() < hi_.array()).all();
+  }
+
+  AABB bounds() const override { return {lo_, hi_}; }
+
+  const char* name() const override { return "box"; }
+
+ private:
+  Vec3 lo_, hi_;
+};
+
+}  // namespace
+
+std::unique_ptr<Shape> make_box(const Vec3& corner1, const Vec3& corner2) {
+  if (!finite(corner1) || !finite(corner2))
+    fail("box", "corners must be finite, got " + vec(corner1) + " and " + vec(corner2));
+  const Vec3 lo = corner1.cwiseMin(corner2), hi = corner1.cwiseMax(corner2);
+  if (!((hi.array() > lo.array()).all()))
+    fail("box", "corners " + vec(corner1) + " and " + vec(corner2) +
+                    " span zero size along at least one axis");
+  return std::make_unique<Box>(lo, hi);
+}
+
+std::unique_ptr<Shape> make_box(const ShapeArgs& args) { return make_box(args.vector(0), args.vector(1)); }
+
+}  // namespace pss
