@@ -110,14 +110,14 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, int level, double weight,
 
   // Transmission: the light passing through is multiplied by rgb*filter + transmit.
   const RGB pass = pc.transmitted();
-  if (grey(pass) > g.adc_bailout) color += pass * transmit(ray, p, d, n, prim, level, weight * max_component(pass), stack, ctx);
+  if (grey(pass) > g.adc_bailout) color += transmit(p, d, n, prim, pass, level, weight * max_component(pass), stack, ctx);
   return color;
 }
 
 // The ray continuing through a transparent surface: refracted when the ior changes, else
 // straight on without using up a trace level (POV-Ray's "continued" ray).
-RGB Integrator::transmit(const Ray& ray, const Vec3& p, const Vec3& d, const Vec3& n,
-                         const Primitive& prim, int level, double weight, InteriorStack& stack,
+RGB Integrator::transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Primitive& prim,
+                         const RGB& pass, int level, double weight, InteriorStack& stack,
                          RenderContext& ctx) const {
   const void* key = prim.interior ? static_cast<const void*>(prim.interior.get()) : static_cast<const void*>(&prim);
   const double ior_here = prim.interior ? prim.interior->ior : 1.0;
@@ -137,11 +137,10 @@ RGB Integrator::transmit(const Ray& ray, const Vec3& p, const Vec3& d, const Vec
     ior_to = ior_here;
     child.push_back({key, ior_here});
   }
-  (void)ray;
   const double eta = ior_from / ior_to;
   if (std::abs(eta - 1.0) < 1e-9) {
     ++ctx.stats.refracted_rays;
-    return trace({p, d}, level, weight, child, ctx, nullptr);  // continued: same level
+    return pass * trace({p, d}, level, weight, child, ctx, nullptr);  // continued: same level
   }
   // Heckbert's refraction formula; n faces the incoming ray.
   const double c1 = -d.dot(n);
@@ -154,7 +153,7 @@ RGB Integrator::transmit(const Ray& ray, const Vec3& p, const Vec3& d, const Vec
   }
   ++ctx.stats.refracted_rays;
   const Vec3 t = (eta * d + (eta * c1 - std::sqrt(k)) * n).normalized();
-  return trace({p, t}, level + 1, weight, child, ctx, nullptr);
+  return pass * trace({p, t}, level + 1, weight, child, ctx, nullptr);
 }
 
 RGB Integrator::light_visibility(const Vec3& p, const Vec3& light_pos, RenderContext& ctx) const {

@@ -37,7 +37,9 @@ class Integrator {
             TraceResult* first_hit) const;
   RGB shade(const Ray& ray, const Hit& hit, int level, double weight, InteriorStack& stack,
             RenderContext& ctx) const;
-  RGB transmit(const Ray& ray, const Vec3& p, const Vec3& d, const Vec3& n, const Primitive& prim,
+  // Light arriving through the surface, already scaled by `pass` (rgb*filter + transmit)
+  // except after total internal reflection, whose mirror ray POV-Ray adds unfiltered.
+  RGB transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Primitive& prim, const RGB& pass,
                int level, double weight, InteriorStack& stack, RenderContext& ctx) const;
   // Light reaching `p` from the light sample at `light_pos`, filtered by what lies between.
   RGB light_visibility(const Vec3& p, const Vec3& light_pos, RenderContext& ctx) const;

@@ -1,0 +1,156 @@
+// Point set surface intersector benchmark: orthographic primary rays over a point cloud's
+// front view (70% of the image height), optional shadow rays, on all cores.
+//
+//   bench_pss [cloud.ply|.xyz|...] [--size W H] [--h H] [--precision E] [--apss]
+//             [--wendland] [--threads N] [--shadows] [--repeat N]
+//
+// Without a file: the unit icosphere of level 5 (10,242 points), the paper's experiment.
+// Prints hits, pinholes (miss pixels whose four neighbours hit), projections per hit
+// (histogram), non-converged balls, us per projection and rays per second.
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "core/pointcloud/load.h"
+#include "core/pointcloud/normals.h"
+#include "core/pss/point_set_shape.h"
+#include "tests/pss_test_clouds.h"
+
+using namespace pss;
+
+int main(int argc, char** argv) {
+  std::string file;
+  int width = 640, height = 480, threads = 0, repeat = 1;
+  bool shadows = false;
+  PssParams params;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_pss: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--size") {
+      width = std::atoi(next());
+      height = std::atoi(next());
+    } else if (a == "--h") params.h = std::atof(next());
+    else if (a == "--precision") params.precision = std::atof(next());
+    else if (a == "--apss") params.projection = ProjectionKind::apss;
+    else if (a == "--wendland") params.weight = WeightKind::wendland;
+    else if (a == "--threads") threads = std::atoi(next());
+    else if (a == "--shadows") shadows = true;
+    else if (a == "--repeat") repeat = std::atoi(next());
+    else if (!a.empty() && a[0] != '-') file = a;
+    else {
+      std::fprintf(stderr, "bench_pss: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  if (width < 2 || height < 2 || repeat < 1) {
+    std::fprintf(stderr, "bench_pss: bad --size or --repeat\n");
+    return 2;
+  }
+
+  PointCloud cloud;
+  try {
+    if (file.empty()) {
+      cloud = test::icosphere(5);
+    } else {
+      std::vector<std::string> warnings;
+      cloud = load_point_cloud(file, warnings);
+      for (const auto& w : warnings) std::fprintf(stderr, "%s: %s\n", file.c_str(), w.c_str());
+      if (!cloud.has_normals()) estimate_normals(cloud);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_pss: %s\n", e.what());
+    return 1;
+  }
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0) limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+
+  const auto t_build = std::chrono::steady_clock::now();
+  PointSetShape shape(std::move(cloud), params);
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  const PssParams& p = shape.params();
+  std::printf("points %zu  h %.6g (spacing %.6g)  Br %.3g h  epsilon %.3g  %s/%s  build %.3f s\n",
+              shape.cloud().points.size(), p.h, shape.tree().mean_spacing(), p.ball_radius, p.eps(),
+              p.projection == ProjectionKind::mls ? "mls" : "apss",
+              p.weight == WeightKind::gaussian ? "gaussian" : "wendland", build_s);
+
+  // Orthographic view down -z; the object's height fills 70% of the image.
+  AABB box;
+  for (const Vec3& q : shape.cloud().points) box.extend(q);
+  const Vec3 c = box.center();
+  const double pixel = (box.hi.y() - box.lo.y()) / (0.7 * height);
+  const double z0 = box.hi.z() + 10 * p.h;
+  const Vec3 light = Vec3(0.3, 0.8, 0.5).normalized();
+
+  std::vector<uint8_t> hit(size_t(width) * size_t(height));
+  TraceStats total;
+  double trace_s = 0;
+  uint64_t shadow_blocked = 0;
+  for (int rep = 0; rep < repeat; ++rep) {
+    std::vector<TraceStats> rows(static_cast<size_t>(height));
+    std::vector<uint64_t> blocked(static_cast<size_t>(height));
+    const auto t0 = std::chrono::steady_clock::now();
+    tbb::parallel_for(0, height, [&](int y) {
+      ThreadContext ctx;
+      std::vector<LocalCrossing> out;
+      for (int x = 0; x < width; ++x) {
+        const Ray ray{Vec3(c.x() + (x + 0.5 - 0.5 * width) * pixel, c.y() + (0.5 * height - y - 0.5) * pixel, z0),
+                      Vec3(0, 0, -1)};
+        out.clear();
+        shape.intersect(ray, 0, kInfinity, out, ctx);
+        ++ctx.stats.camera_rays;
+        hit[size_t(y) * size_t(width) + size_t(x)] = !out.empty();
+        if (shadows && !out.empty()) {
+          ++ctx.stats.shadow_rays;
+          if (shape.occluded({ray.at(out[0].t), light}, 1e-4 * p.h, kInfinity, ctx)) ++blocked[size_t(y)];
+        }
+      }
+      rows[size_t(y)] = ctx.stats;
+    });
+    trace_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (int y = 0; y < height; ++y) {
+      total.add(rows[size_t(y)]);
+      shadow_blocked += blocked[size_t(y)];
+    }
+  }
+
+  int pinholes = 0, hits = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const size_t i = size_t(y) * size_t(width) + size_t(x);
+      hits += hit[i];
+      if (hit[i] || x == 0 || y == 0 || x == width - 1 || y == height - 1) continue;
+      if (hit[i - 1] && hit[i + 1] && hit[i - size_t(width)] && hit[i + size_t(width)]) ++pinholes;
+    }
+  const double per_hit = total.pss_hits ? double(total.pss_projections) / double(total.pss_hits) : 0;
+  std::printf("image %dx%d x%d  pixels hit %d  pinholes %d\n", width, height, repeat, hits, pinholes);
+  std::printf("rays %llu (+%llu shadow, %llu blocked)  %.3f s  %.0f rays/s  %.3f us/projection\n",
+              (unsigned long long)total.camera_rays, (unsigned long long)total.shadow_rays,
+              (unsigned long long)shadow_blocked, trace_s,
+              double(total.camera_rays + total.shadow_rays) / trace_s,
+              total.pss_projections ? 1e6 * trace_s / double(total.pss_projections) : 0.0);
+  std::printf("surface hits %llu  projections %llu  per hit %.3f  non-converged %llu\n",
+              (unsigned long long)total.pss_hits, (unsigned long long)total.pss_projections, per_hit,
+              (unsigned long long)total.pss_non_converged);
+  std::printf("balls crossed per pss ray %.2f  tried %.2f  cache hits %llu misses %llu (%zu of %zu balls filled)\n",
+              total.pss_rays ? double(total.pss_balls_crossed) / double(total.pss_rays) : 0.0,
+              total.pss_rays ? double(total.pss_balls_tried) / double(total.pss_rays) : 0.0,
+              (unsigned long long)total.pss_cache_hits, (unsigned long long)total.pss_cache_misses,
+              shape.cached_balls(), shape.cloud().points.size());
+  std::printf("projections per hit:");
+  for (int k = 0; k < TraceStats::kProjHistogram; ++k)
+    std::printf(" %d%s:%llu", k, k == TraceStats::kProjHistogram - 1 ? "+" : "",
+                (unsigned long long)total.pss_projections_per_hit[size_t(k)]);
+  std::printf("\n");
+  return 0;
+}

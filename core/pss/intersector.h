@@ -1,0 +1,85 @@
+// The ray / point-set-surface intersector of Adamson & Alexa (2003), sections 4-5, extended
+// to report every crossing of a closed solid (for CSG) instead of the first hit only.
+//
+// A ray collects the balls (radius Br around each point) it crosses, sorted by entry. In each
+// ball the ray is cut with the ball centre's cached polynomial, and that root refined with the
+// cached polynomial of the crossed ball nearest to it (the first guess),
+// then: project the point, stop if the projection distance is below epsilon, else cut the ray
+// with the polynomial fitted at that point, inside the ball's segment (the region of trust),
+// and repeat; a ball whose iterates leave its segment contributes nothing. The iterates are
+// accelerated by secant steps (Aitken's delta-squared on the first three). Bounded: after
+// max_iterations projections the ball's best point is kept if its distance is below
+// stall_accept*h, else the ball is dropped; both count as non-converged.
+//
+// Crossings of one surface found from overlapping balls appear once: a ball's centre root is
+// not iterated when a crossing of the same orientation was already found within h/4 of it
+// along the ray, and a final sweep keeps only crossings that alternate entry/exit.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+#include "core/pss/ball_cache.h"
+#include "core/pss/ball_hierarchy.h"
+#include "core/pss/projector.h"
+#include "core/shape.h"
+
+namespace pss {
+
+class PssIntersector {
+ public:
+  // All references must outlive the intersector; `cache` is filled as rays need it.
+  PssIntersector(const std::vector<Vec3>& centres, const Projector& projector,
+                 const BallHierarchy& balls, BallCache& cache);
+
+  // Crossings in (tmin, tmax), sorted, alternating entry/exit; returns whether ray.at(tmin)
+  // is inside. Object space; ray.dir need not be unit length.
+  bool intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
+                 TraceStats& stats) const;
+
+  // Any crossing in (tmin, tmax)? Balls are tried nearest-to-the-ray first, ordered by
+  // (Br - d)/Br with d the distance of the ball's centre from the ray; stops at the first hit.
+  bool occluded(const Ray& ray, double tmin, double tmax, TraceStats& stats) const;
+
+  // Inside test by the same machinery as the spans: the state at the start of rays from p
+  // (majority of three fixed directions), i.e. whether the first crossing is an exit.
+  bool inside(const Vec3& p, TraceStats& stats) const;
+
+  // Balls grown by Br: nothing of the surface lies outside.
+  const AABB& bounds() const { return bounds_; }
+
+ private:
+  struct Segment {
+    uint32_t ball;
+    double t0, t1;  // the ray's parameter range inside the ball
+    double key;     // sort key
+  };
+
+  // Balls met by the ray within [t0, t1], with exact segments clipped to it.
+  void segments(const Ray& ray, double t0, double t1, std::vector<Segment>& out) const;
+  LocalSurface centre_fit(uint32_t ball, TraceStats& stats) const;
+  // Makes the per-thread neighbourhood hold exactly the ball's neighbours.
+  void ball_neighbours(uint32_t ball) const;
+  // Iterates from t_start inside seg; on convergence fills `hit` and returns true.
+  bool solve(const Ray& ray, const Segment& seg, const LocalSurface& start, double t_start,
+             LocalCrossing& hit, TraceStats& stats) const;
+  // A better first guess than the root r of seg's centre fit: the root of the fit of the
+  // crossed ball whose centre is nearest ray.at(r) (the centre polynomials are good near
+  // their centre and err like distance^3 away from it). Costs cache lookups, no projection.
+  void refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg, double& r,
+                    LocalSurface& start, TraceStats& stats) const;
+  // Shared by intersect() and inside(): with first_only, stops at the first crossing.
+  bool trace(const Ray& ray, double tmin, double tmax, bool first_only,
+             std::vector<LocalCrossing>* out, TraceStats& stats) const;
+
+  const std::vector<Vec3>& centres_;
+  const Projector& projector_;
+  const BallHierarchy& balls_;
+  BallCache& cache_;
+  PssParams params_;
+  AABB bounds_;
+  uint64_t serial_;  // identifies this intersector's neighbours in the per-thread scratch
+};
+
+}  // namespace pss

@@ -1,0 +1,194 @@
+#include "core/pss/mls_projection.h"
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+namespace pss {
+
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+Vec3 smallest_eigenvector(const Mat3& c) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(c);
+  return es.eigenvectors().col(0);
+}
+
+// One inverse-iteration step from a nearby normal: the smallest eigenvalue of a surface
+// patch's covariance is far below the others, so one step lands within roundoff of the
+// eigenvector and costs a 3x3 solve instead of an eigen-decomposition. Returns false when the
+// patch is not surface-like (no clear smallest eigenvalue); the caller then solves fully.
+bool inverse_iteration(const Mat3& c, const Vec3& start, Vec3& out) {
+  const double tr = c.trace();
+  if (!(tr > 0)) return false;
+  const Mat3 reg = c + Mat3::Identity() * (1e-15 * tr);
+  const Vec3 y = reg.ldlt().solve(start);
+  const double len = y.norm();
+  if (!(len > 0) || !std::isfinite(len)) return false;
+  out = y / len;
+  return out.dot(c * out) <= 0.05 * tr;
+}
+
+}  // namespace
+
+void tangent_frame(const Vec3& n, Vec3& u, Vec3& v) {
+  const Vec3 a = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : (std::abs(n.y()) < 0.6 ? Vec3::UnitY() : Vec3::UnitZ());
+  u = a.cross(n).normalized();
+  v = n.cross(u);
+}
+
+LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurface* warm) const {
+  LocalSurface out;
+  const double h = params_.h;
+  // Convergence of the plane's fixed point: a small fraction of the projection epsilon, with
+  // a floor at roundoff level of the cloud's scale.
+  const double tol = std::max(0.5 * params_.eps(), 1e-15 * h);
+
+  ensure(x, nb);
+  Vec3 xr = x - nb.anchor;
+  Vec3 q = xr, n = Vec3::UnitZ();
+  bool have_n = false;
+  if (warm && warm->kind == LocalSurface::Kind::height) {
+    n = warm->n;
+    q = xr - (xr - (warm->origin - nb.anchor)).dot(n) * n;
+    have_n = true;
+  }
+
+  const double R2 = support2();
+  // Weights of the last plane pass, reused by the polynomial pass: its centre differs from
+  // the final q by less than tol, and exp() is the largest single cost of a projection.
+  thread_local std::vector<double> ws;
+  for (int it = 0; it < params_.max_plane_iterations; ++it) {
+    if (!nb.covers(nb.anchor + q, params_.support())) {
+      const Vec3 qa = nb.anchor + q;
+      gather(qa, params_.support() + params_.ball(), nb);
+      xr = x - nb.anchor;
+      q = qa - nb.anchor;
+    }
+    const size_t m = nb.points.size();
+    ws.resize(m);
+    double W = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
+    Vec3 s1 = Vec3::Zero(), sn = Vec3::Zero();
+    int count = 0;
+    for (size_t i = 0; i < m; ++i) {
+      const Vec3 r = nb.points[i] - q;
+      const double d2 = r.squaredNorm();
+      if (d2 >= R2) {
+        ws[i] = 0;
+        continue;
+      }
+      const double w = weight(d2);
+      ws[i] = w;
+      W += w;
+      s1 += w * r;
+      sxx += w * r.x() * r.x();
+      sxy += w * r.x() * r.y();
+      sxz += w * r.x() * r.z();
+      syy += w * r.y() * r.y();
+      syz += w * r.y() * r.z();
+      szz += w * r.z() * r.z();
+      sn += w * nb.normals[i];
+      ++count;
+    }
+    if (count < 3 || !(W > 1e-300)) return out;  // invalid: outside the support
+    const Vec3 mean = s1 / W;
+    Mat3 cov;
+    cov << sxx, sxy, sxz, sxy, syy, syz, sxz, syz, szz;
+    cov = cov / W - mean * mean.transpose();
+
+    Vec3 nn;
+    if (!have_n || !inverse_iteration(cov, n, nn)) nn = smallest_eigenvector(cov);
+    const double side = sn.squaredNorm() > 0 ? nn.dot(sn) : nn.dot(n);
+    if (side < 0) nn = -nn;
+    const Vec3 qn = xr - (xr - (q + mean)).dot(nn) * nn;
+    const double dq = (qn - q).norm();
+    const double dn = have_n ? (nn - n).norm() : kInfinity;
+    q = qn;
+    n = nn;
+    have_n = true;
+    if (dq < tol && dn * h < tol) break;
+  }
+
+  // The height polynomial over H, in units of h. The normal matrix of the monomials
+  // (1, x, y, x^2, xy, y^2) is made of the 15 weighted moments x^a y^b, a + b <= 4.
+  Vec3 u, v;
+  tangent_frame(n, u, v);
+  const double inv_h = 1.0 / h;
+  double mo[15] = {};  // 1 x y xx xy yy xxx xxy xyy yyy xxxx xxxy xxyy xyyy yyyy
+  Vec6 bz = Vec6::Zero();
+  double W = 0, zz = 0;
+  int count = 0;
+  for (size_t i = 0; i < nb.points.size(); ++i) {
+    const double w = ws[i];
+    if (w == 0) continue;
+    const Vec3 r = nb.points[i] - q;
+    const double px = r.dot(u) * inv_h, py = r.dot(v) * inv_h, pz = r.dot(n);
+    const double xx = px * px, xy = px * py, yy = py * py;
+    mo[0] += w;
+    mo[1] += w * px;
+    mo[2] += w * py;
+    mo[3] += w * xx;
+    mo[4] += w * xy;
+    mo[5] += w * yy;
+    mo[6] += w * xx * px;
+    mo[7] += w * xx * py;
+    mo[8] += w * xy * py;
+    mo[9] += w * yy * py;
+    mo[10] += w * xx * xx;
+    mo[11] += w * xx * xy;
+    mo[12] += w * xx * yy;
+    mo[13] += w * xy * yy;
+    mo[14] += w * yy * yy;
+    const double wz = w * pz;
+    bz[0] += wz;
+    bz[1] += wz * px;
+    bz[2] += wz * py;
+    bz[3] += wz * xx;
+    bz[4] += wz * xy;
+    bz[5] += wz * yy;
+    W += w;
+    zz += wz * pz;
+    ++count;
+  }
+  Mat6 A;
+  A << mo[0], mo[1], mo[2], mo[3], mo[4], mo[5],     //
+      mo[1], mo[3], mo[4], mo[6], mo[7], mo[8],      //
+      mo[2], mo[4], mo[5], mo[7], mo[8], mo[9],      //
+      mo[3], mo[6], mo[7], mo[10], mo[11], mo[12],   //
+      mo[4], mo[7], mo[8], mo[11], mo[12], mo[13],   //
+      mo[5], mo[8], mo[9], mo[12], mo[13], mo[14];
+  if (!(W > 1e-300)) return out;
+  Vec6 coef = Vec6::Zero();
+  bool solved = false;
+  if (count >= 6) {
+    Eigen::LDLT<Mat6> ldlt(A);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-13) {
+      coef = ldlt.solve(bz);
+      solved = coef.allFinite();
+    }
+  }
+  if (!solved) {
+    // Too few or degenerate neighbours for a quadric: the plane alone (weighted mean height).
+    coef.setZero();
+    coef[0] = bz[0] / W;
+  }
+
+  out.kind = LocalSurface::Kind::height;
+  out.origin = nb.anchor + q;
+  out.u = u;
+  out.v = v;
+  out.n = n;
+  for (int i = 0; i < 6; ++i) out.c[static_cast<size_t>(i)] = coef[i];
+  out.inv_h = inv_h;
+  const double s = (xr - q).dot(n);
+  out.offset = s - coef[0];
+  out.projected = out.origin + coef[0] * n;
+  out.normal = (n - coef[1] * inv_h * u - coef[2] * inv_h * v).normalized();
+  out.residual = std::sqrt(std::max(0.0, zz - coef.dot(bz)) / W);
+  return out;
+}
+
+}  // namespace pss

@@ -1,0 +1,98 @@
+// make_point_set: the scene-language face of point set surfaces.
+#include "core/pss/point_set.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/pointcloud/load.h"
+#include "core/pointcloud/normals.h"
+#include "core/pss/point_set_shape.h"
+
+namespace pss {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+// point_set { "file" feature_size h sphere_radius f precision e normals file|estimate
+//             projection mls|apss [weight gaussian|wendland] }
+//  feature_size  h in the file's units; default 2.5 x the mean nearest-neighbour spacing
+//  sphere_radius Br / h, in (0.5, 1], default 0.75: smaller balls leave gaps a ray slips
+//                through; larger ones trust the polynomial farther than it is good
+//  precision     epsilon / h, in (0, 0.1], default 1e-6
+//  normals       file: the file's normals (an error if it has none); estimate: PCA normals
+//                oriented outward; default: file when present, else estimate
+//  projection    mls (Adamson & Alexa) or apss (Guennebaud & Gross), default mls
+//  weight        gaussian (truncated at 3h, default) or wendland (compact, support 2.5h)
+std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
+  const std::string file = args.string(0);
+  const std::string path = args.resolve_path(file);
+
+  PssParams p;
+  if (auto v = args.keyword_number("feature_size")) {
+    if (!(*v > 0) || !std::isfinite(*v)) throw ShapeError("feature_size must be positive, got " + num(*v));
+    p.h = *v;
+  }
+  if (auto v = args.keyword_number("sphere_radius")) {
+    if (!(*v > 0.5 && *v <= 1)) throw ShapeError("sphere_radius must lie in (0.5, 1], got " + num(*v));
+    p.ball_radius = *v;
+  }
+  if (auto v = args.keyword_number("precision")) {
+    if (!(*v > 0 && *v <= 0.1)) throw ShapeError("precision must lie in (0, 0.1], got " + num(*v));
+    p.precision = *v;
+  }
+  if (auto w = args.keyword_word("projection")) {
+    if (*w == "mls") p.projection = ProjectionKind::mls;
+    else if (*w == "apss") p.projection = ProjectionKind::apss;
+    else throw ShapeError("projection must be mls or apss, got " + *w);
+  }
+  if (auto w = args.keyword_word("weight")) {
+    if (*w == "gaussian") p.weight = WeightKind::gaussian;
+    else if (*w == "wendland") p.weight = WeightKind::wendland;
+    else throw ShapeError("weight must be gaussian or wendland, got " + *w);
+  }
+  const auto normals = args.keyword_word("normals");
+  if (normals && *normals != "file" && *normals != "estimate")
+    throw ShapeError("normals must be file or estimate, got " + *normals);
+
+  std::vector<std::string> warnings;
+  PointCloud cloud;
+  try {
+    cloud = load_point_cloud(path, warnings);
+  } catch (const PointCloudError& e) {
+    throw ShapeError(e.what());
+  }
+  for (const auto& w : warnings) args.warn(w);
+  if (normals && *normals == "file" && !cloud.has_normals())
+    throw ShapeError("normals file: " + file + " has no normals (use normals estimate)");
+  if ((normals && *normals == "estimate") || !cloud.has_normals()) {
+    if (!normals) args.warn(file + " has no normals: estimating them");
+    try {
+      estimate_normals(cloud);
+    } catch (const PointCloudError& e) {
+      throw ShapeError(e.what());
+    }
+  }
+
+  auto shape = std::make_unique<PointSetShape>(std::move(cloud), p);
+  if (p.h > 0) {
+    // A feature size far from the spacing is legal but rarely meant (e.g. a value in the
+    // wrong units): say what the spacing is.
+    const double spacing = shape->tree().mean_spacing(2000);
+    if (p.h < 1.5 * spacing)
+      args.warn("feature_size " + num(p.h) + " is below 1.5 x the point spacing " + num(spacing) +
+                ": expect holes in the surface");
+    else if (p.h > 10 * spacing)
+      args.warn("feature_size " + num(p.h) + " is over 10 x the point spacing " + num(spacing) +
+                ": the surface will be blurred and slow");
+  }
+  return shape;
+}
+
+}  // namespace pss

@@ -1,0 +1,84 @@
+// The projection operator interface shared by MLS (Adamson & Alexa 2003) and APSS
+// (Guennebaud & Gross 2007): fit a local surface at a point x from the weighted neighbours of
+// x; the fit gives rho(x) (the projection), the local normal, and a quadric the intersector
+// can cut with a ray.
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "core/math.h"
+#include "core/pss/kd_tree.h"
+#include "core/pss/local_surface.h"
+#include "core/pss/pss_params.h"
+
+namespace pss {
+
+// Neighbours gathered once around `anchor` (e.g. a ball centre) and reused by every projection
+// whose weight support lies inside the gathered sphere. Positions relative to the anchor keep
+// the sums well conditioned for clouds far from the origin.
+struct Neighbourhood {
+  Vec3 anchor = Vec3::Zero();
+  double radius = -1;             // gathered radius; < 0 = nothing gathered
+  std::vector<Vec3> points;       // p_i - anchor
+  std::vector<Vec3> normals;      // unit, outward
+  std::vector<uint32_t> indices;  // scratch of the kd-tree search
+
+  bool covers(const Vec3& centre, double support) const {
+    return radius >= 0 && (centre - anchor).norm() + support <= radius;
+  }
+};
+
+class Projector {
+ public:
+  // points, normals and tree must outlive the projector. normals: one unit outward normal
+  // per point (MLS orients its plane with them, APSS fits them).
+  Projector(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
+            const PointKdTree& tree, const PssParams& params);
+  virtual ~Projector() = default;
+
+  // The local surface fitted at x. `nb` holds neighbours gathered by the caller; the fit
+  // re-gathers into it when they do not cover its weight support. `warm` is an earlier fit near
+  // x to start from (MLS: its plane), or null. Returns kind == invalid where x has too few
+  // neighbours (outside the surface's support).
+  virtual LocalSurface fit(const Vec3& x, Neighbourhood& nb, const LocalSurface* warm) const = 0;
+
+  // Convenience forms that gather their own neighbours.
+  LocalSurface fit(const Vec3& x) const;
+  Vec3 project(const Vec3& x) const { return fit(x).projected; }
+
+  // Gathers the neighbours within `radius` of `centre` into nb.
+  void gather(const Vec3& centre, double radius, Neighbourhood& nb) const;
+  // Gathers when nb does not cover a weight support at centre, with slack for later nearby
+  // projections (one ball radius).
+  void ensure(const Vec3& centre, Neighbourhood& nb) const {
+    if (!nb.covers(centre, params_.support())) gather(centre, params_.support() + params_.ball(), nb);
+  }
+
+  const PssParams& params() const { return params_; }
+
+ protected:
+  // Weight of a neighbour at squared distance d2 (0 at and beyond the support).
+  double weight(double d2) const {
+    if (d2 >= support2_) return 0;
+    if (params_.weight == WeightKind::gaussian) return std::exp(-d2 * inv_h2_);
+    const double t = 1 - d2 / support2_;
+    const double t2 = t * t;
+    return t2 * t2;
+  }
+  double support2() const { return support2_; }
+
+  const std::vector<Vec3>& points_;
+  const std::vector<Vec3>& normals_;
+  const PointKdTree& tree_;
+  PssParams params_;
+  double support2_;
+  double inv_h2_;
+};
+
+std::unique_ptr<Projector> make_projector(const std::vector<Vec3>& points,
+                                          const std::vector<Vec3>& normals,
+                                          const PointKdTree& tree, const PssParams& params);
+
+}  // namespace pss

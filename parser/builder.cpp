@@ -1,0 +1,141 @@
+#include "parser/builder.h"
+
+#include <filesystem>
+
+#include "csg/csg_node.h"
+
+namespace pss {
+
+namespace {
+
+// ShapeArgs over a primitive's evaluated arguments.
+class EvaluatedShapeArgs final : public ShapeArgs {
+ public:
+  EvaluatedShapeArgs(const ObjectDesc& d, const FileFinder& find, std::vector<std::string>& warnings)
+      : d_(d), v_(*d.args), find_(find), warnings_(warnings) {}
+
+  double number(int i) const override { return at(i, ValueKind::Float).v[0]; }
+  Vec3 vector(int i) const override {
+    const Value& v = at(i, ValueKind::Vector);
+    return {v.v[0], v.v[1], v.v[2]};
+  }
+  std::string string(int i) const override { return at(i, ValueKind::String).s; }
+  bool flag(const std::string& k) const override { return v_.flags.count(k) > 0; }
+  std::optional<double> keyword_number(const std::string& k) const override {
+    auto it = v_.numbers.find(k);
+    return it == v_.numbers.end() ? std::nullopt : std::optional<double>(it->second);
+  }
+  std::optional<std::string> keyword_word(const std::string& k) const override {
+    auto it = v_.words.find(k);
+    return it == v_.words.end() ? std::nullopt : std::optional<std::string>(it->second);
+  }
+  std::string resolve_path(const std::string& path) const override {
+    const std::filesystem::path folder = std::filesystem::path(d_.loc.file_name()).parent_path();
+    const std::string found = find_(path, folder.empty() ? std::filesystem::path(".").string() : folder.string());
+    if (found.empty()) {
+      throw ShapeError("cannot find file \"" + path + "\"");
+    }
+    return found;
+  }
+  void warn(const std::string& message) const override {
+    warnings_.push_back(format_warning(d_.loc, d_.keyword + ": " + message));
+  }
+
+ private:
+  const ObjectDesc& d_;
+  const ShapeValues& v_;
+  const FileFinder& find_;
+  std::vector<std::string>& warnings_;
+
+  const Value& at(int i, ValueKind k) const {
+    if (i < 0 || static_cast<size_t>(i) >= v_.positional.size() || v_.positional[static_cast<size_t>(i)].kind != k)
+      throw ShapeError("argument " + std::to_string(i + 1) + " is missing or of the wrong type");
+    return v_.positional[static_cast<size_t>(i)];
+  }
+};
+
+struct Inherited {
+  std::shared_ptr<const Texture> texture;    // already in world space
+  std::shared_ptr<const Interior> interior;
+  bool no_shadow = false;
+  bool hollow = false;
+};
+
+class Builder {
+ public:
+  Builder(Scene& scene, const FileFinder& find) : scene_(scene), find_(find) {
+    auto tex = std::make_shared<Texture>();
+    tex->pigment = std::make_shared<Pigment>();  // black
+    default_texture_ = tex;
+  }
+
+  void build(const ObjectDesc& d, const Transform& parent, const Inherited& in,
+             std::vector<std::unique_ptr<Object>>& out) {
+    const Transform world = d.xf.then(parent);
+    Inherited mine = in;
+    if (d.texture) mine.texture = parent.is_identity() ? d.texture : transformed(d.texture, parent);
+    if (d.interior) mine.interior = d.interior;
+    mine.no_shadow = in.no_shadow || d.no_shadow;
+    mine.hollow = in.hollow || d.hollow;
+    switch (d.kind) {
+      case ObjectDesc::Kind::Light: {
+        Light l = d.light;
+        l.position = world.point(l.position);
+        l.axis1 = world.vector(l.axis1);
+        l.axis2 = world.vector(l.axis2);
+        scene_.lights.push_back(l);
+        return;
+      }
+      case ObjectDesc::Kind::Shape: {
+        std::unique_ptr<Shape> shape;
+        try {
+          if (!d.shape->factory) throw ShapeError("this primitive is not available in this build");
+          EvaluatedShapeArgs args(d, find_, scene_.warnings);
+          shape = d.shape->factory(args);
+        } catch (const ShapeError& e) {
+          // Most factories start their message with the shape's name; add it if not.
+          const std::string msg = e.what();
+          throw_error(d.loc, msg.rfind(d.keyword + ":", 0) == 0 ? msg : d.keyword + ": " + msg);
+        }
+        auto prim = std::make_unique<Primitive>(std::move(shape), world);
+        prim->texture = mine.texture ? mine.texture : default_texture_;
+        prim->interior = mine.interior;
+        prim->no_shadow = mine.no_shadow;
+        prim->hollow = mine.hollow;
+        if (d.inverse) prim->invert();
+        out.push_back(std::move(prim));
+        return;
+      }
+      case ObjectDesc::Kind::Csg: {
+        std::vector<std::unique_ptr<Object>> children;
+        for (const auto& c : d.children) build(*c, world, mine, children);
+        if (children.empty()) return;  // e.g. a union holding only lights
+        std::unique_ptr<Object> node = d.difference ? make_difference(std::move(children))
+                                                    : std::make_unique<CsgNode>(d.op, std::move(children));
+        if (d.inverse) node->invert();
+        out.push_back(std::move(node));
+        return;
+      }
+    }
+  }
+
+ private:
+  Scene& scene_;
+  const FileFinder& find_;
+  std::shared_ptr<const Texture> default_texture_;
+};
+
+}  // namespace
+
+Scene build_scene(SceneDesc desc, const FileFinder& find_file) {
+  Scene scene;
+  scene.camera = desc.camera;
+  scene.background = desc.background;
+  scene.globals = desc.globals;
+  scene.warnings = std::move(desc.warnings);
+  Builder b(scene, find_file);
+  for (const auto& d : desc.objects) b.build(*d, Transform{}, Inherited{}, scene.objects);
+  return scene;
+}
+
+}  // namespace pss

@@ -1,0 +1,19 @@
+// Turns the evaluated descriptions into the render-ready Scene: primitives with their world
+// transforms, CSG nodes, textures propagated POV-Ray's way, lights collected.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "core/scene.h"
+#include "parser/evaluator.h"
+
+namespace pss {
+
+// find_file(name, folder) -> path or "" (the scene language's search rule).
+using FileFinder = std::function<std::string(const std::string&, const std::string&)>;
+
+// Calls the shape factories; a ShapeError becomes a SceneError at the object's location.
+Scene build_scene(SceneDesc desc, const FileFinder& find_file);
+
+}  // namespace pss

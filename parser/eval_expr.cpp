@@ -1,0 +1,350 @@
+// Expression evaluation: floats, vectors and colours with POV-Ray's promotion rules (a float
+// meets a vector component-wise), built-in constants and functions.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "parser/evaluator.h"
+#include "parser/grammar.h"
+
+namespace pss {
+
+namespace {
+
+bool numeric(const Value& v) {
+  return v.kind == ValueKind::Float || v.kind == ValueKind::Vector || v.kind == ValueKind::Color;
+}
+
+void require_numeric(const Value& v, const FileLoc& loc, const std::string& op) {
+  if (!numeric(v))
+    throw_error(loc, "expected a float or vector operand of '" + op + "', found " + kind_name(v.kind));
+}
+
+double apply_op(const std::string& op, double a, double b) {
+  if (op == "+") return a + b;
+  if (op == "-") return a - b;
+  if (op == "*") return a * b;
+  if (op == "/") return b == 0 ? kInfinity : a / b;  // POV-Ray renders 1/0 (with a warning)
+  if (op == "<") return a < b;
+  if (op == "<=") return a <= b;
+  if (op == ">") return a > b;
+  if (op == ">=") return a >= b;
+  if (op == "=") return a == b;
+  if (op == "!=") return a != b;
+  if (op == "&") return (a != 0) && (b != 0);
+  return (a != 0) || (b != 0);  // "|"
+}
+
+// The component a member name selects, or -1.
+int member_index(const std::string& m) {
+  if (m == "x" || m == "u" || m == "red") return 0;
+  if (m == "y" || m == "v" || m == "green") return 1;
+  if (m == "z" || m == "blue") return 2;
+  if (m == "t" || m == "filter") return 3;
+  if (m == "transmit") return 4;
+  return -1;
+}
+
+}  // namespace
+
+double Evaluator::to_float(const Value& v, const FileLoc& loc) {
+  if (v.kind != ValueKind::Float) throw_error(loc, std::string("expected a float, found ") + kind_name(v.kind));
+  return v.v[0];
+}
+
+Vec3 Evaluator::to_vec3(const Value& v, const FileLoc& loc) {
+  if (v.kind == ValueKind::Float) return Vec3::Constant(v.v[0]);
+  if (v.kind == ValueKind::Vector || v.kind == ValueKind::Color) {
+    if (v.v.size() < 3) throw_error(loc, "expected a 3-component vector, found a " + std::to_string(v.v.size()) + "-component vector");
+    return {v.v[0], v.v[1], v.v[2]};
+  }
+  throw_error(loc, std::string("expected a vector, found ") + kind_name(v.kind));
+}
+
+Color Evaluator::to_color(const Value& v, const FileLoc& loc) {
+  Color c;
+  if (v.kind == ValueKind::Float) {  // POV-Ray: `color 0.5` sets all five components
+    c.rgb = RGB::Constant(v.v[0]);
+    c.filter = c.transmit = v.v[0];
+    return c;
+  }
+  if (v.kind != ValueKind::Vector && v.kind != ValueKind::Color)
+    throw_error(loc, std::string("expected a colour, found ") + kind_name(v.kind));
+  if (v.v.size() < 3) throw_error(loc, "expected a colour, found a 2-component vector");
+  c.rgb = RGB(v.v[0], v.v[1], v.v[2]);
+  if (v.v.size() > 3) c.filter = v.v[3];
+  if (v.v.size() > 4) c.transmit = v.v[4];
+  return c;
+}
+
+double Evaluator::eval_float(const Expr& e) { return to_float(eval(e), e.loc); }
+Vec3 Evaluator::eval_vec3(const Expr& e) { return to_vec3(eval(e), e.loc); }
+Color Evaluator::eval_color(const Expr& e) { return to_color(eval(e), e.loc); }
+
+std::string Evaluator::eval_string(const Expr& e) {
+  Value v = eval(e);
+  if (v.kind != ValueKind::String) throw_error(e.loc, std::string("expected a string, found ") + kind_name(v.kind));
+  return v.s;
+}
+
+Value Evaluator::eval(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::Number:
+      return Value::number(e.number);
+    case ExprKind::String:
+      return Value::string(e.text);
+    case ExprKind::Ident: {
+      if (const Value* v = lookup(e.text)) return *v;
+      bool found = false;
+      Value b = eval_builtin(e, found);
+      if (found) return b;
+      throw_error(e.loc, "unknown identifier '" + e.text + "'");
+    }
+    case ExprKind::Vector: {
+      std::vector<double> c;
+      for (const auto& a : e.args) c.push_back(eval_float(*a));
+      if (c.size() < 2) throw_error(e.loc, "a vector needs at least 2 components");
+      return Value::vec(std::move(c));
+    }
+    case ExprKind::Unary: {
+      Value v = eval(*e.args[0]);
+      require_numeric(v, e.loc, e.text);
+      for (double& c : v.v) c = e.text == "-" ? -c : e.text == "!" ? (c == 0 ? 1.0 : 0.0) : c;
+      return v;
+    }
+    case ExprKind::Binary: {
+      Value a = eval(*e.args[0]);
+      Value b = eval(*e.args[1]);
+      require_numeric(a, e.args[0]->loc, e.text);
+      require_numeric(b, e.args[1]->loc, e.text);
+      if (e.text == "/")
+        for (double c : b.v)
+          if (c == 0) {
+            warn(e.loc, "divide by zero");
+            break;
+          }
+      if (a.kind == ValueKind::Float && b.kind == ValueKind::Float)
+        return Value::number(apply_op(e.text, a.v[0], b.v[0]));
+      // Promote: a float becomes a vector of the other's size; vectors pad with zeros.
+      Value r = a.kind == ValueKind::Float ? b : a;
+      if (a.kind == ValueKind::Color || b.kind == ValueKind::Color) r.kind = ValueKind::Color;
+      const size_t n = std::max(a.v.size(), b.v.size());
+      auto comp = [n](const Value& v, size_t i) {
+        return v.kind == ValueKind::Float ? v.v[0] : (i < v.v.size() ? v.v[i] : 0.0);
+      };
+      r.v.assign(r.kind == ValueKind::Color ? 5 : n, 0.0);
+      for (size_t i = 0; i < r.v.size(); ++i) r.v[i] = apply_op(e.text, comp(a, i), comp(b, i));
+      return r;
+    }
+    case ExprKind::Ternary:
+      return eval_float(*e.args[0]) != 0 ? eval(*e.args[1]) : eval(*e.args[2]);
+    case ExprKind::Call:
+      return eval_call(e);
+    case ExprKind::Member: {
+      Value v = eval(*e.args[0]);
+      if (e.text == "gray" || e.text == "grey") {
+        const Color c = to_color(v, e.loc);
+        return Value::number(0.297 * c.rgb[0] + 0.589 * c.rgb[1] + 0.114 * c.rgb[2]);
+      }
+      const int i = member_index(e.text);
+      if (i < 0) throw_error(e.loc, "unknown component '." + e.text + "'");
+      if (v.kind != ValueKind::Vector && v.kind != ValueKind::Color)
+        throw_error(e.loc, std::string("'." + e.text + "' needs a vector or colour, found ") + kind_name(v.kind));
+      if (static_cast<size_t>(i) >= v.v.size())
+        throw_error(e.loc, "a " + std::to_string(v.v.size()) + "-component vector has no '." + e.text + "'");
+      return Value::number(v.v[static_cast<size_t>(i)]);
+    }
+    case ExprKind::Color:
+      return eval_color_expr(e);
+  }
+  throw_error(e.loc, "cannot evaluate this expression");
+}
+
+// colour -> [base] { modifier value }; components a modifier does not name keep their value.
+Value Evaluator::eval_color_expr(const Expr& e) {
+  size_t next = 0;
+  Color c;
+  if (e.has_base) c = to_color(eval(*e.args[next++]), e.args[0]->loc);
+  for (const std::string& m : e.mod_words) {
+    const Expr& arg = *e.args[next++];
+    const Value v = eval(arg);
+    auto comp = [&](size_t i) {
+      if (v.kind == ValueKind::Float) return v.v[0];
+      if (v.kind != ValueKind::Vector && v.kind != ValueKind::Color)
+        throw_error(arg.loc, "expected a float or vector after '" + m + "', found " + kind_name(v.kind));
+      if (i >= v.v.size())
+        throw_error(arg.loc, "'" + m + "' needs a " + std::to_string(i + 1) + "-component vector");
+      return v.v[i];
+    };
+    if (m == "red" || m == "green" || m == "blue" || m == "filter" || m == "transmit") {
+      const double f = to_float(v, arg.loc);
+      if (m == "red") c.rgb[0] = f;
+      else if (m == "green") c.rgb[1] = f;
+      else if (m == "blue") c.rgb[2] = f;
+      else if (m == "filter") c.filter = f;
+      else c.transmit = f;
+      continue;
+    }
+    c.rgb = RGB(comp(0), comp(1), comp(2));
+    if (m == "rgb") {
+      c.filter = c.transmit = 0;
+    } else if (m == "rgbf") {
+      c.filter = comp(3);
+      c.transmit = 0;
+    } else if (m == "rgbt") {
+      c.filter = 0;
+      c.transmit = comp(3);
+    } else {  // rgbft
+      c.filter = comp(3);
+      c.transmit = comp(4);
+    }
+  }
+  return Value::color(c);
+}
+
+Value Evaluator::eval_builtin(const Expr& e, bool& found) {
+  found = true;
+  const std::string& n = e.text;
+  if (n == "x") return Value::vec({1, 0, 0});
+  if (n == "y") return Value::vec({0, 1, 0});
+  if (n == "z") return Value::vec({0, 0, 1});
+  if (n == "t") return Value::vec({0, 0, 0, 1});
+  if (n == "u") return Value::vec({1, 0});
+  if (n == "v") return Value::vec({0, 1});
+  if (n == "pi") return Value::number(kPi);
+  if (n == "true" || n == "yes" || n == "on") return Value::number(1);
+  if (n == "false" || n == "no" || n == "off") return Value::number(0);
+  if (n == "version") return Value::number(version_);
+  if (n == "clock") return Value::number(0);
+  if (n == "image_width") return Value::number(options_.image_width);
+  if (n == "image_height") return Value::number(options_.image_height);
+  found = false;
+  return {};
+}
+
+Value Evaluator::eval_call(const Expr& e) {
+  const std::string& n = e.text;
+  const size_t argc = e.args.size();
+  auto want = [&](size_t lo, size_t hi) {
+    if (argc < lo || argc > hi) {
+      const std::string count = lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi);
+      throw_error(e.loc, "'" + n + "' takes " + count + " argument" + (hi == 1 ? "" : "s") + ", found " +
+                             std::to_string(argc));
+    }
+  };
+  auto f = [&](size_t i) { return eval_float(*e.args[i]); };
+  auto vec = [&](size_t i) { return eval_vec3(*e.args[i]); };
+  auto v3 = [](const Vec3& v) { return Value::vec({v.x(), v.y(), v.z()}); };
+  static const std::map<std::string, double (*)(double)> unary = {
+      {"sin", [](double a) { return std::sin(a); }},   {"cos", [](double a) { return std::cos(a); }},
+      {"tan", [](double a) { return std::tan(a); }},   {"asin", [](double a) { return std::asin(a); }},
+      {"acos", [](double a) { return std::acos(a); }}, {"sinh", [](double a) { return std::sinh(a); }},
+      {"cosh", [](double a) { return std::cosh(a); }}, {"tanh", [](double a) { return std::tanh(a); }},
+      {"sqrt", [](double a) { return std::sqrt(a); }}, {"abs", [](double a) { return std::abs(a); }},
+      {"floor", [](double a) { return std::floor(a); }}, {"ceil", [](double a) { return std::ceil(a); }},
+      {"int", [](double a) { return std::trunc(a); }}, {"exp", [](double a) { return std::exp(a); }},
+      {"log", [](double a) { return std::log10(a); }}, {"ln", [](double a) { return std::log(a); }},
+      {"sqr", [](double a) { return a * a; }},
+      {"radians", [](double a) { return a * kPi / 180.0; }},
+      {"degrees", [](double a) { return a * 180.0 / kPi; }}};
+  if (auto it = unary.find(n); it != unary.end()) {
+    want(1, 1);
+    return Value::number(it->second(f(0)));
+  }
+  if (n == "atan") {
+    want(1, 2);
+    return Value::number(argc == 1 ? std::atan(f(0)) : std::atan2(f(0), f(1)));
+  }
+  if (n == "atan2") {
+    want(2, 2);
+    return Value::number(std::atan2(f(0), f(1)));
+  }
+  if (n == "pow") {
+    want(2, 2);
+    return Value::number(std::pow(f(0), f(1)));
+  }
+  if (n == "mod") {
+    want(2, 2);
+    return Value::number(std::fmod(f(0), f(1)));
+  }
+  if (n == "div") {
+    want(2, 2);
+    return Value::number(std::trunc(f(0) / f(1)));
+  }
+  if (n == "min" || n == "max") {
+    want(1, 1000);
+    double r = f(0);
+    for (size_t i = 1; i < argc; ++i) r = n == "min" ? std::min(r, f(i)) : std::max(r, f(i));
+    return Value::number(r);
+  }
+  if (n == "select") {
+    want(3, 4);
+    const double s = f(0);
+    if (argc == 3) return s < 0 ? eval(*e.args[1]) : eval(*e.args[2]);
+    return s < 0 ? eval(*e.args[1]) : s == 0 ? eval(*e.args[2]) : eval(*e.args[3]);
+  }
+  if (n == "vlength") {
+    want(1, 1);
+    return Value::number(vec(0).norm());
+  }
+  if (n == "vnormalize") {
+    want(1, 1);
+    const Vec3 a = vec(0);
+    if (a.norm() == 0) throw_error(e.loc, "vnormalize of a zero vector");
+    return v3(a.normalized());
+  }
+  if (n == "vcross") {
+    want(2, 2);
+    return v3(vec(0).cross(vec(1)));
+  }
+  if (n == "vdot") {
+    want(2, 2);
+    return Value::number(vec(0).dot(vec(1)));
+  }
+  if (n == "vrotate") {
+    want(2, 2);
+    return v3(Transform::rotate(vec(1)).point(vec(0)));
+  }
+  if (n == "strlen") {
+    want(1, 1);
+    return Value::number(static_cast<double>(eval_string(*e.args[0]).size()));
+  }
+  if (n == "concat") {
+    want(1, 1000);
+    std::string s;
+    for (const auto& a : e.args) s += eval_string(*a);
+    return Value::string(s);
+  }
+  if (n == "chr") {
+    want(1, 1);
+    return Value::string(std::string(1, static_cast<char>(static_cast<int>(f(0)))));
+  }
+  if (n == "val") {
+    want(1, 1);
+    return Value::number(std::atof(eval_string(*e.args[0]).c_str()));
+  }
+  if (n == "str") {
+    want(3, 3);
+    const double value = f(0);
+    const int width = static_cast<int>(f(1)), prec = static_cast<int>(f(2));
+    char buf[128];
+    if (prec < 0)
+      std::snprintf(buf, sizeof buf, width < 0 ? "%0*g" : "%*g", std::abs(width), value);
+    else
+      std::snprintf(buf, sizeof buf, width < 0 ? "%0*.*f" : "%*.*f", std::abs(width), prec, value);
+    return Value::string(buf);
+  }
+  if (n == "defined") {
+    want(1, 1);
+    if (e.args[0]->kind != ExprKind::Ident) throw_error(e.args[0]->loc, "defined() needs an identifier");
+    return Value::number(lookup(e.args[0]->text) ? 1 : 0);
+  }
+  if (is_reserved(n)) throw_error(e.loc, "unsupported function '" + n + "'");
+  if (const Value* m = lookup(n)) {
+    if (m->kind == ValueKind::Macro) return macro_value(e, *m->macro);
+    throw_error(e.loc, "'" + n + "' is " + kind_name(m->kind) + ", not a macro");
+  }
+  throw_error(e.loc, "unknown function or macro '" + n + "'");
+}
+
+}  // namespace pss

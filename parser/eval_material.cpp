@@ -1,0 +1,160 @@
+// Appearance: texture { }, pigment { } (solid colours and checker), finish { }, interior { }.
+// Each body starts from a given value (an identifier or the object's current one) and edits it.
+#include "parser/evaluator.h"
+
+namespace pss {
+
+namespace {
+
+std::shared_ptr<const Pigment> solid(const Color& c) {
+  auto p = std::make_shared<Pigment>();
+  p->color = c;
+  return p;
+}
+
+bool is_transform(const std::string& w) {
+  return w == "translate" || w == "rotate" || w == "scale" || w == "matrix";
+}
+
+}  // namespace
+
+// texture -> '{' [Identifier] { pigment | finish | transform } '}'
+std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shared_ptr<const Texture> start) {
+  auto tex = std::make_shared<Texture>(start ? *start : Texture{});
+  if (!tex->pigment) tex->pigment = solid(Color{});  // POV-Ray's default pigment is black
+  std::shared_ptr<const Texture> out = tex;
+  walk(b.items, [&](const Item& it) {
+    auto edit = std::make_shared<Texture>(*out);
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (v.kind != ValueKind::Texture)
+        throw_error(it.loc, std::string("expected a texture identifier, found ") + kind_name(v.kind));
+      out = v.texture;
+      return;
+    }
+    if (it.word == "pigment") edit->pigment = eval_pigment(*it.block, edit->pigment);
+    else if (it.word == "finish") edit->finish = *eval_finish(*it.block, edit->finish);
+    else if (is_transform(it.word)) {
+      out = transformed(out, eval_transform(it));
+      return;
+    } else not_allowed(it, "texture");
+    out = edit;
+  });
+  return out;
+}
+
+// pigment -> '{' [colour | Identifier] [checker [entry [','] [entry]]] { transform } '}'
+std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shared_ptr<const Pigment> start) {
+  std::shared_ptr<const Pigment> out = start ? start : solid(Color{});
+  walk(b.items, [&](const Item& it) {
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (v.kind == ValueKind::Pigment) out = v.pigment;
+      else out = solid(to_color(v, it.loc));
+      return;
+    }
+    if (it.word == "checker") {
+      auto p = std::make_shared<Pigment>();
+      p->kind = Pigment::Kind::Checker;
+      p->entries = {solid(Color{RGB(0, 0, 1), 0, 0}), solid(Color{RGB(0, 1, 0), 0, 0})};
+      for (size_t i = 0; i < it.body.size(); ++i) {
+        const Item& entry = it.body[i];
+        if (entry.kind == ItemKind::Block) {
+          p->entries[i] = eval_pigment(*entry.block, nullptr);
+        } else {
+          const Value v = eval(*entry.args[0]);
+          p->entries[i] = v.kind == ValueKind::Pigment ? v.pigment : solid(to_color(v, entry.loc));
+        }
+      }
+      out = p;
+    } else if (is_transform(it.word)) {
+      out = transformed(out, eval_transform(it));
+    } else {
+      not_allowed(it, "pigment");
+    }
+  });
+  return out;
+}
+
+RGB Evaluator::eval_rgb_or_float(const Expr& e) {
+  const Value v = eval(e);
+  if (v.kind == ValueKind::Float) return RGB::Constant(v.v[0]);
+  return to_color(v, e.loc).rgb;
+}
+
+// finish -> '{' [Identifier] { ambient | diffuse | brilliance | phong | phong_size | specular
+//                              | roughness | reflection | metallic | emission } '}'
+std::shared_ptr<const Finish> Evaluator::eval_finish(const Block& b, const Finish& start) {
+  auto f = std::make_shared<Finish>(start);
+  walk(b.items, [&](const Item& it) {
+    const std::string& w = it.word;
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (v.kind != ValueKind::Finish)
+        throw_error(it.loc, std::string("expected a finish identifier, found ") + kind_name(v.kind));
+      *f = *v.finish;
+    } else if (w == "ambient") {
+      f->ambient = eval_rgb_or_float(*it.args[0]);
+    } else if (w == "diffuse") {
+      f->diffuse = eval_float(*it.args[0]);
+    } else if (w == "brilliance") {
+      f->brilliance = eval_float(*it.args[0]);
+    } else if (w == "phong") {
+      f->phong = eval_float(*it.args[0]);
+    } else if (w == "phong_size") {
+      f->phong_size = eval_float(*it.args[0]);
+    } else if (w == "specular") {
+      f->specular = eval_float(*it.args[0]);
+    } else if (w == "roughness") {
+      const double r = eval_float(*it.args[0]);
+      if (r <= 0) throw_error(it.args[0]->loc, "roughness must be positive");
+      f->roughness = r;
+    } else if (w == "metallic") {
+      f->metallic = it.has_arg ? eval_float(*it.args[0]) : 1.0;
+    } else if (w == "emission") {
+      f->emission = eval_rgb_or_float(*it.args[0]);
+    } else if (w == "reflection") {
+      if (!it.block) {
+        f->reflection = eval_rgb_or_float(*it.args[0]);
+        return;
+      }
+      int colours = 0;
+      walk(it.block->items, [&](const Item& r) {
+        if (r.kind == ItemKind::Expr) {
+          if (++colours > 1)
+            throw_error(r.loc, "variable reflection (a minimum and a maximum) is not supported");
+          f->reflection = eval_rgb_or_float(*r.args[0]);
+        } else if (r.word == "metallic") {
+          warn(r.loc, "'metallic' inside 'reflection' is ignored");
+        } else {
+          not_allowed(r, "reflection");
+        }
+      });
+    } else {
+      not_allowed(it, "finish");
+    }
+  });
+  return f;
+}
+
+// interior -> '{' [Identifier] { ior f } '}'
+std::shared_ptr<const Interior> Evaluator::eval_interior(const Block& b, const Interior& start) {
+  auto in = std::make_shared<Interior>(start);
+  walk(b.items, [&](const Item& it) {
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (v.kind != ValueKind::Interior)
+        throw_error(it.loc, std::string("expected an interior identifier, found ") + kind_name(v.kind));
+      *in = *v.interior;
+    } else if (it.word == "ior") {
+      const double ior = eval_float(*it.args[0]);
+      if (ior <= 0) throw_error(it.args[0]->loc, "ior must be positive");
+      in->ior = ior;
+    } else {
+      not_allowed(it, "interior");
+    }
+  });
+  return in;
+}
+
+}  // namespace pss

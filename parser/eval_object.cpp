@@ -1,0 +1,186 @@
+// Objects: primitives (arguments per the shape registry), CSG, object { Name }, light_source,
+// and the modifiers they share (transforms, texture, interior, flags).
+#include <stdexcept>
+
+#include "parser/evaluator.h"
+#include "parser/grammar.h"
+
+namespace pss {
+
+Transform Evaluator::eval_transform(const Item& it) {
+  const Expr& arg = *it.args[0];
+  try {
+    if (it.word == "translate") return Transform::translate(eval_vec3(arg));
+    if (it.word == "rotate") return Transform::rotate(eval_vec3(arg));
+    if (it.word == "scale") {
+      Vec3 s = eval_vec3(arg);
+      // POV-Ray turns a zero scale component into 1 with a warning rather than failing.
+      for (int i = 0; i < 3; ++i)
+        if (s[i] == 0) {
+          warn(arg.loc, "scale by 0 changed to 1");
+          s[i] = 1;
+        }
+      return Transform::scale(s);
+    }
+    // matrix <12 values>
+    const Value v = eval(arg);
+    if (v.kind != ValueKind::Vector || v.v.size() != 12)
+      throw_error(arg.loc, "'matrix' needs 12 values");
+    return Transform::from_pov_matrix(v.v.data());
+  } catch (const std::invalid_argument& e) {
+    throw_error(arg.loc, std::string("'") + it.word + "': " + e.what());
+  }
+}
+
+void Evaluator::apply_transform(ObjectDesc& d, const Transform& t) {
+  d.xf = d.xf.then(t);
+  if (d.texture) d.texture = transformed(d.texture, t);
+}
+
+// modifier -> transform | texture | pigment | finish | interior | no_shadow | hollow | inverse
+void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string& owner) {
+  const std::string& w = it.word;
+  if (w == "translate" || w == "rotate" || w == "scale" || w == "matrix") {
+    apply_transform(d, eval_transform(it));
+  } else if (w == "texture") {
+    d.texture = eval_texture(*it.block, nullptr);
+  } else if (w == "pigment" || w == "finish") {
+    // Modifies the object's texture, creating one (default pigment and finish) if needed.
+    auto tex = std::make_shared<Texture>(d.texture ? *d.texture : Texture{});
+    if (!tex->pigment) tex->pigment = std::make_shared<Pigment>();  // black
+    if (w == "pigment")
+      tex->pigment = eval_pigment(*it.block, tex->pigment);
+    else
+      tex->finish = *eval_finish(*it.block, tex->finish);
+    d.texture = tex;
+  } else if (w == "interior") {
+    d.interior = eval_interior(*it.block, d.interior ? *d.interior : Interior{});
+  } else if (w == "no_shadow") {
+    d.no_shadow = true;
+  } else if (w == "hollow") {
+    d.hollow = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
+  } else if (w == "inverse") {
+    d.inverse = !d.inverse;
+  } else {
+    not_allowed(it, owner);
+  }
+}
+
+std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
+  if (b.word == "light_source") return eval_light(b);
+  auto d = std::make_shared<ObjectDesc>();
+  d->loc = b.loc;
+  d->keyword = b.word;
+  if (const ShapeEntry* entry = find_shape(b.word)) {
+    d->kind = ObjectDesc::Kind::Shape;
+    d->shape = entry;
+    auto args = std::make_shared<ShapeValues>();
+    for (size_t i = 0; i < b.positional.size(); ++i) {
+      const PositionalArg& a = entry->positional[i];
+      const Expr& e = *b.positional[i];
+      if (a.optional_keyword[0] != '\0') {
+        args->numbers[a.optional_keyword] = eval_float(e);
+        continue;
+      }
+      switch (a.type) {
+        case ArgType::Float:
+          args->positional.push_back(Value::number(eval_float(e)));
+          break;
+        case ArgType::Vector: {
+          const Vec3 v = eval_vec3(e);
+          args->positional.push_back(Value::vec({v.x(), v.y(), v.z()}));
+          break;
+        }
+        case ArgType::String:
+          args->positional.push_back(Value::string(eval_string(e)));
+          break;
+      }
+    }
+    walk(b.items, [&](const Item& it) {
+      if (it.kind == ItemKind::Keyword)
+        if (const KeywordArg* k = entry->find_keyword(it.word)) {
+          if (k->type == KeywordType::Flag) args->flags.insert(it.word);
+          else if (k->type == KeywordType::Word) args->words[it.word] = it.args[0]->text;
+          else args->numbers[it.word] = eval_float(*it.args[0]);
+          return;
+        }
+      object_modifier(*d, it, b.word);
+    });
+    d->args = args;
+    return d;
+  }
+  if (b.word == "object") {
+    bool have = false;
+    if (!b.positional.empty()) {
+      const Value v = eval(*b.positional[0]);
+      if (v.kind != ValueKind::Object)
+        throw_error(b.positional[0]->loc, std::string("expected an object identifier, found ") + kind_name(v.kind));
+      *d = *v.object;
+      have = true;
+    }
+    walk(b.items, [&](const Item& it) {
+      if (it.kind == ItemKind::Block && is_object_keyword(it.word)) {
+        if (have) throw_error(it.loc, "'object' holds only one object");
+        *d = *eval_object(*it.block);
+        have = true;
+        return;
+      }
+      if (!have) throw_error(it.loc, "expected an object identifier or an object first in 'object'");
+      object_modifier(*d, it, "object");
+    });
+    if (!have) throw_error(b.loc, "'object' needs an object identifier or an object");
+    return d;
+  }
+  // union | merge | intersection | difference
+  d->kind = ObjectDesc::Kind::Csg;
+  d->op = b.word == "merge" ? CsgOp::Merge : b.word == "union" ? CsgOp::Union : CsgOp::Intersection;
+  d->difference = b.word == "difference";
+  walk(b.items, [&](const Item& it) {
+    if (it.kind == ItemKind::Block && is_object_keyword(it.word)) {
+      d->children.push_back(eval_object(*it.block));
+      return;
+    }
+    object_modifier(*d, it, b.word);
+  });
+  return d;
+}
+
+// light_source { <position> [,] colour  modifiers }
+std::shared_ptr<ObjectDesc> Evaluator::eval_light(const Block& b) {
+  auto d = std::make_shared<ObjectDesc>();
+  d->kind = ObjectDesc::Kind::Light;
+  d->loc = b.loc;
+  d->keyword = b.word;
+  Light& l = d->light;
+  l.position = eval_vec3(*b.positional[0]);
+  walk(b.items, [&](const Item& it) {
+    const std::string& w = it.word;
+    if (it.kind == ItemKind::Expr) {
+      l.color = eval_color(*it.args[0]).rgb;  // only rgb matters for a light
+    } else if (w == "fade_distance") {
+      l.fade_distance = eval_float(*it.args[0]);
+    } else if (w == "fade_power") {
+      l.fade_power = eval_float(*it.args[0]);
+    } else if (w == "shadowless") {
+      l.shadowless = true;
+    } else if (w == "area_light") {
+      l.axis1 = eval_vec3(*it.args[0]);
+      l.axis2 = eval_vec3(*it.args[1]);
+      const double n1 = eval_float(*it.args[2]), n2 = eval_float(*it.args[3]);
+      if (n1 < 1 || n2 < 1) throw_error(it.args[n1 < 1 ? 2 : 3]->loc, "area_light sizes must be at least 1");
+      l.size1 = static_cast<int>(n1);
+      l.size2 = static_cast<int>(n2);
+    } else if (w == "adaptive") {
+      eval_float(*it.args[0]);  // the full grid is always sampled, which adaptive 100 means
+    } else if (w == "jitter" || w == "circular" || w == "orient") {
+      warn(it.loc, "'" + w + "' is ignored (area lights sample a regular grid)");
+    } else if (w == "translate" || w == "rotate" || w == "scale" || w == "matrix") {
+      d->xf = d->xf.then(eval_transform(it));
+    } else {
+      not_allowed(it, "light_source");
+    }
+  });
+  return d;
+}
+
+}  // namespace pss

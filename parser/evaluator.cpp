@@ -1,0 +1,304 @@
+// Items and directives: the walk over item lists, #declare/#local scopes, #if/#while/#for,
+// #include, #version bookkeeping, and the top-level statements.
+#include "parser/evaluator.h"
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "parser/grammar.h"
+#include "parser/lexer.h"
+#include "parser/parser.h"
+
+namespace pss {
+
+namespace {
+
+constexpr int kMaxLoopIterations = 100000;
+constexpr size_t kMaxIncludeDepth = 64;
+
+std::string folder_of(const std::string& path) {
+  const std::string f = std::filesystem::path(path).parent_path().string();
+  return f.empty() ? "." : f;
+}
+
+}  // namespace
+
+void Evaluator::warn(const FileLoc& loc, const std::string& message) {
+  desc_.warnings.push_back(format_warning(loc, message));
+}
+
+std::string Evaluator::find_file(const std::string& name, const std::string& from_dir) const {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::path(name).is_absolute()) return fs::is_regular_file(name, ec) ? name : std::string();
+  std::vector<std::string> dirs{from_dir};
+  dirs.insert(dirs.end(), options_.include_paths.begin(), options_.include_paths.end());
+  for (const std::string& d : dirs) {
+    const fs::path p = d == "." ? fs::path(name) : fs::path(d) / name;
+    if (fs::is_regular_file(p, ec)) return p.string();
+  }
+  return {};
+}
+
+SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) {
+  sources_.push_back(std::make_unique<SourceFile>(SourceFile{file_name, text}));
+  const SourceFile& main = *sources_.back();
+  const std::vector<Item> tree = parse_file(tokenize(main));
+  scopes_.assign(1, {});
+  dirs_.assign(1, folder_of(file_name));
+  walk(tree, [this](const Item& it) { top_item(it); });
+  finish_versions({&main, 1, 1});
+  return std::move(desc_);
+}
+
+const Value* Evaluator::lookup(const std::string& name) const {
+  for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+    if (auto it = s->find(name); it != s->end()) return &it->second;
+  return nullptr;
+}
+
+// Every item list goes through walk: directives run here, everything else goes to fn.
+void Evaluator::walk(const std::vector<Item>& items, const ItemFn& fn) {
+  for (const Item& it : items) {
+    switch (it.kind) {
+      case ItemKind::Expr:
+      case ItemKind::Keyword:
+      case ItemKind::Block:
+        if (!version_set_) items_before_version_ = true;
+        fn(it);
+        break;
+      default:
+        directive(it, fn);
+    }
+  }
+}
+
+void Evaluator::directive(const Item& it, const ItemFn& fn) {
+  if (it.kind != ItemKind::Version && it.kind != ItemKind::Macro && !version_set_)
+    items_before_version_ = true;
+  switch (it.kind) {
+    case ItemKind::Declare: {
+      Value v = it.block ? eval_declared_block(*it.block) : eval(*it.args[0]);
+      if (it.local)
+        scopes_.back()[it.word] = std::move(v);
+      else
+        scopes_.front()[it.word] = std::move(v);
+      break;
+    }
+    case ItemKind::Undef:
+      for (auto& s : scopes_) s.erase(it.word);
+      break;
+    case ItemKind::If: {
+      const bool cond = it.defined_test ? (lookup(it.word) != nullptr) != it.negate
+                                        : eval_float(*it.args[0]) != 0;
+      walk(cond ? it.body : it.else_body, fn);
+      break;
+    }
+    case ItemKind::While: {
+      int n = 0;
+      while (eval_float(*it.args[0]) != 0) {
+        if (++n > kMaxLoopIterations)
+          throw_error(it.loc, "#while loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
+        walk(it.body, fn);
+      }
+      break;
+    }
+    case ItemKind::For: {
+      const double start = eval_float(*it.args[0]), end = eval_float(*it.args[1]);
+      const double step = it.args.size() > 2 ? eval_float(*it.args[2]) : 1.0;
+      if (step == 0) throw_error(it.args[2]->loc, "#for step must not be zero");
+      int n = 0;
+      for (double i = start; step > 0 ? i <= end : i >= end;) {
+        if (++n > kMaxLoopIterations)
+          throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
+        scopes_.back()[it.word] = Value::number(i);
+        walk(it.body, fn);
+        const Value* cur = lookup(it.word);
+        i = (cur && cur->kind == ValueKind::Float ? cur->v[0] : i) + step;
+        scopes_.back()[it.word] = Value::number(i);
+      }
+      break;
+    }
+    case ItemKind::Version: {
+      const double v = eval_float(*it.args[0]);
+      if (!version_set_) {
+        version_loc_ = it.loc;
+        if (items_before_version_)
+          warn(it.loc, "this scene had other declarations before the first #version directive; "
+                       "#version is expected as the first declaration of a scene");
+      }
+      version_ = v;
+      version_set_ = true;
+      break;
+    }
+    case ItemKind::Include:
+      include(it, fn);
+      break;
+    case ItemKind::Message: {
+      const std::string msg = eval_string(*it.args[0]);
+      if (it.word == "error") throw_error(it.loc, "#error: " + msg);
+      if (it.word == "warning") warn(it.loc, msg);
+      break;  // #debug output is not shown
+    }
+    case ItemKind::Macro: {
+      Value m;
+      m.kind = ValueKind::Macro;
+      m.macro = &it;
+      scopes_.front()[it.word] = m;  // macros are global, as in POV-Ray
+      break;
+    }
+    case ItemKind::MacroCall: {
+      const Value* m = lookup(it.word);
+      if (!m) throw_error(it.loc, "unknown macro '" + it.word + "'");
+      if (m->kind != ValueKind::Macro)
+        throw_error(it.loc, "'" + it.word + "' is " + kind_name(m->kind) + ", not a macro");
+      call_macro(*m->macro, it.loc, it.args, static_cast<Ctx>(it.call_ctx), it.call_shape, fn);
+      break;
+    }
+    case ItemKind::Switch: {
+      const double v = eval_float(*it.args[0]);
+      bool running = false;  // a matched clause without #break runs on into the next
+      for (const Item& c : it.body) {
+        if (!running) {
+          if (c.word == "case") running = eval_float(*c.args[0]) == v;
+          else if (c.word == "range") running = eval_float(*c.args[0]) <= v && v <= eval_float(*c.args[1]);
+          else running = true;  // #else
+        }
+        if (!running) continue;
+        walk(c.body, fn);
+        if (c.has_break) break;
+      }
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args,
+                           Ctx ctx, const std::string& shape, const ItemFn& fn) {
+  constexpr int kMaxMacroDepth = 200;
+  if (args.size() != macro.params.size())
+    throw_error(loc, "macro '" + macro.word + "' takes " + std::to_string(macro.params.size()) +
+                         " argument" + (macro.params.size() == 1 ? "" : "s") + ", found " +
+                         std::to_string(args.size()));
+  if (macro_depth_ >= kMaxMacroDepth)
+    throw_error(loc, "too many nested macro calls (limit " + std::to_string(kMaxMacroDepth) + ")");
+  std::map<std::string, Value> frame;
+  for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = eval(*args[i]);  // by value
+  auto key = std::make_tuple(&macro, static_cast<int>(ctx), shape);
+  auto found = macro_trees_.find(key);
+  if (found == macro_trees_.end())
+    found = macro_trees_.emplace(key, parse_macro_body(*macro.macro_body, ctx, shape, macro.word)).first;
+  scopes_.push_back(std::move(frame));
+  ++macro_depth_;
+  walk(found->second, fn);
+  --macro_depth_;
+  scopes_.pop_back();
+}
+
+// A macro called inside an expression: the value of the last expression or block its body
+// yields (directives in the body run as usual).
+Value Evaluator::macro_value(const Expr& call, const Item& macro) {
+  std::optional<Value> result;
+  call_macro(macro, call.loc, call.args, Ctx::MacroExpr, "", [&](const Item& it) {
+    if (it.kind == ItemKind::Expr) result = eval(*it.args[0]);
+    else if (it.kind == ItemKind::Block) result = eval_declared_block(*it.block);
+    else not_allowed(it, "macro " + macro.word);
+  });
+  if (!result) throw_error(call.loc, "macro '" + macro.word + "' gives no value");
+  return *result;
+}
+
+void Evaluator::include(const Item& it, const ItemFn& fn) {
+  const std::string name = eval_string(*it.args[0]);
+  if (dirs_.size() >= kMaxIncludeDepth)
+    throw_error(it.loc, "too many nested include files (limit " + std::to_string(kMaxIncludeDepth) + ")");
+  const std::string path = find_file(name, dirs_.back());
+  if (path.empty()) throw_error(it.args[0]->loc, "cannot find include file \"" + name + "\"");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_error(it.args[0]->loc, "cannot read include file \"" + path + "\"");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  sources_.push_back(std::make_unique<SourceFile>(SourceFile{path, ss.str()}));
+  include_trees_.push_back(std::make_unique<const std::vector<Item>>(parse_file(tokenize(*sources_.back()))));
+  const std::vector<Item>& tree = *include_trees_.back();
+  scopes_.emplace_back();
+  dirs_.push_back(folder_of(path));
+  walk(tree, fn);
+  dirs_.pop_back();
+  scopes_.pop_back();
+}
+
+Value Evaluator::eval_declared_block(const Block& b) {
+  Value v;
+  const std::string& w = b.word;
+  if (w == "texture") {
+    v.kind = ValueKind::Texture;
+    v.texture = eval_texture(b, nullptr);
+  } else if (w == "pigment") {
+    v.kind = ValueKind::Pigment;
+    v.pigment = eval_pigment(b, nullptr);
+  } else if (w == "finish") {
+    v.kind = ValueKind::Finish;
+    v.finish = eval_finish(b, Finish{});
+  } else if (w == "interior") {
+    v.kind = ValueKind::Interior;
+    v.interior = eval_interior(b, Interior{});
+  } else {
+    v.kind = ValueKind::Object;
+    v.object = eval_object(b);
+  }
+  return v;
+}
+
+void Evaluator::not_allowed(const Item& it, const std::string& owner) {
+  if (it.kind == ItemKind::Expr)
+    throw_error(it.loc, "unexpected expression inside '" + owner + "'");
+  throw_error(it.loc, "'" + it.word + "' is not allowed inside '" + owner + "'");
+}
+
+void Evaluator::top_item(const Item& it) {
+  if (it.kind != ItemKind::Block) not_allowed(it, "the scene");
+  const Block& b = *it.block;
+  if (b.word == "camera") {
+    desc_.camera = eval_camera(b);
+  } else if (b.word == "background") {
+    desc_.background = eval_background(b);
+  } else if (b.word == "global_settings") {
+    eval_globals(b);
+  } else if (is_object_keyword(b.word)) {
+    desc_.objects.push_back(eval_object(b));
+  } else {
+    not_allowed(it, "the scene");
+  }
+}
+
+// POV-Ray 3.7: without #version the language is 3.62 and gamma handling is off; a 3.7 scene
+// without assumed_gamma behaves as assumed_gamma 1.
+void Evaluator::finish_versions(const FileLoc& main_start) {
+  GlobalSettings& g = desc_.globals;
+  const double effective = version_set_ ? version_ : 3.62;
+  g.language_version = effective;
+  if (assumed_gamma_given_) {
+    g.legacy_gamma = false;
+  } else if (effective < 3.7) {
+    g.legacy_gamma = true;
+    g.assumed_gamma = 1.0;
+    warn(version_set_ ? version_loc_ : main_start,
+         "assumed_gamma not specified, so gamma correction is turned off for compatibility with "
+         "this pre POV-Ray 3.7 scene");
+  } else {
+    g.legacy_gamma = false;
+    g.assumed_gamma = 1.0;
+    warn(version_loc_, "assumed_gamma not specified in this POV-Ray 3.7 or later scene; "
+                       "assuming 'assumed_gamma 1.0' (say so in global_settings)");
+  }
+  if (!version_set_)
+    warn(main_start, "this scene did not contain a #version directive; language version 3.62 "
+                     "(legacy) semantics apply (put '#version 3.7;' first)");
+}
+
+}  // namespace pss

@@ -1,0 +1,108 @@
+// The evaluator walks the syntax tree with a symbol table (#declare global, #local scoped per
+// include file), runs the directives, and produces descriptions (values.h) of the scene.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <tuple>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/scene.h"
+#include "parser/ast.h"
+#include "parser/grammar.h"
+#include "parser/load_scene.h"
+#include "parser/values.h"
+
+namespace pss {
+
+// The evaluated scene, before the builder makes render objects of it.
+struct SceneDesc {
+  Camera camera;
+  Color background;
+  GlobalSettings globals;
+  std::vector<std::shared_ptr<const ObjectDesc>> objects;  // lights included (kind Light)
+  std::vector<std::string> warnings;
+};
+
+class Evaluator {
+ public:
+  explicit Evaluator(const ParseOptions& options) : options_(options) {}
+
+  // Evaluates a main file whose text is given; returns the description.
+  SceneDesc run(const std::string& text, const std::string& file_name);
+
+  // Finds a data or include file: relative to `from_dir`, then the include paths. Empty when
+  // not found.
+  std::string find_file(const std::string& name, const std::string& from_dir) const;
+  void warn(const FileLoc& loc, const std::string& message);
+
+  // ---- expressions (eval_expr.cpp)
+  Value eval(const Expr& e);
+  double eval_float(const Expr& e);
+  Vec3 eval_vec3(const Expr& e);  // a float is promoted (scale 2)
+  Color eval_color(const Expr& e);
+  std::string eval_string(const Expr& e);
+  Color to_color(const Value& v, const FileLoc& loc);
+  Vec3 to_vec3(const Value& v, const FileLoc& loc);
+  double to_float(const Value& v, const FileLoc& loc);
+
+ private:
+  using ItemFn = std::function<void(const Item&)>;
+
+  const ParseOptions& options_;
+  std::vector<std::unique_ptr<SourceFile>> sources_;
+  std::vector<std::unique_ptr<const std::vector<Item>>> include_trees_;  // keeps included trees alive
+  std::vector<std::map<std::string, Value>> scopes_;  // [0] global; one more per include
+  std::vector<std::string> dirs_;                     // folder of each open file
+  SceneDesc desc_;
+  double version_ = 3.7;  // what `version` reads before any #version
+  bool version_set_ = false;
+  FileLoc version_loc_;
+  bool items_before_version_ = false;
+  bool assumed_gamma_given_ = false;
+  // Macro bodies parsed per calling context: (macro, context, shape keyword) -> items.
+  std::map<std::tuple<const Item*, int, std::string>, std::vector<Item>> macro_trees_;
+  int macro_depth_ = 0;
+
+  // ---- items (evaluator.cpp)
+  void walk(const std::vector<Item>& items, const ItemFn& fn);
+  void directive(const Item& it, const ItemFn& fn);
+  void include(const Item& it, const ItemFn& fn);
+  // Runs a macro's body in a new scope binding its parameters, in context ctx.
+  void call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args, Ctx ctx,
+                  const std::string& shape, const ItemFn& fn);
+  Value macro_value(const Expr& call, const Item& macro);
+  void top_item(const Item& it);
+  void finish_versions(const FileLoc& main_start);
+  const Value* lookup(const std::string& name) const;
+  Value eval_call(const Expr& e);
+  Value eval_builtin(const Expr& e, bool& found);
+  Value eval_color_expr(const Expr& e);
+  Value eval_declared_block(const Block& b);
+
+  // ---- objects (eval_object.cpp)
+  std::shared_ptr<ObjectDesc> eval_object(const Block& b);
+  void object_modifier(ObjectDesc& d, const Item& it, const std::string& owner);
+  void apply_transform(ObjectDesc& d, const Transform& t);
+  Transform eval_transform(const Item& it);
+  std::shared_ptr<ObjectDesc> eval_light(const Block& b);
+
+  // ---- appearance (eval_material.cpp)
+  std::shared_ptr<const Texture> eval_texture(const Block& b, std::shared_ptr<const Texture> start);
+  std::shared_ptr<const Pigment> eval_pigment(const Block& b, std::shared_ptr<const Pigment> start);
+  std::shared_ptr<const Finish> eval_finish(const Block& b, const Finish& start);
+  std::shared_ptr<const Interior> eval_interior(const Block& b, const Interior& start);
+  RGB eval_rgb_or_float(const Expr& e);
+
+  // ---- camera, background, global settings (eval_view.cpp)
+  Camera eval_camera(const Block& b);
+  Color eval_background(const Block& b);
+  void eval_globals(const Block& b);
+
+  [[noreturn]] void not_allowed(const Item& it, const std::string& owner);
+};
+
+}  // namespace pss

@@ -1,0 +1,224 @@
+#include "parser/grammar.h"
+
+#include <set>
+
+#include "parser/shape_registry.h"
+
+namespace pss {
+
+namespace {
+
+struct Entry {
+  const char* word;
+  Arg arg;
+  Ctx sub = Ctx::Top;
+};
+
+const Entry kTransforms[] = {
+    {"translate", Arg::Expr}, {"rotate", Arg::Expr}, {"scale", Arg::Expr}, {"matrix", Arg::Expr}};
+
+const Entry kModifiers[] = {
+    {"texture", Arg::Block, Ctx::Texture}, {"pigment", Arg::Block, Ctx::Pigment},
+    {"finish", Arg::Block, Ctx::Finish},   {"interior", Arg::Block, Ctx::Interior},
+    {"no_shadow", Arg::None},              {"hollow", Arg::OptExpr},
+    {"inverse", Arg::None}};
+
+const Entry kCamera[] = {
+    {"perspective", Arg::None}, {"orthographic", Arg::None}, {"location", Arg::Expr},
+    {"look_at", Arg::Expr},     {"angle", Arg::Expr},        {"right", Arg::Expr},
+    {"up", Arg::Expr},          {"sky", Arg::Expr},          {"direction", Arg::Expr}};
+
+const Entry kLight[] = {
+    {"fade_distance", Arg::Expr}, {"fade_power", Arg::Expr}, {"shadowless", Arg::None},
+    {"area_light", Arg::Exprs4},  {"jitter", Arg::None},     {"adaptive", Arg::Expr},
+    {"circular", Arg::None},      {"orient", Arg::None}};
+
+const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
+                          {"adc_bailout", Arg::Expr},
+                          {"assumed_gamma", Arg::Expr},
+                          {"ambient_light", Arg::Expr}};
+
+const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment}, {"finish", Arg::Block, Ctx::Finish}};
+
+const Entry kPigment[] = {{"checker", Arg::Checker}};
+
+const Entry kFinish[] = {
+    {"ambient", Arg::Expr},     {"diffuse", Arg::Expr},     {"brilliance", Arg::Expr},
+    {"phong", Arg::Expr},       {"phong_size", Arg::Expr},  {"specular", Arg::Expr},
+    {"roughness", Arg::Expr},   {"reflection", Arg::ExprOrBlock, Ctx::Reflection},
+    {"metallic", Arg::OptExpr}, {"emission", Arg::Expr}};
+
+const Entry kReflection[] = {{"metallic", Arg::OptExpr}};
+
+const Entry kInterior[] = {{"ior", Arg::Expr}};
+
+template <size_t N>
+bool look(const Entry (&table)[N], const std::string& word, Rule& out) {
+  for (const Entry& e : table)
+    if (word == e.word) {
+      out = {e.arg, e.sub};
+      return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& word, Rule& out) {
+  switch (ctx) {
+    case Ctx::Shape:
+      if (const ShapeEntry* s = find_shape(shape_keyword))
+        if (const KeywordArg* k = s->find_keyword(word)) {
+          out.arg = k->type == KeywordType::Flag ? Arg::None
+                    : k->type == KeywordType::Word ? Arg::Word
+                                                    : Arg::Expr;
+          return true;
+        }
+      return look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::Csg:
+    case Ctx::ObjectRef:
+      return look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::Camera:
+      return look(kCamera, word, out) || look(kTransforms, word, out);
+    case Ctx::Light:
+      return look(kLight, word, out) || look(kTransforms, word, out);
+    case Ctx::Globals:
+      return look(kGlobals, word, out);
+    case Ctx::Texture:
+      return look(kTexture, word, out) || look(kTransforms, word, out);
+    case Ctx::Pigment:
+      return look(kPigment, word, out) || look(kTransforms, word, out);
+    case Ctx::Finish:
+      return look(kFinish, word, out);
+    case Ctx::Reflection:
+      return look(kReflection, word, out);
+    case Ctx::Interior:
+      return look(kInterior, word, out);
+    case Ctx::Top:
+    case Ctx::Background:
+    case Ctx::MacroExpr:
+      return false;
+  }
+  return false;
+}
+
+bool is_object_keyword(const std::string& w) {
+  return find_shape(w) || w == "union" || w == "merge" || w == "intersection" ||
+         w == "difference" || w == "object" || w == "light_source";
+}
+
+Ctx object_context(const std::string& w) {
+  if (w == "object") return Ctx::ObjectRef;
+  if (w == "light_source") return Ctx::Light;
+  if (find_shape(w)) return Ctx::Shape;
+  return Ctx::Csg;
+}
+
+bool is_reserved(const std::string& word) {
+  static const std::set<std::string> words = {
+      "aa_level", "aa_threshold", "abs", "absorption", "accuracy", "acos", "acosh", "adaptive",
+      "adc_bailout", "agate", "agate_turb", "all", "all_intersections", "alpha", "altitude",
+      "always_sample", "ambient", "ambient_light", "angle", "aoi", "aperture", "arc_angle",
+      "area_illumination", "area_light", "array", "asc", "ascii", "asin", "asinh",
+      "assumed_gamma", "atan", "atan2", "atanh", "atmosphere", "autostop", "average",
+      "b_spline", "background", "bezier_spline", "bicubic_patch", "bitwise_and", "bitwise_or",
+      "bitwise_xor", "black_hole", "blob", "blur_samples", "bokeh", "bounded_by", "box",
+      "boxed", "bozo", "brick", "brick_size", "brightness", "brilliance", "bump_map",
+      "bump_size", "bumps", "camera", "caustics", "ceil", "cells", "charset", "checker", "chr",
+      "circular", "clipped_by", "clock", "clock_delta", "clock_on", "collect", "color",
+      "color_map", "colour", "colour_map", "component", "composite", "concat", "cone",
+      "confidence", "conic_sweep", "conserve_energy", "contained_by", "control0", "control1",
+      "coords", "cos", "cosh", "count", "crackle", "crand", "cube", "cubic", "cubic_spline",
+      "cubic_wave", "cutaway_textures", "cylinder", "cylindrical", "datetime", "defined",
+      "degrees", "density", "density_file", "density_map", "dents", "deprecated", "df3",
+      "difference", "diffuse", "dimension_size", "dimensions", "direction", "disc",
+      "dispersion", "dispersion_samples", "dist_exp", "distance", "distance_maximum", "div",
+      "double_illuminate", "eccentricity", "emission", "error_bound", "evaluate", "exp",
+      "expand_thresholds", "exponent", "exr", "exterior", "extinction", "face_indices",
+      "facets", "fade_color", "fade_colour", "fade_distance", "fade_power", "falloff",
+      "falloff_angle", "false", "file_exists", "final_clock", "final_frame", "finish",
+      "fisheye", "flatness", "flip", "floor", "focal_point", "fog", "fog_alt", "fog_offset",
+      "fog_type", "form", "frame_number", "frequency", "fresnel", "function", "gamma", "gather",
+      "gif", "global_lights", "global_settings", "gradient", "granite", "gray_threshold",
+      "h_angle", "hdr", "height_field", "hexagon", "hf_gray_16", "hierarchy", "hollow",
+      "hypercomplex", "iff", "image_height", "image_map", "image_pattern", "image_width",
+      "importance", "initial_clock", "initial_frame", "input_file_name", "inside",
+      "inside_vector", "int", "interior", "interior_texture", "internal", "interpolate",
+      "intersection", "intervals", "inverse", "ior", "irid", "irid_wavelength", "isosurface",
+      "jitter", "jpeg", "julia", "julia_fractal", "lambda", "lathe", "leopard", "light_group",
+      "light_source", "linear_spline", "linear_sweep", "ln", "load_file", "location", "log",
+      "look_at", "looks_like", "low_error_factor", "magnet", "major_radius", "mandel",
+      "map_type", "marble", "material", "material_map", "matrix", "max", "max_extent",
+      "max_gradient", "max_intersections", "max_iteration", "max_sample", "max_trace",
+      "max_trace_level", "maximum_reuse", "media", "media_attenuation", "media_interaction",
+      "merge", "mesh", "mesh2", "mesh_camera", "metallic", "method", "metric", "min",
+      "min_extent", "minimum_reuse", "mm_per_unit", "mod", "mortar", "natural_spline",
+      "nearest_count", "no", "no_bump_scale", "no_image", "no_radiosity", "no_reflection",
+      "no_shadow", "noise_generator", "normal", "normal_indices", "normal_map",
+      "normal_vectors", "now", "number_of_waves", "object", "octaves", "off", "offset", "omega",
+      "omnimax", "on", "once", "onion", "open", "orient", "orientation", "orthographic", "ovus",
+      "panoramic", "parallel", "parametric", "pass_through", "pattern", "pavement",
+      "perspective", "pgm", "phase", "phong", "phong_size", "photons", "pi", "pigment",
+      "pigment_map", "pigment_pattern", "planar", "plane", "png", "point_at", "poly",
+      "poly_wave", "polygon", "polynomial", "pot", "pow", "ppm", "precision", "precompute",
+      "premultiplied", "pretrace_end", "pretrace_start", "prism", "prod", "projected_through",
+      "pwr", "quadratic_spline", "quadric", "quartic", "quaternion", "quick_color",
+      "quick_colour", "quilted", "radial", "radians", "radiosity", "radius", "rainbow",
+      "ramp_wave", "rand", "range_divider", "ratio", "reciprocal", "recursion_limit",
+      "reflection", "reflection_exponent", "refraction", "repeat", "rgb", "rgbf", "rgbft",
+      "rgbt", "right", "ripples", "rotate", "roughness", "samples", "save_file", "scale",
+      "scallop_wave", "scattering", "seed", "select", "shadowless", "sin", "sine_wave", "sinh",
+      "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "size", "sky", "sky_sphere",
+      "slice", "slope", "slope_map", "smooth", "smooth_triangle", "solid", "sor", "spacing",
+      "specular", "sphere", "sphere_sweep", "spherical", "spiral1", "spiral2", "spline",
+      "split_union", "spotlight", "spotted", "sqr", "sqrt", "square", "srgb", "srgbf", "srgbft",
+      "srgbt", "str", "strcmp", "strength", "strlen", "strlwr", "strupr", "sturm", "substr",
+      "subsurface", "sum", "superellipsoid", "sys", "tan", "tanh", "target", "text", "texture",
+      "texture_list", "texture_map", "tga", "thickness", "threshold", "tiff", "tightness",
+      "tile2", "tiles", "tiling", "tolerance", "toroidal", "torus", "trace", "transform",
+      "translate", "triangle", "triangle_wave", "triangular", "true", "ttf", "turb_depth",
+      "turbulence", "type", "u_steps", "uint16le", "uint8", "ultra_wide_angle", "union",
+      "unit16be", "up", "use_alpha", "use_color", "use_colour", "use_index", "utf8",
+      "uv_indices", "uv_mapping", "uv_vectors", "v_angle", "v_steps", "val", "variance",
+      "vaxis_rotate", "vcross", "vdot", "version", "vertex_vectors", "vlength", "vnormalize",
+      "vrotate", "vstr", "vturbulence", "warp", "water_level", "waves", "width", "wood",
+      "wrinkles", "yes",
+      "red", "green", "blue", "filter", "transmit", "x", "y", "z", "t", "u", "v", "point_set",
+      "feature_size", "sphere_radius", "normals", "projection", "hole_radius"};
+  return words.count(word) > 0;
+}
+
+bool is_color_modifier(const std::string& w) {
+  return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "red" || w == "green" ||
+         w == "blue" || w == "filter" || w == "transmit";
+}
+
+bool is_color_keyword(const std::string& w) { return w == "color" || w == "colour" || is_color_modifier(w); }
+
+bool is_expression_keyword(const std::string& w) {
+  static const std::set<std::string> words = {
+      "x", "y", "z", "t", "u", "v", "pi", "true", "false", "yes", "no", "on", "off", "version",
+      "clock", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
+      "sqrt", "pow", "abs", "min", "max", "floor", "ceil", "int", "mod", "div", "exp", "log",
+      "ln", "radians", "degrees", "vlength", "vnormalize", "vcross", "vdot", "vrotate", "select",
+      "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height"};
+  return words.count(w) > 0 || is_color_keyword(w);
+}
+
+}  // namespace pss
+
+namespace pss {
+
+bool is_supported_keyword(const std::string& word) {
+  static const Ctx all[] = {Ctx::Csg,     Ctx::Camera,  Ctx::Light,  Ctx::Globals,
+                            Ctx::Texture, Ctx::Pigment, Ctx::Finish, Ctx::Interior};
+  Rule r;
+  for (Ctx c : all)
+    if (find_rule(c, "", word, r)) return true;
+  for (const ShapeEntry& s : all_shapes())
+    if (s.find_keyword(word)) return true;
+  return is_object_keyword(word) || word == "camera" || word == "background" ||
+         word == "global_settings" || is_expression_keyword(word);
+}
+
+}  // namespace pss

@@ -1,0 +1,51 @@
+// Which words may appear where: the keyword tables the parser consults for each kind of body.
+#pragma once
+
+#include <string>
+
+namespace pss {
+
+enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, Texture, Pigment,
+                 Finish, Reflection, Interior,
+                 MacroExpr };  // a macro called inside an expression: its body yields a value
+
+// How a keyword's argument is written.
+enum class Arg {
+  None,         // open, shadowless
+  Expr,         // translate <1,0,0>
+  OptExpr,      // metallic [0.5]
+  Exprs4,       // area_light <a1>, <a2>, n1, n2
+  Word,         // normals estimate
+  Block,        // pigment { ... }
+  ExprOrBlock,  // reflection 0.5 | reflection { ... }
+  Checker,      // checker [entry [,] [entry]] with entry = colour | pigment { ... }
+};
+
+struct Rule {
+  Arg arg = Arg::None;
+  Ctx sub = Ctx::Top;  // body context of Block / ExprOrBlock
+};
+
+// The rule for `word` inside a body of kind `ctx` (shape keywords come from the shape
+// registry); false when the word is not a keyword of that body.
+bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& word, Rule& out);
+
+// Object statements: primitives, CSG, object { }, light_source.
+bool is_object_keyword(const std::string& word);
+Ctx object_context(const std::string& word);
+
+// Any POV-Ray 3.7 reserved word (supported or not), so an unsupported feature is reported as
+// such instead of as an unknown identifier.
+bool is_reserved(const std::string& word);
+// Words that begin an expression: functions, constants, colour keywords.
+bool is_expression_keyword(const std::string& word);
+bool is_color_keyword(const std::string& word);
+bool is_color_modifier(const std::string& word);  // rgb.. red.. filter transmit
+
+}  // namespace pss
+
+namespace pss {
+// A keyword this implementation supports somewhere (used to tell "not allowed here" from
+// "not supported at all").
+bool is_supported_keyword(const std::string& word);
+}  // namespace pss

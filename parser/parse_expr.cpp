@@ -1,0 +1,227 @@
+// Expressions: precedence climbing over | & comparisons + - * /, then unary, postfix
+// (.x .red ...), primaries (numbers, strings, vectors, colours, identifiers, calls).
+#include "parser/parser_impl.h"
+
+namespace pss {
+
+bool Parser::accept_punct(const char* p) {
+  if (!cur().is_punct(p)) return false;
+  advance();
+  return true;
+}
+
+void Parser::fail_expected(const std::string& what) const {
+  throw_error(cur().loc, "expected " + what + ", found " + cur().describe());
+}
+
+void Parser::expect_punct(const char* p, const std::string& what) {
+  if (!accept_punct(p)) fail_expected(what);
+}
+
+void Parser::expect_close(const char* close, const std::string& opener, const FileLoc& open_loc) {
+  if (accept_punct(close)) return;
+  fail_expected(std::string("'") + close + "' to close '" + opener + "' at " +
+                std::to_string(open_loc.line) + ":" + std::to_string(open_loc.col));
+}
+
+bool Parser::starts_expression(const BodyCtx& bc) const {
+  const Token& t = cur();
+  switch (t.kind) {
+    case TokenKind::Number:
+    case TokenKind::String:
+      return true;
+    case TokenKind::Punct:
+      return t.text == "<" || t.text == "(" || t.text == "-" || t.text == "+" || t.text == "!";
+    case TokenKind::Word: {
+      Rule r;
+      if (find_rule(bc.ctx, bc.shape, t.text, r)) return false;
+      return is_expression_keyword(t.text) || !is_reserved(t.text);
+    }
+    default:
+      return false;
+  }
+}
+
+// expr -> binary(1) ['?' expr ':' expr]
+ExprPtr Parser::expr() {
+  ExprPtr cond = binary(1);
+  if (!cur().is_punct("?")) return cond;
+  auto e = std::make_unique<Expr>();
+  e->kind = ExprKind::Ternary;
+  e->loc = cur().loc;
+  advance();
+  e->args.push_back(std::move(cond));
+  e->args.push_back(expr());
+  expect_punct(":", "':' in '?:' expression");
+  e->args.push_back(expr());
+  return e;
+}
+
+// Priorities: | 1, & 2, comparisons 3, + - 4, * / 5 (all left associative).
+int Parser::binary_precedence(const Token& t) const {
+  if (t.kind != TokenKind::Punct) return 0;
+  const std::string& s = t.text;
+  if (s == "|") return 1;
+  if (s == "&") return 2;
+  if (s == ">" && in_vector_) return 0;
+  if (s == "=" || s == "!=" || s == "<" || s == "<=" || s == ">" || s == ">=") return 3;
+  if (s == "+" || s == "-") return 4;
+  if (s == "*" || s == "/") return 5;
+  return 0;
+}
+
+// binary(p) -> unary { op unary } with op of priority >= p
+ExprPtr Parser::binary(int min_prec) {
+  ExprPtr lhs = unary();
+  for (;;) {
+    const int prec = binary_precedence(cur());
+    if (prec == 0 || prec < min_prec) return lhs;
+    auto e = std::make_unique<Expr>();
+    e->kind = ExprKind::Binary;
+    e->loc = cur().loc;
+    e->text = cur().text;
+    advance();
+    e->args.push_back(std::move(lhs));
+    e->args.push_back(binary(prec + 1));
+    lhs = std::move(e);
+  }
+}
+
+// unary -> ('-' | '+' | '!') unary | postfix
+ExprPtr Parser::unary() {
+  if (cur().is_punct("-") || cur().is_punct("+") || cur().is_punct("!")) {
+    auto e = std::make_unique<Expr>();
+    e->kind = ExprKind::Unary;
+    e->loc = cur().loc;
+    e->text = cur().text;
+    advance();
+    e->args.push_back(unary());
+    return e;
+  }
+  return postfix();
+}
+
+// postfix -> primary { '.' word }
+ExprPtr Parser::postfix() {
+  ExprPtr e = primary();
+  while (cur().is_punct(".") && next_tok().kind == TokenKind::Word) {
+    auto m = std::make_unique<Expr>();
+    m->kind = ExprKind::Member;
+    m->loc = next_tok().loc;
+    advance();
+    m->text = cur().text;
+    advance();
+    m->args.push_back(std::move(e));
+    e = std::move(m);
+  }
+  return e;
+}
+
+// primary -> number | string | '(' expr ')' | vector | colour | word ['(' args ')']
+ExprPtr Parser::primary() {
+  const Token& t = cur();
+  auto e = std::make_unique<Expr>();
+  e->loc = t.loc;
+  switch (t.kind) {
+    case TokenKind::Number:
+      e->kind = ExprKind::Number;
+      e->number = t.number;
+      advance();
+      return e;
+    case TokenKind::String:
+      e->kind = ExprKind::String;
+      e->text = t.text;
+      advance();
+      return e;
+    case TokenKind::Punct:
+      if (t.text == "(") {
+        const FileLoc open = t.loc;
+        advance();
+        const bool saved = in_vector_;
+        in_vector_ = false;
+        ExprPtr inner = expr();
+        in_vector_ = saved;
+        expect_close(")", "(", open);
+        return inner;
+      }
+      if (t.text == "<") return vector_literal();
+      break;
+    case TokenKind::Word: {
+      if (is_color_keyword(t.text)) return color_expr();
+      if (next_tok().is_punct("(") && (is_expression_keyword(t.text) || !is_reserved(t.text))) {
+        const Token& name = t;
+        advance();
+        return call(name);
+      }
+      if (is_reserved(t.text) && !is_expression_keyword(t.text)) {
+        if (!is_supported_keyword(t.text)) throw_error(t.loc, "unsupported keyword '" + t.text + "'");
+        break;
+      }
+      e->kind = ExprKind::Ident;
+      e->text = t.text;
+      advance();
+      return e;
+    }
+    default:
+      break;
+  }
+  fail_expected("an expression");
+}
+
+// vector -> '<' expr { ',' expr } '>'
+ExprPtr Parser::vector_literal() {
+  auto e = std::make_unique<Expr>();
+  e->kind = ExprKind::Vector;
+  e->loc = cur().loc;
+  advance();
+  const bool saved = in_vector_;
+  in_vector_ = true;
+  e->args.push_back(expr());
+  while (accept_punct(",")) e->args.push_back(expr());
+  in_vector_ = saved;
+  expect_close(">", "<", e->loc);
+  return e;
+}
+
+// call -> word '(' [expr { ',' expr }] ')'
+ExprPtr Parser::call(const Token& name) {
+  auto e = std::make_unique<Expr>();
+  e->kind = ExprKind::Call;
+  e->loc = name.loc;
+  e->text = name.text;
+  const FileLoc open = cur().loc;
+  advance();  // '('
+  const bool saved = in_vector_;
+  in_vector_ = false;
+  if (!cur().is_punct(")")) {
+    e->args.push_back(expr());
+    while (accept_punct(",")) e->args.push_back(expr());
+  }
+  in_vector_ = saved;
+  expect_close(")", name.text + "(", open);
+  return e;
+}
+
+// colour -> ['color' | 'colour'] [base] { modifier expr }
+//   modifier -> rgb | rgbf | rgbt | rgbft | red | green | blue | filter | transmit
+ExprPtr Parser::color_expr() {
+  auto e = std::make_unique<Expr>();
+  e->kind = ExprKind::Color;
+  e->loc = cur().loc;
+  if (cur().is_word("color") || cur().is_word("colour")) {
+    advance();
+    if (!(cur().kind == TokenKind::Word && is_color_modifier(cur().text))) {
+      e->has_base = true;
+      e->args.push_back(expr());
+    }
+  }
+  while (cur().kind == TokenKind::Word && is_color_modifier(cur().text)) {
+    e->mod_words.push_back(cur().text);
+    advance();
+    e->args.push_back(expr());
+  }
+  if (!e->has_base && e->mod_words.empty()) fail_expected("a colour");
+  return e;
+}
+
+}  // namespace pss

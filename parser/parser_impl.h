@@ -1,0 +1,81 @@
+// The parser's internals, shared by parse_expr.cpp (expressions) and parse_items.cpp (bodies
+// and directives). Lua-style helpers do every syntax check: accept, check, expect, close.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "parser/ast.h"
+#include "parser/grammar.h"
+#include "parser/lexer.h"
+
+namespace pss {
+
+struct BodyCtx {
+  Ctx ctx = Ctx::Top;
+  std::string shape;  // the primitive's keyword when ctx == Shape
+  std::string owner;  // the block's keyword, for messages
+  FileLoc owner_loc;  // where the block began
+};
+
+class Parser {
+ public:
+  explicit Parser(const std::vector<Token>& tokens) : toks_(tokens) {}
+
+  std::vector<Item> file();
+  std::vector<Item> macro_body(const BodyCtx& bc);
+
+  // ---- expressions (parse_expr.cpp)
+  ExprPtr expr();
+  bool starts_expression(const BodyCtx& bc) const;
+
+ private:
+  const std::vector<Token>& toks_;
+  size_t pos_ = 0;
+  bool in_vector_ = false;  // a bare '>' closes the vector instead of comparing
+
+  // ---- token helpers
+  const Token& cur() const { return toks_[pos_]; }
+  const Token& next_tok(size_t k = 1) const {
+    return toks_[std::min(pos_ + k, toks_.size() - 1)];
+  }
+  void advance() {
+    if (cur().kind != TokenKind::End) ++pos_;
+  }
+  bool accept_punct(const char* p);
+  void expect_punct(const char* p, const std::string& what);
+  // Expects `close` ending the construct `opener` that began at `open_loc`.
+  void expect_close(const char* close, const std::string& opener, const FileLoc& open_loc);
+  [[noreturn]] void fail_expected(const std::string& what) const;
+
+  // ---- expressions
+  ExprPtr binary(int min_prec);
+  ExprPtr unary();
+  ExprPtr postfix();
+  ExprPtr primary();
+  ExprPtr color_expr();
+  ExprPtr vector_literal();
+  ExprPtr call(const Token& name);
+  int binary_precedence(const Token& t) const;
+
+  // ---- bodies and directives (parse_items.cpp)
+  void items(const BodyCtx& bc, std::vector<Item>& out);
+  void item(const BodyCtx& bc, std::vector<Item>& out);
+  void keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>& out);
+  Item expr_item();
+  std::unique_ptr<Block> block(const std::string& word, const FileLoc& loc, const BodyCtx& bc);
+  void positional_args(const BodyCtx& bc, Block& b);
+  void checker_entries(Item& it);
+  bool starts_checker_entry() const;
+  void directive(const BodyCtx& bc, std::vector<Item>& out);
+  void if_directive(const BodyCtx& bc, Item& it, const Token& open);
+  std::vector<Item> directive_body(const BodyCtx& bc);
+  void expect_end(const Token& open);
+  void skip_macro(Item& it);
+  void macro_call(const BodyCtx& bc, std::vector<Item>& out);
+  void switch_directive(const BodyCtx& bc, Item& it, const Token& open);
+  void declare_value(Item& it);
+  void optional_semicolon() { accept_punct(";"); }
+};
+
+}  // namespace pss

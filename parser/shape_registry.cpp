@@ -1,0 +1,49 @@
+#include "parser/shape_registry.h"
+
+#include "core/pss/point_set.h"
+#include "core/shapes/shapes.h"
+
+namespace pss {
+
+namespace {
+
+using A = ArgType;
+using K = KeywordType;
+
+}  // namespace
+
+const std::vector<ShapeEntry>& all_shapes() {
+  static const std::vector<ShapeEntry> entries = {
+      {"sphere", {{A::Vector}, {A::Float}}, {}, &make_sphere},
+      {"box", {{A::Vector}, {A::Vector}}, {}, &make_box},
+      {"plane", {{A::Vector}, {A::Float}}, {}, &make_plane},
+      {"cylinder", {{A::Vector}, {A::Vector}, {A::Float}}, {{"open", K::Flag}}, &make_cylinder},
+      {"cone", {{A::Vector}, {A::Float}, {A::Vector}, {A::Float}}, {{"open", K::Flag}}, &make_cone},
+      {"torus", {{A::Float}, {A::Float}}, {}, &make_torus},
+      {"disc", {{A::Vector}, {A::Vector}, {A::Float}, {A::Float, "hole_radius"}}, {}, &make_disc},
+      {"point_set",
+       {{A::String}},
+       {{"feature_size", K::Float},
+        {"sphere_radius", K::Float},
+        {"precision", K::Float},
+        {"normals", K::Word},
+        {"projection", K::Word},
+        {"weight", K::Word}},
+       &make_point_set},
+  };
+  return entries;
+}
+
+const KeywordArg* ShapeEntry::find_keyword(const std::string& w) const {
+  for (const auto& k : keywords)
+    if (w == k.word) return &k;
+  return nullptr;
+}
+
+const ShapeEntry* find_shape(const std::string& keyword) {
+  for (const auto& e : all_shapes())
+    if (keyword == e.keyword) return &e;
+  return nullptr;
+}
+
+}  // namespace pss

@@ -1,0 +1,46 @@
+// The primitives the scene language knows: keyword, positional arguments, keywords, factory.
+// Adding a primitive is one line in shape_registry.cpp.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/shape.h"
+#include "core/shape_args.h"
+
+namespace pss {
+
+enum class ArgType { Float, Vector, String };
+enum class KeywordType { Flag, Float, Word };
+
+struct PositionalArg {
+  ArgType type;
+  // Non-empty: the argument is optional and the factory reads it as keyword_number(name)
+  // (disc's fourth value is its hole radius).
+  const char* optional_keyword = "";
+};
+
+struct KeywordArg {
+  const char* word;
+  KeywordType type;
+};
+
+using ShapeFactory = std::unique_ptr<Shape> (*)(const ShapeArgs&);
+
+struct ShapeEntry {
+  const char* keyword;
+  std::vector<PositionalArg> positional;
+  std::vector<KeywordArg> keywords;
+  ShapeFactory factory;
+
+  const KeywordArg* find_keyword(const std::string& w) const;
+};
+
+// Every registered primitive, in registry order.
+const std::vector<ShapeEntry>& all_shapes();
+
+// nullptr when `keyword` names no primitive.
+const ShapeEntry* find_shape(const std::string& keyword);
+
+}  // namespace pss

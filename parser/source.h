@@ -1,0 +1,34 @@
+// Source files and locations in them, and the diagnostic format shared by errors and warnings.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "parser/scene_error.h"
+
+namespace pss {
+
+struct SourceFile {
+  std::string name;  // as it appears in messages (the path as given or as found)
+  std::string text;
+  std::string line(int line_number) const;  // 1-based, without the newline
+};
+
+// A position in a source file; line and col are 1-based. A tab counts as one column.
+struct FileLoc {
+  const SourceFile* file = nullptr;
+  int line = 0;
+  int col = 0;
+  std::string file_name() const { return file ? file->name : std::string("<unknown>"); }
+};
+
+// "file:line:col: <kind>: message" then, when the source is known, the line and a caret.
+std::string format_diagnostic(const FileLoc& loc, const std::string& kind, const std::string& message,
+                              bool with_source);
+
+[[noreturn]] void throw_error(const FileLoc& loc, const std::string& message);
+inline std::string format_warning(const FileLoc& loc, const std::string& message) {
+  return format_diagnostic(loc, "warning", message, false);
+}
+
+}  // namespace pss

@@ -1,0 +1,34 @@
+#include "parser/values.h"
+
+namespace pss {
+
+const char* kind_name(ValueKind k) {
+  switch (k) {
+    case ValueKind::Float: return "a float";
+    case ValueKind::Vector: return "a vector";
+    case ValueKind::Color: return "a colour";
+    case ValueKind::String: return "a string";
+    case ValueKind::Object: return "an object";
+    case ValueKind::Texture: return "a texture";
+    case ValueKind::Pigment: return "a pigment";
+    case ValueKind::Finish: return "a finish";
+    case ValueKind::Interior: return "an interior";
+    case ValueKind::Macro: return "a macro";
+  }
+  return "a value";
+}
+
+std::shared_ptr<const Pigment> transformed(const std::shared_ptr<const Pigment>& p, const Transform& t) {
+  auto out = std::make_shared<Pigment>(*p);
+  out->pattern_space = p->pattern_space.then(t);
+  for (auto& e : out->entries) e = transformed(e, t);
+  return out;
+}
+
+std::shared_ptr<const Texture> transformed(const std::shared_ptr<const Texture>& tex, const Transform& t) {
+  auto out = std::make_shared<Texture>(*tex);
+  if (out->pigment) out->pigment = transformed(out->pigment, t);
+  return out;
+}
+
+}  // namespace pss

@@ -1,0 +1,86 @@
+// What the evaluator computes: values of expressions and declarations, and descriptions of
+// objects. Descriptions are not render objects: `object { Name ... }` copies one, and the
+// builder (builder.h) turns the final descriptions into a Scene.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/light.h"
+#include "core/material.h"
+#include "core/transform.h"
+#include "csg/combine.h"
+#include "parser/shape_registry.h"
+#include "parser/source.h"
+
+namespace pss {
+
+struct ObjectDesc;
+
+enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro };
+
+struct Item;
+
+// "a float", "a vector", ... for messages.
+const char* kind_name(ValueKind k);
+
+struct Value {
+  ValueKind kind = ValueKind::Float;
+  std::vector<double> v;  // Float: 1 value; Vector: 2 or more; Color: r g b filter transmit
+  std::string s;
+  std::shared_ptr<const ObjectDesc> object;
+  std::shared_ptr<const Texture> texture;
+  std::shared_ptr<const Pigment> pigment;
+  std::shared_ptr<const Finish> finish;
+  std::shared_ptr<const Interior> interior;
+  const Item* macro = nullptr;  // Macro: its #macro item (the syntax trees outlive evaluation)
+
+  static Value number(double f) { return {ValueKind::Float, {f}, {}, {}, {}, {}, {}, {}, nullptr}; }
+  static Value vec(std::vector<double> c) { return {ValueKind::Vector, std::move(c), {}, {}, {}, {}, {}, {}, nullptr}; }
+  static Value color(const Color& c) {
+    return {ValueKind::Color, {c.rgb[0], c.rgb[1], c.rgb[2], c.filter, c.transmit}, {}, {}, {}, {}, {}, {}, nullptr};
+  }
+  static Value string(std::string s) { return {ValueKind::String, {}, std::move(s), {}, {}, {}, {}, {}, nullptr}; }
+};
+
+// A primitive's evaluated arguments, in the types its registry entry declares.
+struct ShapeValues {
+  std::vector<Value> positional;
+  std::map<std::string, double> numbers;  // keyword numbers (and named optional positionals)
+  std::map<std::string, std::string> words;
+  std::set<std::string> flags;
+};
+
+struct ObjectDesc {
+  enum class Kind { Shape, Csg, Light };
+  Kind kind = Kind::Shape;
+  FileLoc loc;
+  std::string keyword;  // sphere, union, light_source, ...
+
+  const ShapeEntry* shape = nullptr;  // Shape
+  std::shared_ptr<const ShapeValues> args;
+
+  CsgOp op = CsgOp::Union;  // Csg
+  bool difference = false;
+  std::vector<std::shared_ptr<const ObjectDesc>> children;
+
+  Light light;  // Light, before xf
+
+  // Object to (parent) world. A texture is kept in the frame after xf: a transform applied
+  // to the object after its texture was given moves the texture too.
+  Transform xf;
+  std::shared_ptr<const Texture> texture;    // null: none of its own
+  std::shared_ptr<const Interior> interior;  // null: none of its own
+  bool no_shadow = false;
+  bool hollow = false;
+  bool inverse = false;
+};
+
+// Pigments and textures moved by a transform (checker entries move with their parent).
+std::shared_ptr<const Pigment> transformed(const std::shared_ptr<const Pigment>& p, const Transform& t);
+std::shared_ptr<const Texture> transformed(const std::shared_ptr<const Texture>& tex, const Transform& t);
+
+}  // namespace pss

@@ -1,0 +1,1 @@
+#declare Tint = rgb <0.25, 0.5, 0.75>;

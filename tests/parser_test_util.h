@@ -1,0 +1,65 @@
+// Helpers for the parser tests: load an inline scene, reach its primitives, catch errors.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "core/object.h"
+#include "csg/csg_node.h"
+#include "parser/load_scene.h"
+
+namespace pss::test {
+
+// A 3.7 scene with assumed_gamma 1 around `body`, so no version warnings appear.
+inline std::string scene37(const std::string& body) {
+  return "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n" + body;
+}
+
+inline Scene load37(const std::string& body, const ParseOptions& opt = {}) {
+  return load_scene_string(scene37(body), "t.pss", opt);
+}
+
+inline Primitive& prim(const Scene& s, size_t i = 0) {
+  REQUIRE(i < s.objects.size());
+  auto* p = dynamic_cast<Primitive*>(s.objects[i].get());
+  REQUIRE(p != nullptr);
+  return *p;
+}
+
+inline CsgNode& csg(const Scene& s, size_t i = 0) {
+  REQUIRE(i < s.objects.size());
+  auto* c = dynamic_cast<CsgNode*>(s.objects[i].get());
+  REQUIRE(c != nullptr);
+  return *c;
+}
+
+inline Primitive& child_prim(const CsgNode& n, size_t i) {
+  REQUIRE(i < n.children().size());
+  auto* p = dynamic_cast<Primitive*>(n.children()[i].get());
+  REQUIRE(p != nullptr);
+  return *p;
+}
+
+// The error message a scene text produces (empty when it loads).
+inline std::string error_of(const std::string& text, const std::string& name = "scene.pss",
+                            const ParseOptions& opt = {}) {
+  try {
+    load_scene_string(text, name, opt);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+// Evaluates a vector expression through a light position (floats are promoted).
+inline Vec3 eval_vec(const std::string& expr, const std::string& decls = "") {
+  Scene s = load37(decls + "\nlight_source { " + expr + ", rgb 1 }\n");
+  REQUIRE(s.lights.size() == 1);
+  return s.lights[0].position;
+}
+inline double eval_num(const std::string& expr, const std::string& decls = "") {
+  return eval_vec("<" + expr + ", 0, 0>", decls).x();
+}
+
+}  // namespace pss::test

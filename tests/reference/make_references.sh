@@ -1,0 +1,28 @@
+#!/bin/sh
+# Re-renders the POV-Ray 3.7 reference images of tests/reference/scenes/*.pov into
+# tests/reference/images/*.png, without anti-aliasing (pssray must match them pixel for
+# pixel up to floating point; see tests/test_render_reference.cpp).
+# Size: 160x120, except scenes listed in BIG (320x240), which need resolution to be useful.
+# Needs Debian's povray 3.7 (apt-get install povray). Usage: tests/reference/make_references.sh
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+BIG="10_area_light"
+mkdir -p "$here/images"
+for scene in "$here"/scenes/*.pov; do
+  name=$(basename "$scene" .pov)
+  w=160 h=120
+  for b in $BIG; do
+    if [ "$b" = "$name" ]; then w=320 h=240; fi
+  done
+  # -D: no display (headless); -V: no progress lines; +WT2: thread count does not change
+  # non-AA output but keeps logs comparable.
+  if ! povray -D -V +FN +W$w +H$h -A +WT2 +I"$scene" +O"$here/images/$name.png" \
+      >"$here/images/$name.log" 2>&1; then
+    cat "$here/images/$name.log" >&2
+    echo "make_references: povray failed on $scene" >&2
+    exit 1
+  fi
+  grep -E "Parse Warning|Possible Parse Error" "$here/images/$name.log" >&2 || true
+  rm -f "$here/images/$name.log"
+  echo "$name: ${w}x$h"
+done
