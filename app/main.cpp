@@ -101,6 +101,8 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     pss::ParseOptions popt;
     popt.include_paths = opt.include_paths;
+    popt.image_width = opt.width;
+    popt.image_height = opt.height;
     const pss::Scene scene = pss::load_scene_file(opt.scene, popt);
     times.parse_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     for (const std::string& w : scene.warnings) std::cerr << w << "\n";

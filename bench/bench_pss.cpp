@@ -2,14 +2,17 @@
 // front view (70% of the image height), optional shadow rays, on all cores.
 //
 //   bench_pss [cloud.ply|.xyz|...] [--size W H] [--h H] [--precision E] [--apss]
-//             [--wendland] [--threads N] [--shadows] [--repeat N]
+//             [--wendland] [--threads N] [--shadows] [--repeat N] [--verify]
 //
 // Without a file: the unit icosphere of level 5 (10,242 points), the paper's experiment.
 // Prints hits, pinholes (miss pixels whose four neighbours hit), projections per hit
-// (histogram), non-converged balls, us per projection and rays per second.
+// (histogram), non-converged balls, us per projection and rays per second. --verify re-traces
+// the primary rays after timing and projects every crossing found: it prints how many sit
+// farther than epsilon from their own projection, and the worst distance in units of h.
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +29,7 @@ using namespace pss;
 int main(int argc, char** argv) {
   std::string file;
   int width = 640, height = 480, threads = 0, repeat = 1;
-  bool shadows = false;
+  bool shadows = false, verify = false;
   PssParams params;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
     else if (a == "--wendland") params.weight = WeightKind::wendland;
     else if (a == "--threads") threads = std::atoi(next());
     else if (a == "--shadows") shadows = true;
+    else if (a == "--verify") verify = true;
     else if (a == "--repeat") repeat = std::atoi(next());
     else if (!a.empty() && a[0] != '-') file = a;
     else {
@@ -91,6 +95,10 @@ int main(int argc, char** argv) {
   const double pixel = (box.hi.y() - box.lo.y()) / (0.7 * height);
   const double z0 = box.hi.z() + 10 * p.h;
   const Vec3 light = Vec3(0.3, 0.8, 0.5).normalized();
+  auto primary = [&](int x, int y) {
+    return Ray{Vec3(c.x() + (x + 0.5 - 0.5 * width) * pixel, c.y() + (0.5 * height - y - 0.5) * pixel, z0),
+               Vec3(0, 0, -1)};
+  };
 
   std::vector<uint8_t> hit(size_t(width) * size_t(height));
   TraceStats total;
@@ -104,8 +112,7 @@ int main(int argc, char** argv) {
       ThreadContext ctx;
       std::vector<LocalCrossing> out;
       for (int x = 0; x < width; ++x) {
-        const Ray ray{Vec3(c.x() + (x + 0.5 - 0.5 * width) * pixel, c.y() + (0.5 * height - y - 0.5) * pixel, z0),
-                      Vec3(0, 0, -1)};
+        const Ray ray = primary(x, y);
         out.clear();
         shape.intersect(ray, 0, kInfinity, out, ctx);
         ++ctx.stats.camera_rays;
@@ -130,7 +137,10 @@ int main(int argc, char** argv) {
       const size_t i = size_t(y) * size_t(width) + size_t(x);
       hits += hit[i];
       if (hit[i] || x == 0 || y == 0 || x == width - 1 || y == height - 1) continue;
-      if (hit[i - 1] && hit[i + 1] && hit[i - size_t(width)] && hit[i + size_t(width)]) ++pinholes;
+      if (hit[i - 1] && hit[i + 1] && hit[i - size_t(width)] && hit[i + size_t(width)]) {
+        if (pinholes < 10) std::printf("pinhole at pixel %d %d\n", x, y);
+        ++pinholes;
+      }
     }
   const double per_hit = total.pss_hits ? double(total.pss_projections) / double(total.pss_hits) : 0;
   std::printf("image %dx%d x%d  pixels hit %d  pinholes %d\n", width, height, repeat, hits, pinholes);
@@ -152,5 +162,32 @@ int main(int argc, char** argv) {
     std::printf(" %d%s:%llu", k, k == TraceStats::kProjHistogram - 1 ? "+" : "",
                 (unsigned long long)total.pss_projections_per_hit[size_t(k)]);
   std::printf("\n");
+
+  if (verify) {
+    std::vector<uint64_t> over(static_cast<size_t>(height));
+    std::vector<double> worst(static_cast<size_t>(height));
+    tbb::parallel_for(0, height, [&](int y) {
+      ThreadContext ctx;
+      std::vector<LocalCrossing> out;
+      for (int x = 0; x < width; ++x) {
+        const Ray ray = primary(x, y);
+        out.clear();
+        shape.intersect(ray, 0, kInfinity, out, ctx);
+        for (const LocalCrossing& cr : out) {
+          const double d = (shape.projector().project(ray.at(cr.t)) - ray.at(cr.t)).norm();
+          worst[size_t(y)] = std::max(worst[size_t(y)], d);
+          if (d > p.eps()) ++over[size_t(y)];
+        }
+      }
+    });
+    uint64_t n_over = 0;
+    double w = 0;
+    for (int y = 0; y < height; ++y) {
+      n_over += over[size_t(y)];
+      w = std::max(w, worst[size_t(y)]);
+    }
+    std::printf("verify: crossings farther than epsilon from their projection %llu, worst %.3g h\n",
+                (unsigned long long)n_over, w / p.h);
+  }
   return 0;
 }

@@ -33,8 +33,11 @@ std::string Evaluator::find_file(const std::string& name, const std::string& fro
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::path(name).is_absolute()) return fs::is_regular_file(name, ec) ? name : std::string();
+  // The including file's folder, the +L folders, then the working directory (where POV-Ray
+  // looks first; last here so a scene never depends on where it is run from when it need not).
   std::vector<std::string> dirs{from_dir};
   dirs.insert(dirs.end(), options_.include_paths.begin(), options_.include_paths.end());
+  dirs.push_back(".");
   for (const std::string& d : dirs) {
     const fs::path p = d == "." ? fs::path(name) : fs::path(d) / name;
     if (fs::is_regular_file(p, ec)) return p.string();

@@ -34,8 +34,8 @@ class Evaluator {
   // Evaluates a main file whose text is given; returns the description.
   SceneDesc run(const std::string& text, const std::string& file_name);
 
-  // Finds a data or include file: relative to `from_dir`, then the include paths. Empty when
-  // not found.
+  // Finds a data or include file: relative to `from_dir`, then the include paths, then the
+  // working directory. Empty when not found.
   std::string find_file(const std::string& name, const std::string& from_dir) const;
   void warn(const FileLoc& loc, const std::string& message);
 

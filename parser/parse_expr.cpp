@@ -57,12 +57,13 @@ ExprPtr Parser::expr() {
   return e;
 }
 
-// Priorities: | 1, & 2, comparisons 3, + - 4, * / 5 (all left associative).
+// Priorities: & | 1 (one level, as POV-Ray: 1 | 0 & 0 is 0), comparisons 3, + - 4, * / 5,
+// all left associative.
 int Parser::binary_precedence(const Token& t) const {
   if (t.kind != TokenKind::Punct) return 0;
   const std::string& s = t.text;
   if (s == "|") return 1;
-  if (s == "&") return 2;
+  if (s == "&") return 1;
   if (s == ">" && in_vector_) return 0;
   if (s == "=" || s == "!=" || s == "<" || s == "<=" || s == ">" || s == ">=") return 3;
   if (s == "+" || s == "-") return 4;
@@ -215,13 +216,22 @@ ExprPtr Parser::color_expr() {
       e->args.push_back(expr());
     }
   }
-  while (cur().kind == TokenKind::Word && is_color_modifier(cur().text)) {
-    e->mod_words.push_back(cur().text);
-    advance();
-    e->args.push_back(expr());
-  }
+  color_modifiers(*e);
   if (!e->has_base && e->mod_words.empty()) fail_expected("a colour");
   return e;
+}
+
+// POV-Ray (measured): rgb/rgbf/rgbt/rgbft may only begin a colour; after a base or another
+// modifier they begin the next colour (so `checker rgb 1 rgb 0` has two entries), while
+// red/green/blue/filter/transmit keep editing the current one.
+void Parser::color_modifiers(Expr& e) {
+  while (cur().kind == TokenKind::Word && is_color_modifier(cur().text)) {
+    const bool whole = cur().text.rfind("rgb", 0) == 0;
+    if (whole && (e.has_base || !e.mod_words.empty())) return;
+    e.mod_words.push_back(cur().text);
+    advance();
+    e.args.push_back(expr());
+  }
 }
 
 }  // namespace pss

@@ -54,6 +54,7 @@ class Parser {
   ExprPtr postfix();
   ExprPtr primary();
   ExprPtr color_expr();
+  void color_modifiers(Expr& e);
   ExprPtr vector_literal();
   ExprPtr call(const Token& name);
   int binary_precedence(const Token& t) const;

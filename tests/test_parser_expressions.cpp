@@ -19,6 +19,12 @@ TEST_CASE("parser expressions: comparisons, logic, ternary") {
   CHECK(eval_num("(3 < 2) | (1 & 1)") == 1);
   CHECK(eval_num("(2 <= 2) + (2 >= 3) + (1 = 1) + (1 != 1)") == 2);
   CHECK(eval_num("!0 + !5") == 1);
+  // & and | share one level, left to right (POV-Ray 3.7 prints 0 for 1 | 0 & 0)
+  CHECK(eval_num("(1 | 0 & 0)") == 0);
+  CHECK(eval_num("(0 & 0 | 1)") == 1);
+  CHECK(eval_num("(1 < 2 = 1)") == 1);
+  CHECK(eval_num("(-2 * 3 < -5 ? 7 : 8)") == 7);
+  CHECK(eval_num("mod(-7, 3) + int(-1.5)") == -2);
   CHECK(eval_num("(1 > 2 ? 10 : 20)") == 20);
   CHECK(eval_num("0 ? 1 : 0 ? 2 : 3") == 3);
   // Inside <...> a bare '>' ends the vector; parentheses allow comparisons.

@@ -25,6 +25,8 @@ sphere { 0, 1 pigment { rgb 0.5 } }
 sphere { 0, 1 pigment { C filter 0.5 } }
 sphere { 0, 1 pigment { color C * 0.5 } }
 sphere { 0, 1 pigment { <1, 2, 3> } }
+sphere { 0, 1 pigment { color red 1 filter 0.5 green 0.2 } }
+sphere { 0, 1 pigment { rgb <0, 0, 1> filter 0.3 transmit 0.2 } }
 )");
   CHECK(solid_color(prim(s, 0)) == Color{});  // default pigment: black
   CHECK(solid_color(prim(s, 1)) == Color{RGB(1, 0.5, 0), 0, 0});
@@ -36,6 +38,8 @@ sphere { 0, 1 pigment { <1, 2, 3> } }
   CHECK(solid_color(prim(s, 7)) == Color{RGB(0, 1, 0), 0.5, 0});
   CHECK(solid_color(prim(s, 8)) == Color{RGB(0, 0.5, 0), 0, 0});
   CHECK(solid_color(prim(s, 9)) == Color{RGB(1, 2, 3), 0, 0});
+  CHECK(solid_color(prim(s, 10)) == Color{RGB(1, 0.2, 0), 0.5, 0});
+  CHECK(solid_color(prim(s, 11)) == Color{RGB(0, 0, 1), 0.3, 0.2});
 }
 
 TEST_CASE("parser pigments: checker, defaults, pigment entries, transforms") {
@@ -55,6 +59,11 @@ plane { y, 0 pigment { checker pigment { rgb <1, 0, 0> } pigment { checker rgb 1
   CHECK(p2.eval(Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 0, 0)));
   CHECK(p2.eval(Vec3(1.25, 0.25, 0.25)).rgb.isApprox(RGB(1, 1, 1)));
   CHECK(p2.eval(Vec3(1.75, 0.25, 0.25)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
+  // A second rgb starts the second entry, commas or not (POV-Ray renders both colours).
+  Scene t = load37("plane { y, 0 pigment { checker rgb 1 rgb 0.5 } }");
+  const Pigment& p3 = *prim(t, 0).texture->pigment;
+  CHECK(p3.eval(Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 1, 1)));
+  CHECK(p3.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
 }
 
 TEST_CASE("parser textures: given before a transform they move, after they do not") {

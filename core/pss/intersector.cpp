@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
 
 namespace pss {
 
@@ -17,6 +20,27 @@ struct Scratch {
   uint64_t nb_owner = 0;           // ... of which intersector (serial, never reused)
 };
 thread_local Scratch tls;
+struct D0Hist {
+  std::atomic<uint64_t> bins[12] = {};
+  ~D0Hist() {
+    if (!std::getenv("PSS_DEBUG")) return;
+    std::fprintf(stderr, "d0/h log10 bins (<=-11 .. >=0):");
+    for (int i = 0; i < 12; ++i) std::fprintf(stderr, " %d:%llu", -11 + i, (unsigned long long)bins[i].load());
+    std::fprintf(stderr, "\n");
+  }
+} d0hist;
+struct CStats {
+  std::mutex m;
+  std::vector<double> c, r;
+  ~CStats() {
+    if (!std::getenv("PSS_DEBUG") || c.empty()) return;
+    std::sort(c.begin(), c.end());
+    std::sort(r.begin(), r.end());
+    auto pc = [](std::vector<double>& v, double q) { return v[std::min(v.size() - 1, size_t(q * double(v.size())))]; };
+    std::fprintf(stderr, "C=e2 h/(e0 e1): n %zu  p50 %.3g p99 %.3g p99.9 %.3g max %.3g\n", c.size(), pc(c, .5), pc(c, .99), pc(c, .999), c.back());
+    std::fprintf(stderr, "R=e2 e0/e1^2: p50 %.3g p99 %.3g p99.9 %.3g max %.3g\n", pc(r, .5), pc(r, .99), pc(r, .999), r.back());
+  }
+} cstats;
 // Intersector serials: an address could be reused by a later point set, a serial is not.
 std::atomic<uint64_t> next_serial{1};
 
@@ -94,7 +118,14 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, TraceStats& stats) const 
       ball,
       [&] {
         ball_neighbours(ball);
-        return projector_.fit(centres_[ball], tls.nb, nullptr);
+        static const int cproj = std::getenv("PSS_CPROJ") ? std::atoi(std::getenv("PSS_CPROJ")) : 0;
+        LocalSurface f = projector_.fit(centres_[ball], tls.nb, nullptr);
+        for (int i = 0; i < cproj && f.valid(); ++i) {
+          const LocalSurface g = projector_.fit(f.projected, tls.nb, &f);
+          if (!g.valid()) break;
+          f = g;
+        }
+        return f;
       },
       hit);
   ++(hit ? stats.pss_cache_hits : stats.pss_cache_misses);
@@ -114,9 +145,22 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
   bool have_prev = false;
   int proj = 0;
   bool converged = false;
+  static const bool dbg = std::getenv("PSS_DEBUG") != nullptr;
+  double dseq[64]; double tseq[64];
   for (int k = 0; k < params_.max_iterations; ++k) {
     const Vec3 x = ray.at(t);
     const LocalSurface fit = projector_.fit(x, s.nb, &prev);
+    if (k < 64) { dseq[k] = fit.offset; tseq[k] = t; }
+    static FILE* dump2 = std::getenv("PSS_DUMP2") ? std::fopen(std::getenv("PSS_DUMP2"), "w") : nullptr;
+    if (dump2 && k >= 2 && k < 64) {
+      static std::mutex dm;
+      std::lock_guard<std::mutex> lock(dm);
+      std::fprintf(dump2, "%d %.6e %.6e %.6e\n", k, std::abs(dseq[k-2]) / params_.h, std::abs(dseq[k-1]) / params_.h, std::abs(dseq[k]) / params_.h);
+    }
+    if (dbg && k == 0 && fit.valid()) {
+      const double l = std::log10(std::abs(fit.offset) / params_.h + 1e-300);
+      d0hist.bins[std::clamp(int(std::ceil(l)) + 11, 0, 11)]++;
+    }
     ++proj;
     ++stats.pss_projections;
     if (!fit.valid()) break;
@@ -158,11 +202,29 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
     t = tn;
     prev = fit;
   }
+  if (dbg && converged && proj >= 3) {
+    const double e0 = std::abs(dseq[proj - 3]), e1 = std::abs(dseq[proj - 2]), e2 = std::abs(dseq[proj - 1]);
+    std::lock_guard<std::mutex> lock(cstats.m);
+    cstats.c.push_back(e2 * params_.h / (e0 * e1));
+    cstats.r.push_back(e2 * e0 / (e1 * e1));
+    static FILE* dump = std::getenv("PSS_DUMP") ? std::fopen(std::getenv("PSS_DUMP"), "w") : nullptr;
+    if (dump) std::fprintf(dump, "%d %.6e %.6e %.6e\n", proj, e0 / params_.h, e1 / params_.h, e2 / params_.h);
+  }
+  if (dbg && converged && (seg.ball % 997) == 0) {
+      std::fprintf(stderr, "OK ball %u:", seg.ball);
+      for (int k = 0; k < proj && k < 64; ++k) std::fprintf(stderr, " [%.3e %.3e]", (tseq[k]-tseq[0])/params_.h, dseq[k]/params_.h);
+      std::fprintf(stderr, "\n");
+  }
   if (!converged) {
     // Only a ball that used up its iterations is stalled; one whose iterate left it (or left
     // the support) holds no crossing of its own.
     if (proj < params_.max_iterations) return false;
     ++stats.pss_non_converged;
+    if (dbg) {
+      std::fprintf(stderr, "STALL ray o=(%.6f %.6f) ball %u:", ray.origin.x(), ray.origin.y(), seg.ball);
+      for (int k = 0; k < proj && k < 64; ++k) std::fprintf(stderr, " [%.3e %.3e]", (tseq[k]-tseq[0])/params_.h, dseq[k]/params_.h);
+      std::fprintf(stderr, "\n");
+    }
     if (!(best_d < params_.stall_accept * params_.h)) return false;
   }
   hit.t = best_t;
@@ -176,6 +238,36 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
 
 void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg,
                                   double& r, LocalSurface& start, TraceStats& stats) const {
+  static const double blend = std::getenv("PSS_BLEND") ? std::atof(std::getenv("PSS_BLEND")) : 0;
+  static const int rounds = std::getenv("PSS_ROUNDS") ? std::atoi(std::getenv("PSS_ROUNDS")) : 1;
+  if (blend > 0) {
+    const double s2 = 1.0 / (blend * blend * params_.h * params_.h);
+    const double len = ray.dir.norm();
+    for (int round = 0; round < rounds; ++round) {
+      const Vec3 x0 = ray.at(r);
+      double W = 0, T = 0, bw = -1;
+      for (const Segment& o : segs) {
+        const double d2 = (centres_[o.ball] - x0).squaredNorm();
+        if (d2 * s2 > 9) continue;
+        const LocalSurface f = centre_fit(o.ball, stats);
+        if (!f.valid()) continue;
+        double a, b, c, roots[2];
+        f.ray_quadratic(x0, ray.dir, a, b, c);
+        const double win = 0.5 * params_.h / len;
+        const int n = quadratic_roots_in(a, b, c, -win, win, roots);
+        if (n == 0) continue;
+        const double dr = (n == 2 && std::abs(roots[1]) < std::abs(roots[0])) ? roots[1] : roots[0];
+        const double dd2 = (centres_[o.ball] - ray.at(r + dr)).squaredNorm();
+        const double w = std::exp(-dd2 * s2);
+        W += w;
+        T += w * dr;
+        if (w > bw) { bw = w; start = f; }
+      }
+      if (W > 0) r += T / W;
+    }
+    r = std::clamp(r, seg.t0, seg.t1);
+    return;
+  }
   const Vec3 x0 = ray.at(r);
   uint32_t best = seg.ball;
   double best_d2 = (centres_[seg.ball] - x0).squaredNorm();

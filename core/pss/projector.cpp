@@ -12,7 +12,12 @@ Projector::Projector(const std::vector<Vec3>& points, const std::vector<Vec3>& n
       tree_(tree),
       params_(params),
       support2_(params.support() * params.support()),
-      inv_h2_(1.0 / (params.h * params.h)) {}
+      inv_h2_(1.0 / (params.h * params.h)) {
+  if (params.weight == WeightKind::gaussian) {
+    tail_ = std::exp(-params.cutoff * params.cutoff);
+    tail_at_ = 1 + params.cutoff * params.cutoff;
+  }
+}
 
 void Projector::gather(const Vec3& centre, double radius, Neighbourhood& nb) const {
   tree_.radius_search(centre, radius, nb.indices);

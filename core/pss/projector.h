@@ -62,7 +62,10 @@ class Projector {
   // Weight of a neighbour at squared distance d2 (0 at and beyond the support).
   double weight(double d2) const {
     if (d2 >= support2_) return 0;
-    if (params_.weight == WeightKind::gaussian) return std::exp(-d2 * inv_h2_);
+    if (params_.weight == WeightKind::gaussian) {
+      const double u = d2 * inv_h2_;
+      return std::exp(-u) - tail_ * (tail_at_ - u);
+    }
     const double t = 1 - d2 / support2_;
     const double t2 = t * t;
     return t2 * t2;
@@ -75,6 +78,8 @@ class Projector {
   PssParams params_;
   double support2_;
   double inv_h2_;
+  // The Gaussian's C1 taper to zero at the cutoff c (see pss_params.h): exp(-c^2) and 1 + c^2.
+  double tail_ = 0, tail_at_ = 0;
 };
 
 std::unique_ptr<Projector> make_projector(const std::vector<Vec3>& points,
