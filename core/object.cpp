@@ -11,7 +11,7 @@ bool Object::occludes(const Ray& ray, double tmin, double tmax, RenderContext& c
   return hit;
 }
 
-Primitive::Primitive(std::unique_ptr<Shape> shape, Transform object_to_world)
+Primitive::Primitive(std::shared_ptr<const Shape> shape, Transform object_to_world)
     : shape_(std::move(shape)), xf_(object_to_world) {
   update_bounds();
 }

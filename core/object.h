@@ -56,10 +56,12 @@ class Object {
   virtual void for_each_primitive(const std::function<void(class Primitive&)>& fn) = 0;
 };
 
-// A shape placed in the world: object-to-world transform, inverse flag, appearance.
+// A shape placed in the world: object-to-world transform, inverse flag, appearance. Shapes
+// are immutable once built, so copies of one declared object (object { Bunny } twice) share
+// one shape: a point set's kd-tree, ball hierarchy and cache exist once.
 class Primitive final : public Object {
  public:
-  Primitive(std::unique_ptr<Shape> shape, Transform object_to_world = {});
+  Primitive(std::shared_ptr<const Shape> shape, Transform object_to_world = {});
 
   void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                  RenderContext& ctx) const override;
@@ -88,7 +90,7 @@ class Primitive final : public Object {
   bool inverted() const { return inverted_; }
 
  private:
-  std::unique_ptr<Shape> shape_;
+  std::shared_ptr<const Shape> shape_;
   Transform xf_;
   bool inverted_ = false;
   AABB bounds_;  // cached world bounds

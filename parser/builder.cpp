@@ -1,6 +1,7 @@
 #include "parser/builder.h"
 
 #include <filesystem>
+#include <map>
 
 #include "csg/csg_node.h"
 
@@ -87,17 +88,20 @@ class Builder {
         return;
       }
       case ObjectDesc::Kind::Shape: {
-        std::unique_ptr<Shape> shape;
+        // Copies of one declared object share its evaluated arguments, and so its shape.
+        std::shared_ptr<const Shape>& shape = shapes_[d.args.get()];
         try {
           if (!d.shape->factory) throw ShapeError("this primitive is not available in this build");
-          EvaluatedShapeArgs args(d, find_, scene_.warnings);
-          shape = d.shape->factory(args);
+          if (!shape) {
+            EvaluatedShapeArgs args(d, find_, scene_.warnings);
+            shape = d.shape->factory(args);
+          }
         } catch (const ShapeError& e) {
           // Most factories start their message with the shape's name; add it if not.
           const std::string msg = e.what();
           throw_error(d.loc, msg.rfind(d.keyword + ":", 0) == 0 ? msg : d.keyword + ": " + msg);
         }
-        auto prim = std::make_unique<Primitive>(std::move(shape), world);
+        auto prim = std::make_unique<Primitive>(shape, world);
         prim->texture = mine.texture ? mine.texture : default_texture_;
         prim->interior = mine.interior;
         prim->no_shadow = mine.no_shadow;
@@ -123,6 +127,7 @@ class Builder {
   Scene& scene_;
   const FileFinder& find_;
   std::shared_ptr<const Texture> default_texture_;
+  std::map<const ShapeValues*, std::shared_ptr<const Shape>> shapes_;
 };
 
 }  // namespace
