@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       hits += hit[i];
       if (hit[i] || x == 0 || y == 0 || x == width - 1 || y == height - 1) continue;
       if (hit[i - 1] && hit[i + 1] && hit[i - size_t(width)] && hit[i + size_t(width)]) {
-        if (pinholes < 10) std::printf("pinhole at pixel %d %d\n", x, y);
+        if (pinholes < 10) std::printf("pinhole at pixel %d %d (ray origin %.9g %.9g)\n", x, y, primary(x, y).origin.x(), primary(x, y).origin.y());
         ++pinholes;
       }
     }

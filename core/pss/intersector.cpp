@@ -3,9 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <mutex>
 
 namespace pss {
 
@@ -20,27 +17,6 @@ struct Scratch {
   uint64_t nb_owner = 0;           // ... of which intersector (serial, never reused)
 };
 thread_local Scratch tls;
-struct D0Hist {
-  std::atomic<uint64_t> bins[12] = {};
-  ~D0Hist() {
-    if (!std::getenv("PSS_DEBUG")) return;
-    std::fprintf(stderr, "d0/h log10 bins (<=-11 .. >=0):");
-    for (int i = 0; i < 12; ++i) std::fprintf(stderr, " %d:%llu", -11 + i, (unsigned long long)bins[i].load());
-    std::fprintf(stderr, "\n");
-  }
-} d0hist;
-struct CStats {
-  std::mutex m;
-  std::vector<double> c, r;
-  ~CStats() {
-    if (!std::getenv("PSS_DEBUG") || c.empty()) return;
-    std::sort(c.begin(), c.end());
-    std::sort(r.begin(), r.end());
-    auto pc = [](std::vector<double>& v, double q) { return v[std::min(v.size() - 1, size_t(q * double(v.size())))]; };
-    std::fprintf(stderr, "C=e2 h/(e0 e1): n %zu  p50 %.3g p99 %.3g p99.9 %.3g max %.3g\n", c.size(), pc(c, .5), pc(c, .99), pc(c, .999), c.back());
-    std::fprintf(stderr, "R=e2 e0/e1^2: p50 %.3g p99 %.3g p99.9 %.3g max %.3g\n", pc(r, .5), pc(r, .99), pc(r, .999), r.back());
-  }
-} cstats;
 // Intersector serials: an address could be reused by a later point set, a serial is not.
 std::atomic<uint64_t> next_serial{1};
 
@@ -118,14 +94,7 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, TraceStats& stats) const 
       ball,
       [&] {
         ball_neighbours(ball);
-        static const int cproj = std::getenv("PSS_CPROJ") ? std::atoi(std::getenv("PSS_CPROJ")) : 0;
-        LocalSurface f = projector_.fit(centres_[ball], tls.nb, nullptr);
-        for (int i = 0; i < cproj && f.valid(); ++i) {
-          const LocalSurface g = projector_.fit(f.projected, tls.nb, &f);
-          if (!g.valid()) break;
-          f = g;
-        }
-        return f;
+        return projector_.fit(centres_[ball], tls.nb, nullptr);
       },
       hit);
   ++(hit ? stats.pss_cache_hits : stats.pss_cache_misses);
@@ -139,97 +108,86 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
   const double eps = params_.eps();
   double t = t_start;
   LocalSurface prev = start;
-  double best_d = kInfinity, best_t = t;
-  Vec3 best_n = Vec3::Zero();
-  double tp = 0, Fp = 0;  // the previous iterate and its step
+  // The latest iterates on either side of the surface (f = offset > 0 outside, < 0 inside):
+  // once both exist they bracket a root of the continuous f(t), and every later iterate is
+  // kept inside the bracket, so the iteration cannot cycle.
+  double t_out = 0, f_out = 0, t_in = 0, f_in = 0;
+  bool have_out = false, have_in = false;
+  int kept_out = 0, kept_in = 0;  // iterations an end of the bracket survived (Illinois)
+  double tp = 0, Fp = 0;          // the previous iterate and its step
   bool have_prev = false;
   int proj = 0;
   bool converged = false;
-  static const bool dbg = std::getenv("PSS_DEBUG") != nullptr;
-  double dseq[64]; double tseq[64];
-  for (int k = 0; k < params_.max_iterations; ++k) {
+  LocalSurface last;
+  // A bracketed root may use more projections than a free iteration: it is a real crossing.
+  int limit = params_.max_iterations;
+  while (proj < limit) {
     const Vec3 x = ray.at(t);
     const LocalSurface fit = projector_.fit(x, s.nb, &prev);
-    if (k < 64) { dseq[k] = fit.offset; tseq[k] = t; }
-    static FILE* dump2 = std::getenv("PSS_DUMP2") ? std::fopen(std::getenv("PSS_DUMP2"), "w") : nullptr;
-    if (dump2 && k >= 2 && k < 64) {
-      static std::mutex dm;
-      std::lock_guard<std::mutex> lock(dm);
-      std::fprintf(dump2, "%d %.6e %.6e %.6e\n", k, std::abs(dseq[k-2]) / params_.h, std::abs(dseq[k-1]) / params_.h, std::abs(dseq[k]) / params_.h);
-    }
-    if (dbg && k == 0 && fit.valid()) {
-      const double l = std::log10(std::abs(fit.offset) / params_.h + 1e-300);
-      d0hist.bins[std::clamp(int(std::ceil(l)) + 11, 0, 11)]++;
-    }
     ++proj;
     ++stats.pss_projections;
     if (!fit.valid()) break;
-    const double d = std::abs(fit.offset);
-    if (d < best_d) {
-      best_d = d;
-      best_t = t;
-      best_n = fit.normal;
-    }
-    if (d < eps) {
+    const double f = fit.offset;
+    if (std::abs(f) < eps) {
       converged = true;
+      last = fit;
       break;
     }
+    if (f > 0) {
+      t_out = t, f_out = f, have_out = true, kept_out = 0, ++kept_in;
+    } else {
+      t_in = t, f_in = f, have_in = true, kept_in = 0, ++kept_out;
+    }
+    const bool bracketed = have_out && have_in;
+    if (bracketed) limit = 2 * params_.max_iterations;
     // Cut the ray with this fit, parametrised around the current point for precision, and
     // keep the root nearest the current point inside the ball.
     double a, b, c, roots[2];
     fit.ray_quadratic(x, ray.dir, a, b, c);
     const int n = quadratic_roots_in(a, b, c, seg.t0 - t, seg.t1 - t, roots);
-    if (n == 0) break;
-    double tn = t + (n == 2 && std::abs(roots[1]) < std::abs(roots[0]) ? roots[1] : roots[0]);
-    // The map t -> (root of the fit at ray(t)) converges linearly; a secant step on
-    // F(t) = root(t) - t through the last two iterates (Aitken's delta-squared on the first
-    // three, Steffensen-like afterwards) makes it superlinear and turns 2-cycles into their
-    // midpoint.
-    const double F = tn - t;
-    if (have_prev && F != Fp) {
-      const double ts = t - F * (t - tp) / (F - Fp);
-      if (std::isfinite(ts) && ts >= seg.t0 && ts <= seg.t1) {
-        tp = t;
-        Fp = F;
-        t = ts;
-        prev = fit;
-        continue;
+    double tn = kInfinity;
+    if (n > 0) {
+      tn = t + (n == 2 && std::abs(roots[1]) < std::abs(roots[0]) ? roots[1] : roots[0]);
+      // The map t -> (root of the fit at ray(t)) converges linearly; a secant step on
+      // F(t) = root(t) - t through the last two iterates (Aitken's delta-squared on the first
+      // three, Steffensen-like afterwards) makes it superlinear and turns 2-cycles into their
+      // midpoint.
+      const double F = tn - t;
+      if (have_prev && F != Fp) {
+        const double ts = t - F * (t - tp) / (F - Fp);
+        if (std::isfinite(ts) && ts >= seg.t0 && ts <= seg.t1) tn = ts;
+      }
+      have_prev = true;
+      tp = t;
+      Fp = F;
+    } else if (!bracketed) {
+      break;  // the iterate leaves the ball: it holds no crossing of its own
+    }
+    if (bracketed) {
+      const double lo = std::min(t_out, t_in), hi = std::max(t_out, t_in);
+      if (!(tn > lo && tn < hi)) {
+        // Regula falsi on the bracket, with Illinois' halving of an end that stays put, so
+        // the bracket shrinks superlinearly from both sides.
+        const double fo = kept_out >= 2 ? 0.5 * f_out : f_out;
+        const double fi = kept_in >= 2 ? 0.5 * f_in : f_in;
+        tn = t_out - fo * (t_in - t_out) / (fi - fo);
+        if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
+        have_prev = false;  // the secant history no longer describes the iterates
       }
     }
-    have_prev = true;
-    tp = t;
-    Fp = F;
     t = tn;
     prev = fit;
   }
-  if (dbg && converged && proj >= 3) {
-    const double e0 = std::abs(dseq[proj - 3]), e1 = std::abs(dseq[proj - 2]), e2 = std::abs(dseq[proj - 1]);
-    std::lock_guard<std::mutex> lock(cstats.m);
-    cstats.c.push_back(e2 * params_.h / (e0 * e1));
-    cstats.r.push_back(e2 * e0 / (e1 * e1));
-    static FILE* dump = std::getenv("PSS_DUMP") ? std::fopen(std::getenv("PSS_DUMP"), "w") : nullptr;
-    if (dump) std::fprintf(dump, "%d %.6e %.6e %.6e\n", proj, e0 / params_.h, e1 / params_.h, e2 / params_.h);
-  }
-  if (dbg && converged && (seg.ball % 997) == 0) {
-      std::fprintf(stderr, "OK ball %u:", seg.ball);
-      for (int k = 0; k < proj && k < 64; ++k) std::fprintf(stderr, " [%.3e %.3e]", (tseq[k]-tseq[0])/params_.h, dseq[k]/params_.h);
-      std::fprintf(stderr, "\n");
-  }
   if (!converged) {
     // Only a ball that used up its iterations is stalled; one whose iterate left it (or left
-    // the support) holds no crossing of its own.
-    if (proj < params_.max_iterations) return false;
-    ++stats.pss_non_converged;
-    if (dbg) {
-      std::fprintf(stderr, "STALL ray o=(%.6f %.6f) ball %u:", ray.origin.x(), ray.origin.y(), seg.ball);
-      for (int k = 0; k < proj && k < 64; ++k) std::fprintf(stderr, " [%.3e %.3e]", (tseq[k]-tseq[0])/params_.h, dseq[k]/params_.h);
-      std::fprintf(stderr, "\n");
-    }
-    if (!(best_d < params_.stall_accept * params_.h)) return false;
+    // the support) holds no crossing of its own. Neither gives a hit: a hit is a point
+    // within epsilon of its own projection.
+    if (proj >= limit) ++stats.pss_non_converged;
+    return false;
   }
-  hit.t = best_t;
-  hit.normal = best_n;
-  hit.entering = best_n.dot(ray.dir) < 0;
+  hit.t = t;
+  hit.normal = last.normal;
+  hit.entering = last.normal.dot(ray.dir) < 0;
   hit.surface_id = 0;
   ++stats.pss_hits;
   ++stats.pss_projections_per_hit[static_cast<size_t>(std::min(proj, TraceStats::kProjHistogram - 1))];
@@ -238,36 +196,6 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
 
 void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg,
                                   double& r, LocalSurface& start, TraceStats& stats) const {
-  static const double blend = std::getenv("PSS_BLEND") ? std::atof(std::getenv("PSS_BLEND")) : 0;
-  static const int rounds = std::getenv("PSS_ROUNDS") ? std::atoi(std::getenv("PSS_ROUNDS")) : 1;
-  if (blend > 0) {
-    const double s2 = 1.0 / (blend * blend * params_.h * params_.h);
-    const double len = ray.dir.norm();
-    for (int round = 0; round < rounds; ++round) {
-      const Vec3 x0 = ray.at(r);
-      double W = 0, T = 0, bw = -1;
-      for (const Segment& o : segs) {
-        const double d2 = (centres_[o.ball] - x0).squaredNorm();
-        if (d2 * s2 > 9) continue;
-        const LocalSurface f = centre_fit(o.ball, stats);
-        if (!f.valid()) continue;
-        double a, b, c, roots[2];
-        f.ray_quadratic(x0, ray.dir, a, b, c);
-        const double win = 0.5 * params_.h / len;
-        const int n = quadratic_roots_in(a, b, c, -win, win, roots);
-        if (n == 0) continue;
-        const double dr = (n == 2 && std::abs(roots[1]) < std::abs(roots[0])) ? roots[1] : roots[0];
-        const double dd2 = (centres_[o.ball] - ray.at(r + dr)).squaredNorm();
-        const double w = std::exp(-dd2 * s2);
-        W += w;
-        T += w * dr;
-        if (w > bw) { bw = w; start = f; }
-      }
-      if (W > 0) r += T / W;
-    }
-    r = std::clamp(r, seg.t0, seg.t1);
-    return;
-  }
   const Vec3 x0 = ray.at(r);
   uint32_t best = seg.ball;
   double best_d2 = (centres_[seg.ball] - x0).squaredNorm();
@@ -287,6 +215,46 @@ void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& se
   if (n == 0) return;
   r += (n == 2 && std::abs(roots[1]) < std::abs(roots[0])) ? roots[1] : roots[0];
   start = near;
+}
+
+bool PssIntersector::find_missing(const Ray& ray, const std::vector<Segment>& segs, double lo, double hi,
+                                  bool entering, LocalCrossing& hit, TraceStats& stats) const {
+  // Sign of each overlapping ball's centre polynomial at the middle of its segment (inside
+  // (lo, hi)), in order along the ray.
+  struct Probe {
+    double t;
+    bool outside;
+    size_t seg;
+  };
+  thread_local std::vector<Probe> probes;
+  probes.clear();
+  for (size_t i = 0; i < segs.size(); ++i) {
+    const Segment& g = segs[i];
+    if (g.t1 <= lo || g.t0 >= hi) continue;
+    const LocalSurface f = centre_fit(g.ball, stats);
+    if (!f.valid()) continue;
+    const double tm = std::clamp(0.5 * (g.t0 + g.t1), lo, hi);
+    double a, b, c;
+    f.ray_quadratic(ray.at(tm), ray.dir, a, b, c);
+    probes.push_back({tm, c > 0, i});
+  }
+  std::sort(probes.begin(), probes.end(), [](const Probe& a, const Probe& b) { return a.t < b.t; });
+  // Not at the neighbouring crossings themselves.
+  const double gap = 0.02 * params_.h / ray.dir.norm();
+  for (size_t k = 0; k + 1 < probes.size(); ++k) {
+    // entering: from outside (f > 0) to inside; exiting: the reverse.
+    if (probes[k].outside != entering || probes[k + 1].outside == entering) continue;
+    const Segment& sa = segs[probes[k].seg];
+    const Segment& sb = segs[probes[k + 1].seg];
+    Segment span{sa.key <= sb.key ? sa.ball : sb.ball, std::max(std::min(sa.t0, sb.t0), lo + gap),
+                 std::min(std::max(sa.t1, sb.t1), hi - gap), 0};
+    if (!(span.t0 < span.t1)) continue;
+    const double t_start = std::clamp(0.5 * (probes[k].t + probes[k + 1].t), span.t0, span.t1);
+    const LocalSurface start = centre_fit(span.ball, stats);
+    if (solve(ray, span, start, t_start, hit, stats) && hit.entering == entering && hit.t > lo && hit.t < hi)
+      return true;
+  }
+  return false;
 }
 
 bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only,
@@ -339,6 +307,35 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
     if (tried) ++stats.pss_balls_tried;
   }
   std::sort(found.begin(), found.end(), [](const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; });
+
+  // Repair the alternation where the state is known: outside before the box, and outside
+  // after it. A crossing that repeats the state means one of the other kind was missed before
+  // it; a ray that would end inside missed its last exit.
+  if (!first_only && !start_in_box) {
+    bool state = false;
+    double prev_t = tb0;
+    for (size_t i = 0; i <= found.size(); ++i) {
+      const bool at_end = i == found.size();
+      if (at_end && !state) break;
+      if (!at_end && found[i].entering != state) {
+        state = found[i].entering;
+        prev_t = found[i].t;
+        continue;
+      }
+      // found[i] repeats the state (or the ray ends inside): look for the missing one.
+      const double hi = at_end ? tb1 : found[i].t;
+      LocalCrossing hit;
+      if (find_missing(ray, segs, prev_t, hi, !state, hit, stats)) {
+        found.insert(found.begin() + static_cast<std::ptrdiff_t>(i), hit);
+        state = hit.entering;
+        prev_t = hit.t;
+        continue;  // found[i] is now the repeated crossing again: re-examined next round
+      }
+      if (at_end) break;
+      state = found[i].entering;  // give up on this gap; the sweep below drops the repeat
+      prev_t = found[i].t;
+    }
+  }
 
   // The start state: outside when the start is outside the balls' box, else from the first
   // crossing (an exit first means the ray started inside).
@@ -394,6 +391,22 @@ bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, TraceSta
   std::sort(segs.begin(), segs.end(), [](const Segment& a, const Segment& b) {
     return a.key != b.key ? a.key > b.key : a.ball < b.ball;
   });
+  // A shadow ray usually starts on this very surface, a hair above t = 0. Every ball around
+  // its start then has a centre root just after tmin that iterates back to the start, leaves
+  // the ball and fails: about five wasted projections per shadow ray on the bunny. One
+  // projection at the start tells whether it lies on the surface; centre roots within h/10
+  // of it with the orientation of that crossing are that crossing (another one of the same
+  // orientation would need an opposite one in between, a sheet thinner than h/10).
+  double skip_to = -kInfinity;
+  bool skip_exiting = false;
+  if (segs.size() > 1 && tb0 == tmin) {
+    const LocalSurface at = projector_.fit(ray.at(tmin));
+    ++stats.pss_projections;
+    if (at.valid() && std::abs(at.offset) < 0.01 * params_.h) {
+      skip_to = tmin + 0.1 * params_.h / ray.dir.norm();
+      skip_exiting = at.normal.dot(ray.dir) > 0;
+    }
+  }
   for (const Segment& seg : segs) {
     const LocalSurface centre = centre_fit(seg.ball, stats);
     if (!centre.valid()) continue;
@@ -403,6 +416,7 @@ bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, TraceSta
     const int n = quadratic_roots_in(a, b, c, 0, seg.t1 - seg.t0, roots);
     if (n > 0) ++stats.pss_balls_tried;
     for (int i = 0; i < n; ++i) {
+      if (seg.t0 + roots[i] < skip_to && (2 * a * roots[i] + b > 0) == skip_exiting) continue;
       LocalCrossing hit;
       double r0 = seg.t0 + roots[i];
       LocalSurface start = centre;

@@ -7,13 +7,27 @@
 // then: project the point, stop if the projection distance is below epsilon, else cut the ray
 // with the polynomial fitted at that point, inside the ball's segment (the region of trust),
 // and repeat; a ball whose iterates leave its segment contributes nothing. The iterates are
-// accelerated by secant steps (Aitken's delta-squared on the first three). Bounded: after
-// max_iterations projections the ball's best point is kept if its distance is below
-// stall_accept*h, else the ball is dropped; both count as non-converged.
+// accelerated by secant steps (Aitken's delta-squared on the first three). Once two iterates
+// lie on opposite sides of the surface (signed offset f = n.(x - rho(x))) they bracket a root
+// and later iterates are kept inside the bracket (regula falsi with Illinois' halving when
+// the polynomial step leaves it), so a ball cannot 2-cycle. Bounded: max_iterations
+// projections per ball (twice that once bracketed); a ball that uses them up counts as
+// non-converged and gives no crossing. A crossing is always a point within epsilon of its own
+// projection: no stalled "best point" is ever returned.
 //
 // Crossings of one surface found from overlapping balls appear once: a ball's centre root is
 // not iterated when a crossing of the same orientation was already found within h/4 of it
-// along the ray, and a final sweep keeps only crossings that alternate entry/exit.
+// along the ray, and a final sweep keeps only crossings that alternate entry/exit. Where the
+// state is known (outside before and after the balls' box) a break in the alternation is
+// first repaired by find_missing().
+//
+// Counting (TraceStats): pss_projections counts every MLS/APSS projection the intersector
+// evaluates, for hits and for balls that gave none (iterations that left their ball,
+// stalled balls, find_missing's attempts, occluded()'s start-surface probe), so
+// pss_projections / pss_hits is the honest cost per hit. The histogram
+// pss_projections_per_hit counts, per converged crossing, the projections of the ball that
+// produced it. The cached ball-centre fits are not projections of a ray: they are counted
+// as pss_cache_misses (computed) and pss_cache_hits (reused).
 #pragma once
 
 #include <cstdint>
@@ -40,6 +54,8 @@ class PssIntersector {
 
   // Any crossing in (tmin, tmax)? Balls are tried nearest-to-the-ray first, ordered by
   // (Br - d)/Br with d the distance of the ball's centre from the ray; stops at the first hit.
+  // When ray.at(tmin) lies on the surface (a shadow ray), centre roots within h/10 of it with
+  // that crossing's orientation are skipped: they are the start surface itself.
   bool occluded(const Ray& ray, double tmin, double tmax, TraceStats& stats) const;
 
   // Inside test by the same machinery as the spans: the state at the start of rays from p
@@ -69,6 +85,13 @@ class PssIntersector {
   // their centre and err like distance^3 away from it). Costs cache lookups, no projection.
   void refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg, double& r,
                     LocalSurface& start, TraceStats& stats) const;
+  // A crossing of the given orientation in (lo, hi) that the ball-by-ball search missed (it
+  // broke the entry/exit alternation): where the cached centre polynomials of consecutive
+  // crossed balls change sign along the ray, the iteration is started between them, over the
+  // union of their segments. Costs projections only on such rays (rare: grazing crossings of
+  // steep, sparsely sampled parts, where no ball's own centre root falls inside its segment).
+  bool find_missing(const Ray& ray, const std::vector<Segment>& segs, double lo, double hi, bool entering,
+                    LocalCrossing& hit, TraceStats& stats) const;
   // Shared by intersect() and inside(): with first_only, stops at the first crossing.
   bool trace(const Ray& ray, double tmin, double tmax, bool first_only,
              std::vector<LocalCrossing>* out, TraceStats& stats) const;

@@ -51,11 +51,17 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
   Vec3 xr = x - nb.anchor;
   Vec3 q = xr, n = Vec3::UnitZ();
   bool have_n = false;
+  // The plane iteration always starts from q = x (the paper's definition, which makes rho a
+  // function of x alone). A warm fit only lends its normal as the start vector of inverse
+  // iteration: starting q on the warm plane as well saves about one plane iteration but
+  // lands on a different fixed point where two sheets share a support (bunny: 609 hits up to
+  // 0.4 h from their own cold projection), so it is not done.
   if (warm && warm->kind == LocalSurface::Kind::height) {
     n = warm->n;
-    q = xr - (xr - (warm->origin - nb.anchor)).dot(n) * n;
     have_n = true;
   }
+  const bool agreement = params_.normal_agreement > -1.25;
+  const double agree_lo = params_.normal_agreement - 0.25, agree_span = 0.5;
 
   const double R2 = support2();
   // Weights of the last plane pass, reused by the polynomial pass: its centre differs from
@@ -80,7 +86,16 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
         ws[i] = 0;
         continue;
       }
-      const double w = weight(d2);
+      double w = weight(d2);
+      if (agreement && it > 0) {
+        // Not in the first pass: its normal is not yet this fit's own.
+        const double a = (nb.normals[i].dot(n) - agree_lo) / agree_span;
+        if (a <= 0) {
+          ws[i] = 0;
+          continue;
+        }
+        if (a < 1) w *= a * a * (3 - 2 * a);
+      }
       ws[i] = w;
       W += w;
       s1 += w * r;
@@ -109,7 +124,8 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
     q = qn;
     n = nn;
     have_n = true;
-    if (dq < tol && dn * h < tol) break;
+    // With normal agreement the first pass is provisional: at least one more follows.
+    if (dq < tol && dn * h < tol && (!agreement || it > 0)) break;
   }
 
   // The height polynomial over H, in units of h. The normal matrix of the monomials

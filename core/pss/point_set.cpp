@@ -29,7 +29,7 @@ std::string num(double v) {
 //  normals       file: the file's normals (an error if it has none); estimate: PCA normals
 //                oriented outward; default: file when present, else estimate
 //  projection    mls (Adamson & Alexa) or apss (Guennebaud & Gross), default mls
-//  weight        gaussian (truncated at 3h, default) or wendland (compact, support 2.5h)
+//  weight        gaussian (tapered to 0 at 3h, default) or wendland (compact, support 2.5h)
 std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
   const std::string file = args.string(0);
   const std::string path = args.resolve_path(file);

@@ -1,5 +1,7 @@
 #include "core/pss/projector.h"
 
+#include <cmath>
+
 #include "core/pss/apss_projection.h"
 #include "core/pss/mls_projection.h"
 

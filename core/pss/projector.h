@@ -59,7 +59,9 @@ class Projector {
   const PssParams& params() const { return params_; }
 
  protected:
-  // Weight of a neighbour at squared distance d2 (0 at and beyond the support).
+  // Weight of a neighbour at squared distance d2 (0 at and beyond the support). The Gaussian
+  // is tapered to reach 0 with zero slope at the cutoff: exp(-u) - exp(-c^2) (1 + c^2 - u),
+  // u = d^2/h^2 (see pss_params.h for why).
   double weight(double d2) const {
     if (d2 >= support2_) return 0;
     if (params_.weight == WeightKind::gaussian) {
