@@ -311,7 +311,7 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
   // Repair the alternation where the state is known: outside before the box, and outside
   // after it. A crossing that repeats the state means one of the other kind was missed before
   // it; a ray that would end inside missed its last exit.
-  if (!first_only && !start_in_box) {
+  if (!first_only && !start_in_box && !params_.open_surface) {
     bool state = false;
     double prev_t = tb0;
     for (size_t i = 0; i <= found.size(); ++i) {
@@ -350,8 +350,9 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
       inside = f.entering;
       if (f.t > tmin && f.t < tmax) out->push_back(f);
     }
-    // The ray leaves the box within range, so it must end outside: a lone last entry is spurious.
-    if (inside && tb1 < tmax && out->size() > first_out && out->back().entering) out->pop_back();
+    // The ray leaves the box within range, so around a solid it must end outside: a lone
+    // last entry is spurious. An open scan keeps it: that is where the ray meets the sheet.
+    if (!params_.open_surface && inside && tb1 < tmax && out->size() > first_out && out->back().entering) out->pop_back();
   }
   return start_state;
 }

@@ -10,6 +10,9 @@
 
 namespace pss {
 
+// Above this length of the mean unit normal, a cloud is taken to be an open scan.
+constexpr double kOpenSurfaceMeanNormal = 0.25;
+
 namespace {
 
 std::string num(double v) {
@@ -78,6 +81,17 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
     } catch (const PointCloudError& e) {
       throw ShapeError(e.what());
     }
+  }
+
+  // Outward normals of a closed surface cancel out (the bunny's mean normal has length 0.04);
+  // those of one range scan all face the scanner (bun000: about 0.8).
+  Vec3 normal_sum = Vec3::Zero();
+  for (const Vec3& n : cloud.normals) normal_sum += n;
+  const double mean_normal = normal_sum.norm() / double(cloud.normals.size());
+  if (mean_normal > kOpenSurfaceMeanNormal) {
+    p.open_surface = true;
+    args.warn(file + ": its normals do not enclose a volume (mean normal length " + num(mean_normal) +
+              "): rendered as an open surface, not a solid");
   }
 
   auto shape = std::make_unique<PointSetShape>(std::move(cloud), p);

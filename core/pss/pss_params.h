@@ -19,6 +19,10 @@ enum class WeightKind { gaussian, wendland };
 
 struct PssParams {
   double h = 0;                    // feature size (the Gaussian's width); 0: the default rule
+  // A single range scan is an open sheet, not the boundary of a solid: a ray that enters it
+  // may never leave through it. Such a surface keeps its last entry (its inside is "behind
+  // the scan", like POV-Ray's disc), and missing crossings are not searched for.
+  bool open_surface = false;
   double ball_radius = 0.75;       // Br as a fraction of h, in (0.5, 1]
   double epsilon = 0;              // absolute convergence distance (0: precision * h)
   double precision = 1e-6;         // convergence distance in units of h, when epsilon is 0
