@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
     popt.image_height = opt.height;
     const pss::Scene scene = pss::load_scene_file(opt.scene, popt);
     times.parse_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    times.shape_setup_seconds = scene.seconds_shape_setup;
     for (const std::string& w : scene.warnings) std::cerr << w << "\n";
 
     pss::RenderOptions ropt;

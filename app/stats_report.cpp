@@ -47,8 +47,8 @@ std::string stats_summary(const RenderStats& s, const RunTimes& times) {
     o << "\n";
   }
   char buf[200];
-  std::snprintf(buf, sizeof buf, "time: parse %.3f s, prepare %.3f s, render %.3f s (%.2f Mrays/s), write %.3f s; peak memory %.1f MiB\n",
-                times.parse_seconds, s.seconds_prepare, s.seconds_render,
+  std::snprintf(buf, sizeof buf, "time: parse %.3f s (shape setup %.3f s), prepare %.3f s, render %.3f s (%.2f Mrays/s), write %.3f s; peak memory %.1f MiB\n",
+                times.parse_seconds, times.shape_setup_seconds, s.seconds_prepare, s.seconds_render,
                 s.seconds_render > 0 ? double(rays) / s.seconds_render / 1e6 : 0.0, times.write_seconds,
                 double(peak_memory_kib()) / 1024.0);
   o << buf;
@@ -75,7 +75,7 @@ void write_stats_json(const std::string& path, const RenderStats& s, const RunTi
                      {"cache_hits", t.pss_cache_hits},
                      {"cache_misses", t.pss_cache_misses},
                      {"non_converged", t.pss_non_converged}};
-  j["seconds"] = {{"parse", times.parse_seconds}, {"prepare", s.seconds_prepare}, {"render", s.seconds_render},
+  j["seconds"] = {{"parse", times.parse_seconds}, {"shape_setup", times.shape_setup_seconds}, {"prepare", s.seconds_prepare}, {"render", s.seconds_render},
                   {"write", times.write_seconds}};
   j["peak_memory_bytes"] = peak_memory_kib() * 1024L;
   const std::string tmp = path + ".tmp";

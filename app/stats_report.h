@@ -9,6 +9,7 @@ namespace pss {
 
 struct RunTimes {
   double parse_seconds = 0;
+  double shape_setup_seconds = 0;  // part of parse_seconds
   double write_seconds = 0;
 };
 

@@ -30,10 +30,7 @@ RGB Integrator::trace(const Ray& ray, int level, double weight, InteriorStack& s
   const GlobalSettings& g = scene_.globals;
   if (level > g.max_trace_level || weight < g.adc_bailout) return RGB::Zero();
   const Hit hit = bvh_.closest(ray, kMinHitDistance, kInfinity, ctx);
-  if (!hit.found()) {
-    if (first_hit) first_hit->transmit = 1.0;
-    return scene_.background.rgb;
-  }
+  if (!hit.found()) return scene_.background.rgb;
   if (first_hit) {
     first_hit->depth = hit.t;
     Vec3 n = hit.crossing.normal.normalized();

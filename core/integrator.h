@@ -13,7 +13,6 @@ namespace pss {
 // What one camera ray brings back: colour, plus the first hit for the AOVs.
 struct TraceResult {
   RGB color = RGB::Zero();
-  double transmit = 0;  // how much of the background shows (1 on a miss)
   double depth = kInfinity;
   Vec3 normal = Vec3::Zero();
 };

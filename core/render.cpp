@@ -80,7 +80,6 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
   Image img(w, h);
   if (opt.want_depth) img.depth.assign(size_t(w) * size_t(h), std::numeric_limits<float>::infinity());
   if (opt.want_normal) img.normal.assign(size_t(w) * size_t(h), Vec3::Zero());
-  std::vector<float> transmit(size_t(w) * size_t(h), 0.0f);
 
   const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
   stats.threads = threads;
@@ -113,7 +112,6 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
           const TraceResult r = camera_sample(x + 0.5, y + 0.5, ctx);
           const size_t i = img.index(x, y);
           img.color[i] = r.color;
-          transmit[i] = float(r.transmit);
           if (opt.want_depth) img.depth[i] = float(r.depth);
           if (opt.want_normal) img.normal[i] = r.normal;
         }
@@ -124,17 +122,15 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
 
   if (aa) {
     // Pass 2: POV-Ray's method 1 decision. A pixel differing from its left or top neighbour
-    // by at least the threshold (sum of |delta| over r,g,b and transmit on colours encoded
-    // with gamma 2.5) is supersampled, and so is that neighbour. Unlike POV-Ray, the
+    // by at least the threshold (sum of |delta| over r, g, b on colours encoded with gamma
+    // 2.5; POV-Ray adds the transmit channel, which is 0 without alpha output) is
+    // supersampled, and so is that neighbour. Unlike POV-Ray, the
     // comparison uses the whole image rather than 32x32 blocks, so the result does not
     // depend on the tile size or thread count.
-    auto encoded = [&](size_t i, int c) {
-      const double v = c < 3 ? img.color[i][c] : transmit[i];
-      return std::pow(std::clamp(v, 0.0, 1.0), 1.0 / 2.5);
-    };
+    auto encoded = [&](size_t i, int c) { return std::pow(std::clamp(img.color[i][c], 0.0, 1.0), 1.0 / 2.5); };
     auto differs = [&](size_t a, size_t b) {
       double sum = 0;
-      for (int c = 0; c < 4; ++c) sum += std::abs(encoded(a, c) - encoded(b, c));
+      for (int c = 0; c < 3; ++c) sum += std::abs(encoded(a, c) - encoded(b, c));
       return sum >= opt.aa_threshold;
     };
     std::vector<char> marked(size_t(w) * size_t(h), 0);
@@ -159,7 +155,6 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
             if (!marked[i]) continue;
             ++count;
             RGB sum = img.color[i];
-            double tsum = transmit[i];
             for (int sy = 0; sy < r; ++sy)
               for (int sx = 0; sx < r; ++sx) {
                 const uint32_t s = uint32_t(sy * r + sx);
@@ -168,10 +163,8 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
                 const double px = x + (sx + 0.5) / r + jx, py = y + (sy + 0.5) / r + jy;
                 const TraceResult tr = camera_sample(px, py, ctx);
                 sum += tr.color;
-                tsum += tr.transmit;
               }
             img.color[i] = sum / double(r * r + 1);
-            transmit[i] = float(tsum / double(r * r + 1));
           }
         supersampled += count;
         progress.advance(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0), ctx.stats.camera_rays - rays_before);

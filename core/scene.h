@@ -29,6 +29,9 @@ struct Scene {
   GlobalSettings globals;
   std::vector<std::unique_ptr<Object>> objects;  // top-level objects
   std::vector<std::string> warnings;             // parse warnings, already formatted
+  // Time spent in shape factories while building (point sets: loading, normals, kd-tree,
+  // ball hierarchy), part of the parse time.
+  double seconds_shape_setup = 0;
 };
 
 }  // namespace pss

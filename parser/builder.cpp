@@ -1,5 +1,6 @@
 #include "parser/builder.h"
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 
@@ -93,8 +94,10 @@ class Builder {
         try {
           if (!d.shape->factory) throw ShapeError("this primitive is not available in this build");
           if (!shape) {
+            const auto t0 = std::chrono::steady_clock::now();
             EvaluatedShapeArgs args(d, find_, scene_.warnings);
             shape = d.shape->factory(args);
+            scene_.seconds_shape_setup += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           }
         } catch (const ShapeError& e) {
           // Most factories start their message with the shape's name; add it if not.
