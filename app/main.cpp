@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -79,6 +80,15 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitUsage;
   } catch (const std::invalid_argument& e) {
     std::cerr << "pssray: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  constexpr long kMaxPixels = 1L << 28;  // 16384 x 16384: beyond that the image buffers alone exceed 8 GiB
+  if (long(opt.width) * long(opt.height) > kMaxPixels) {
+    std::cerr << "pssray: " << opt.width << " x " << opt.height << " pixels is more than the limit of " << kMaxPixels << "\n";
+    return kExitUsage;
+  }
+  if (std::isnan(opt.aa_threshold)) {
+    std::cerr << "pssray: --aa needs a number\n";
     return kExitUsage;
   }
   char fmt = format == "exr" ? 'E' : format == "png" ? 'N' : 0;

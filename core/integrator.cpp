@@ -10,6 +10,10 @@ namespace {
 // t <= 1e-3.
 constexpr double kMinHitDistance = 1e-4;
 constexpr double kShadowTolerance = 1e-3;
+// Continued rays (through surfaces that do not change the ior) use up no trace level, so
+// POV-Ray bounds them by nothing; a stack of thousands of such surfaces would overflow ours.
+// Past this many in a row the ray returns black, like a ray past max_trace_level.
+constexpr int kMaxContinuedRays = 256;
 
 double max_component(const RGB& c) { return c.maxCoeff(); }
 double grey(const RGB& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
@@ -73,7 +77,7 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, int level, double weight,
       ++ctx.stats.shadow_rays;
       lc *= light.is_area() ? area_light_visibility(p, light, ctx) : light_visibility(p, light.position, ctx);
     }
-    if ((lc <= 0).all()) continue;
+    if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
     if (f.diffuse > 0) {
       const double intensity = f.brilliance != 1.0 ? std::pow(n_dot_l, f.brilliance) : n_dot_l;
       color += pc.rgb * lc * (f.diffuse * intensity * alpha);
@@ -136,8 +140,12 @@ RGB Integrator::transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Prim
   }
   const double eta = ior_from / ior_to;
   if (std::abs(eta - 1.0) < 1e-9) {
+    if (ctx.continued_depth >= kMaxContinuedRays) return RGB::Zero();
     ++ctx.stats.refracted_rays;
-    return pass * trace({p, d}, level, weight, child, ctx, nullptr);  // continued: same level
+    ++ctx.continued_depth;
+    const RGB c = trace({p, d}, level, weight, child, ctx, nullptr);  // continued: same level
+    --ctx.continued_depth;
+    return pass * c;
   }
   // Heckbert's refraction formula; n faces the incoming ray.
   const double c1 = -d.dot(n);

@@ -32,6 +32,7 @@ class CrossingListPool {
 struct RenderContext : ThreadContext {
   CrossingListPool lists;
   std::vector<LocalCrossing> local;  // scratch for Primitive::intersect
+  int continued_depth = 0;           // nested continued rays (they use no trace level)
 };
 
 class Object {

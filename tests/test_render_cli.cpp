@@ -63,6 +63,8 @@ TEST_CASE("cli: usage errors exit 2") {
   CHECK(run_pssray(kSmall + " +Q9").exit_code == 2);
   CHECK(run_pssray(kSmall + " --width 0").exit_code == 2);
   CHECK(run_pssray(kSmall + " -o out.tga").exit_code == 2);
+  CHECK(run_pssray(kSmall + " -W 65536 -H 65536 -o out.png").exit_code == 2);
+  CHECK(run_pssray(kSmall + " --aa nan -o out.png").exit_code == 2);
 }
 
 TEST_CASE("cli: a missing scene file is a scene error, exit 1, no output file") {
@@ -120,4 +122,14 @@ TEST_CASE("cli: EXR output with depth and normal layers; AOVs need EXR") {
   CHECK(std::filesystem::file_size(out) > 0);
   CHECK(run_pssray(kSmall + " -q -W 32 -H 24 --aov depth -o " + tmp("x.png")).exit_code == 2);
   CHECK(run_pssray(kSmall + " -q -W 32 -H 24 --aov colour -o " + out).exit_code == 2);
+}
+
+TEST_CASE("cli: thousands of transparent surfaces in a row render without overflowing") {
+  const std::string out = tmp("many.png");
+  const RunResult r = run_pssray(pss::test::source_path("tests/data/render/many_transparent.pss") + " -q -W 8 -H 6 -o " + out);
+  CHECK_MESSAGE(r.exit_code == 0, r.output);
+  int w, h;
+  const auto px = load_rgb(out, w, h);
+  // Past 256 continued rays the ray returns black, like a ray past max_trace_level.
+  CHECK(int(px[0]) == 0);
 }

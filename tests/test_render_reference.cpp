@@ -159,13 +159,14 @@ TEST_CASE("render reference: 11_orthographic") { check_scene("11_orthographic");
 TEST_CASE("render reference: 12_camera_sky_angle") { check_scene("12_camera_sky_angle"); }
 TEST_CASE("render reference: 13_language") { check_scene("13_language"); }
 TEST_CASE("render reference: 14_legacy_gamma") { check_scene("14_legacy_gamma"); }
+TEST_CASE("render reference: 15_negative_light") { check_scene("15_negative_light"); }
 
 // Every scene in the folder has a test case above and a committed reference image.
 TEST_CASE("render reference: every scene is listed and has a reference") {
   const std::vector<std::string> listed = {
       "01_basics",     "02_primitives",  "03_transforms",   "04_csg",          "05_merge_transparent",
       "06_finish",     "07_reflection",  "08_refraction",   "09_shadows",      "10_area_light",
-      "11_orthographic", "12_camera_sky_angle", "13_language", "14_legacy_gamma"};
+      "11_orthographic", "12_camera_sky_angle", "13_language", "14_legacy_gamma", "15_negative_light"};
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::directory_iterator(pss::test::source_path("tests/reference/scenes")))
     if (e.path().extension() == ".pov") found.push_back(e.path().stem().string());
