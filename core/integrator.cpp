@@ -18,7 +18,6 @@ constexpr int kMaxContinuedRays = 256;
 double max_component(const RGB& c) { return c.maxCoeff(); }
 double grey(const RGB& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 
-
 }  // namespace
 
 TraceResult Integrator::trace_camera_ray(const Ray& ray, RenderContext& ctx) const {
