@@ -181,7 +181,8 @@ TEST_CASE("pointcloud load: errors name the file") {
         data("bad_component.gltf") + ": accessor 0 (POSITION): component type 5123 is not supported (only 5126, float)");
   CHECK(error_of(data("truncated_mesh.ply")) ==
         data("truncated_mesh.ply") + ": truncated file: header declares 20 'face' elements, file has 8");
-  CHECK(error_of(data("truncated_binary.pcd")) == data("truncated_binary.pcd") + ": malformed or truncated PCD file");
+  CHECK(error_of(data("truncated_binary.pcd")) ==
+        data("truncated_binary.pcd") + ": truncated file: header declares 15 points, file has 12");
   CHECK(error_of(data("noext")) == data("noext") + ": no file extension (expected .ply, .pcd, .xyz, .txt, .gltf or .glb)");
   CHECK(error_of(pss::test::source_path("tests/data/pointcloud.ply")) ==
         pss::test::source_path("tests/data/pointcloud.ply") + ": file not found");

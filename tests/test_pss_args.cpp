@@ -57,6 +57,15 @@ std::string write_ico(bool normals) {
   return path.string();
 }
 
+// A flat 10 x 10 grid at z = 0, spacing 0.1, normals +z (an open scan); diagonal 0.9 sqrt 2.
+std::string write_grid() {
+  const auto path = std::filesystem::temp_directory_path() / "pss_test_grid.xyz";
+  std::ofstream f(path);
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) f << 0.1 * i << ' ' << 0.1 * j << " 0 0 0 1\n";
+  return path.string();
+}
+
 std::string error_of(const FakeArgs& a) {
   try {
     make_point_set(a);
@@ -150,4 +159,24 @@ TEST_CASE("point_set: a missing file is a ShapeError") {
   FakeArgs a;
   a.file = "/nonexistent/cloud.ply";
   CHECK(error_of(a) == "file not found: /nonexistent/cloud.ply");
+}
+
+TEST_CASE("point_set feature_size larger than the cloud is an error, not an N^2 hang") {
+  FakeArgs a;
+  a.file = write_grid();
+  a.numbers = {{"feature_size", 1e9}};
+  CHECK(error_of(a) == "feature_size 1e+09 is larger than the point cloud itself (diagonal 1.27279): every point "
+                       "would be in every neighbourhood; give it in " + a.file +
+                       "'s units, about 2.5 x the point spacing, or leave it out for that default");
+  a.numbers = {{"feature_size", 1.2}};  // just under the diagonal: legal, with the warning
+  a.warnings.clear();
+  auto shape = make_point_set(a);
+  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  REQUIRE(ps);
+  CHECK(ps->params().h == 1.2);
+  CHECK(ps->params().open_surface);  // the grid's normals all face +z
+  REQUIRE(a.warnings.size() == 2);
+  CHECK(a.warnings[0] == a.file + ": its normals do not enclose a volume (mean normal length 1): rendered as an "
+                                  "open surface, not a solid");
+  CHECK(a.warnings[1] == "feature_size 1.2 is over 10 x the point spacing 0.1: the surface will be blurred and slow");
 }

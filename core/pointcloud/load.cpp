@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <unordered_map>
 
 #include "core/pointcloud/loaders.h"
@@ -120,7 +121,14 @@ PointCloud load_point_cloud(const std::string& path, std::vector<std::string>& w
     throw PointCloudError(path + ": " + (ext.empty() ? "no file extension" : "unknown point cloud format '" + ext + "'") +
                           " (expected .ply, .pcd, .xyz, .txt, .gltf or .glb)");
   check_readable(path);
-  PointCloud cloud = reader(path);
+  PointCloud cloud;
+  try {
+    cloud = reader(path);
+  } catch (const std::bad_alloc&) {
+    // The size checks catch headers that lie; this is the last resort (e.g. compressed PCD),
+    // so the user learns which file, not just "std::bad_alloc".
+    throw PointCloudError(path + ": out of memory reading the file (does its header declare more points than it holds?)");
+  }
   if (cloud.points.empty()) throw PointCloudError(path + ": no points in file");
   repair_point_cloud(cloud, path, warnings);
   return cloud;

@@ -4,9 +4,9 @@
 // by field, so float, double and integer properties all work and no fromPCLPointCloud2 field
 // matching (and its console noise about missing 'curvature') is involved.
 //
-// Truncation: PCL 1.13's PLY reader fails (returns < 0, after printing) on an ASCII or binary
-// file that ends early; ply_header.cpp then works out how many vertices the file does hold.
-// A successful read is still checked against the declared vertex count.
+// Truncation: PCL allocates the declared point count before reading the body, so the header's
+// count is checked against the file's size first (ply_header.cpp, pcd_header.cpp). PCL's own
+// failures and a successful read's count are still checked afterwards.
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -17,6 +17,7 @@
 #include <pcl/io/ply_io.h>
 
 #include "core/pointcloud/loaders.h"
+#include "core/pointcloud/pcd_header.h"
 #include "core/pointcloud/ply_header.h"
 
 namespace pss::detail {
@@ -97,6 +98,10 @@ PointCloud read_ply(const std::string& path) {
   const PlyElement* vertex = header.vertex();
   if (!vertex) throw PointCloudError(path + ": PLY file has no vertex element");
   if (vertex->count == 0) return {};
+  // Before PCL, which allocates the declared count up front: a header claiming 4e9 vertices
+  // in a 100-byte file must be a clear error, not std::bad_alloc (or gigabytes and seconds).
+  if (const std::string truncation = describe_ply_truncation(path, header); !truncation.empty())
+    throw PointCloudError(path + ": " + truncation);
   QuietPcl quiet;
   pcl::PCLPointCloud2 blob;
   pcl::PLYReader reader;
@@ -112,6 +117,7 @@ PointCloud read_ply(const std::string& path) {
 }
 
 PointCloud read_pcd(const std::string& path) {
+  check_pcd_size(path);  // before PCL: its readHeader already allocates WIDTH * HEIGHT points
   QuietPcl quiet;
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;

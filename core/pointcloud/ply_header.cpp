@@ -1,6 +1,8 @@
 // Minimal PLY header parsing; see ply_header.h.
 #include "core/pointcloud/ply_header.h"
 
+#include <charconv>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,7 +21,36 @@ std::size_t type_bytes(const std::string& t) {
   return 0;
 }
 
+std::string element_noun(const std::string& name) {
+  return name == "vertex" ? " vertices" : " '" + name + "' elements";
+}
+
 }  // namespace
+
+std::size_t count_content_lines(const std::string& path, std::size_t offset, std::size_t enough) {
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(std::streamoff(offset));
+  if (!in) return 0;
+  // Block reads, no per-line strings: a header may claim billions of lines for a tiny file, and
+  // a real file may be hundreds of megabytes; stop as soon as `enough` lines are seen.
+  char block[1 << 16];
+  std::size_t lines = 0;
+  bool content = false;  // the current line has a non-blank character
+  while (lines < enough && in) {
+    in.read(block, sizeof block);
+    const std::streamsize got = in.gcount();
+    for (std::streamsize i = 0; i < got; ++i) {
+      const char c = block[i];
+      if (c == '\n') {
+        lines += content;
+        content = false;
+      } else if (c != ' ' && c != '\t' && c != '\r') {
+        content = true;
+      }
+    }
+  }
+  return lines + content;  // a last line without its newline
+}
 
 const PlyElement* PlyHeader::vertex() const {
   for (const auto& e : elements)
@@ -44,7 +75,14 @@ PlyHeader read_ply_header(const std::string& path) {
       header.ascii = format == "ascii";
     } else if (keyword == "element") {
       PlyElement e;
-      if (!(words >> e.name >> e.count)) throw PointCloudError(path + ": malformed PLY element line '" + line + "'");
+      std::string count;
+      if (!(words >> e.name >> count)) throw PointCloudError(path + ": malformed PLY element line '" + line + "'");
+      // Parsed by hand: istream would wrap "-1" to SIZE_MAX and PCL would then try to allocate it.
+      if (count[0] == '-')
+        throw PointCloudError(path + ": PLY header declares " + count + element_noun(e.name) + " (a negative count)");
+      const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), e.count);
+      if (ec != std::errc{} || end != count.data() + count.size())
+        throw PointCloudError(path + ": malformed PLY element line '" + line + "'");
       header.elements.push_back(e);
       has_lists = false;
     } else if (keyword == "property" && !header.elements.empty()) {
@@ -68,11 +106,9 @@ PlyHeader read_ply_header(const std::string& path) {
 std::string describe_ply_truncation(const std::string& path, const PlyHeader& header) {
   std::size_t available = 0;  // body units present: non-blank lines (ASCII) or bytes (binary)
   if (header.ascii) {
-    std::ifstream in(path, std::ios::binary);
-    in.seekg(std::streamoff(header.header_bytes));
-    std::string line;
-    while (std::getline(in, line))
-      if (line.find_first_not_of(" \t\r") != std::string::npos) ++available;
+    std::size_t needed = 0;  // lines the header promises (saturating: counts may be absurd)
+    for (const auto& e : header.elements) needed = e.count > SIZE_MAX - needed ? SIZE_MAX : needed + e.count;
+    available = count_content_lines(path, header.header_bytes, needed);
   } else {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
@@ -83,12 +119,11 @@ std::string describe_ply_truncation(const std::string& path, const PlyHeader& he
   for (const auto& e : header.elements) {
     const std::size_t unit = header.ascii ? 1 : e.record_bytes;
     if (unit == 0) return {};  // binary list properties: sizes unknown without parsing
-    if (available >= e.count * unit) {
+    if (e.count <= available / unit) {  // not count * unit: that can overflow
       available -= e.count * unit;
       continue;
     }
-    const std::string what = e.name == "vertex" ? " vertices" : " '" + e.name + "' elements";
-    return "truncated file: header declares " + std::to_string(e.count) + what + ", file has " +
+    return "truncated file: header declares " + std::to_string(e.count) + element_noun(e.name) + ", file has " +
            std::to_string(available / unit);
   }
   return {};

@@ -338,8 +338,11 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
   }
 
   // The start state: outside when the start is outside the balls' box, else from the first
-  // crossing (an exit first means the ray started inside).
-  bool inside = start_in_box && !found.empty() && !found.front().entering;
+  // crossing (an exit first means the ray started inside). An open scan has no outside to
+  // speak of: its "inside" is the half-space behind the sheet (like POV-Ray's disc), which
+  // reaches beyond the box, so a ray from behind meets an exit first and must keep it, or
+  // the sheet is invisible from its back.
+  bool inside = (start_in_box || params_.open_surface) && !found.empty() && !found.front().entering;
   const bool start_state = inside;
   if (out) {
     // Keep the crossings that change the state: duplicates of one crossing from overlapping

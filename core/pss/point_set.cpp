@@ -94,6 +94,19 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
               "): rendered as an open surface, not a solid");
   }
 
+  if (p.h > 0) {
+    // Every ball would hold every point: N^2 work that looks like a hang (1e9 on a 40k-point
+    // scan), and a surface blurred beyond its shape. The cloud's own size is a bound that
+    // needs no spacing estimate and no legitimate value comes near.
+    Vec3 lo = cloud.points.front(), hi = lo;
+    for (const Vec3& q : cloud.points) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    const double diagonal = (hi - lo).norm();
+    if (p.h > diagonal)
+      throw ShapeError("feature_size " + num(p.h) + " is larger than the point cloud itself (diagonal " +
+                       num(diagonal) + "): every point would be in every neighbourhood; give it in " + file +
+                       "'s units, about 2.5 x the point spacing, or leave it out for that default");
+  }
+
   auto shape = std::make_unique<PointSetShape>(std::move(cloud), p);
   if (p.h > 0) {
     // A feature size far from the spacing is legal but rarely meant (e.g. a value in the
