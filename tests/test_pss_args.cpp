@@ -42,16 +42,16 @@ class FakeArgs : public ShapeArgs {
   void warn(const std::string& m) const override { warnings.push_back(m); }
 };
 
-// The level-4 icosphere written as XYZ text, with or without normals.
-std::string write_ico(bool normals) {
+// The level-4 icosphere written as XYZ text, with or without normals (inward: negated).
+std::string write_ico(bool normals, double sign = 1.0) {
   const auto path = std::filesystem::temp_directory_path() /
-                    (normals ? "pss_test_ico_n.xyz" : "pss_test_ico.xyz");
+                    (normals ? (sign > 0 ? "pss_test_ico_n.xyz" : "pss_test_ico_inward.xyz") : "pss_test_ico.xyz");
   std::ofstream f(path);
   f.precision(17);
   const PointCloud c = test::icosphere(4);
   for (size_t i = 0; i < c.points.size(); ++i) {
     f << c.points[i].x() << ' ' << c.points[i].y() << ' ' << c.points[i].z();
-    if (normals) f << ' ' << c.normals[i].x() << ' ' << c.normals[i].y() << ' ' << c.normals[i].z();
+    if (normals) f << ' ' << sign * c.normals[i].x() << ' ' << sign * c.normals[i].y() << ' ' << sign * c.normals[i].z();
     f << '\n';
   }
   return path.string();
@@ -179,4 +179,16 @@ TEST_CASE("point_set feature_size larger than the cloud is an error, not an N^2 
   CHECK(a.warnings[0] == a.file + ": its normals do not enclose a volume (mean normal length 1): rendered as an "
                                   "open surface, not a solid");
   CHECK(a.warnings[1] == "feature_size 1.2 is over 10 x the point spacing 0.1: the surface will be blurred and slow");
+}
+
+TEST_CASE("point_set: a closed cloud with inward normals is flipped, with a warning") {
+  FakeArgs a;
+  a.file = write_ico(true, -1.0);
+  auto shape = make_point_set(a);
+  REQUIRE(a.warnings.size() == 1);
+  CHECK(a.warnings[0] == a.file + ": its normals point inward; flipped them");
+  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  REQUIRE(ps);
+  CHECK(ps->inside(Vec3(0.2, -0.1, 0.3)));
+  CHECK_FALSE(ps->inside(Vec3(1.3, 0, 0)));
 }

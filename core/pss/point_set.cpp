@@ -21,6 +21,22 @@ std::string num(double v) {
   return s.str();
 }
 
+// At the cloud's extreme points along each axis an outward normal points away from the
+// cloud; inward if at least 5 of those 6 points disagree.
+bool normals_point_inward(const PointCloud& cloud) {
+  int inward = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    size_t lo = 0, hi = 0;
+    for (size_t i = 1; i < cloud.points.size(); ++i) {
+      if (cloud.points[i][axis] < cloud.points[lo][axis]) lo = i;
+      if (cloud.points[i][axis] > cloud.points[hi][axis]) hi = i;
+    }
+    inward += cloud.normals[lo][axis] > 0;
+    inward += cloud.normals[hi][axis] < 0;
+  }
+  return inward >= 5;
+}
+
 }  // namespace
 
 // point_set { "file" feature_size h sphere_radius f precision e normals file|estimate
@@ -92,6 +108,11 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
     p.open_surface = true;
     args.warn(file + ": its normals do not enclose a volume (mean normal length " + num(mean_normal) +
               "): rendered as an open surface, not a solid");
+  } else if (normals_point_inward(cloud)) {
+    // A closed surface seen with inward normals is the complement of the solid: from outside,
+    // every ray would start "inside" it and nothing would show.
+    for (Vec3& n : cloud.normals) n = -n;
+    args.warn(file + ": its normals point inward; flipped them");
   }
 
   if (p.h > 0) {
