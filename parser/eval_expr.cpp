@@ -20,6 +20,24 @@ void require_numeric(const Value& v, const FileLoc& loc, const std::string& op) 
     throw_error(loc, "expected a float or vector operand of '" + op + "', found " + kind_name(v.kind));
 }
 
+constexpr size_t kMaxStringLength = 1000000;
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";  // not glibc's "-nan" for sqrt(-1)
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A float argument that must be a whole number in lo..hi (a NaN or huge value would make the
+// int conversion undefined, a huge str() precision would print gigabytes).
+int int_arg(double v, int lo, int hi, const FileLoc& loc, const std::string& what) {
+  if (!(v >= lo && v <= hi))
+    throw_error(loc, what + " must be a finite number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi) + ", found " + format_number(v));
+  return static_cast<int>(v);
+}
+
 double apply_op(const std::string& op, double a, double b) {
   if (op == "+") return a + b;
   if (op == "-") return a - b;
@@ -88,6 +106,7 @@ std::string Evaluator::eval_string(const Expr& e) {
 }
 
 Value Evaluator::eval(const Expr& e) {
+  const EvalDepthGuard guard(*this, e.loc);
   switch (e.kind) {
     case ExprKind::Number:
       return Value::number(e.number);
@@ -312,12 +331,17 @@ Value Evaluator::eval_call(const Expr& e) {
   if (n == "concat") {
     want(1, 1000);
     std::string s;
-    for (const auto& a : e.args) s += eval_string(*a);
+    for (const auto& a : e.args) {
+      s += eval_string(*a);
+      if (s.size() > kMaxStringLength)
+        throw_error(e.loc, "concat() result longer than " + std::to_string(kMaxStringLength) + " characters");
+    }
     return Value::string(s);
   }
   if (n == "chr") {
     want(1, 1);
-    return Value::string(std::string(1, static_cast<char>(static_cast<int>(f(0)))));
+    const int code = int_arg(f(0), 0, 255, e.args[0]->loc, "chr() character code");
+    return Value::string(std::string(1, static_cast<char>(code)));
   }
   if (n == "val") {
     want(1, 1);
@@ -326,8 +350,10 @@ Value Evaluator::eval_call(const Expr& e) {
   if (n == "str") {
     want(3, 3);
     const double value = f(0);
-    const int width = static_cast<int>(f(1)), prec = static_cast<int>(f(2));
-    char buf[128];
+    // POV-Ray-like bounds; the longest result is then about 310 digits + 100 decimals.
+    const int width = int_arg(f(1), -100, 100, e.args[1]->loc, "str() width");
+    const int prec = int_arg(f(2), -100, 100, e.args[2]->loc, "str() precision");
+    char buf[512];
     if (prec < 0)
       std::snprintf(buf, sizeof buf, width < 0 ? "%0*g" : "%*g", std::abs(width), value);
     else

@@ -147,7 +147,7 @@ std::shared_ptr<const Interior> Evaluator::eval_interior(const Block& b, const I
         throw_error(it.loc, std::string("expected an interior identifier, found ") + kind_name(v.kind));
       *in = *v.interior;
     } else if (it.word == "ior") {
-      const double ior = eval_float(*it.args[0]);
+      const double ior = require_finite(eval_float(*it.args[0]), it.args[0]->loc, "ior");
       if (ior <= 0) throw_error(it.args[0]->loc, "ior must be positive");
       in->ior = ior;
     } else {

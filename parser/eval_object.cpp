@@ -1,5 +1,7 @@
 // Objects: primitives (arguments per the shape registry), CSG, object { Name }, light_source,
 // and the modifiers they share (transforms, texture, interior, flags).
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "parser/evaluator.h"
@@ -10,10 +12,11 @@ namespace pss {
 Transform Evaluator::eval_transform(const Item& it) {
   const Expr& arg = *it.args[0];
   try {
-    if (it.word == "translate") return Transform::translate(eval_vec3(arg));
-    if (it.word == "rotate") return Transform::rotate(eval_vec3(arg));
+    const std::string what = "'" + it.word + "' value";
+    if (it.word == "translate") return Transform::translate(require_finite(eval_vec3(arg), arg.loc, what));
+    if (it.word == "rotate") return Transform::rotate(require_finite(eval_vec3(arg), arg.loc, what));
     if (it.word == "scale") {
-      Vec3 s = eval_vec3(arg);
+      Vec3 s = require_finite(eval_vec3(arg), arg.loc, what);
       // POV-Ray turns a zero scale component into 1 with a warning rather than failing.
       for (int i = 0; i < 3; ++i)
         if (s[i] == 0) {
@@ -26,6 +29,7 @@ Transform Evaluator::eval_transform(const Item& it) {
     const Value v = eval(arg);
     if (v.kind != ValueKind::Vector || v.v.size() != 12)
       throw_error(arg.loc, "'matrix' needs 12 values");
+    for (double x : v.v) require_finite(x, arg.loc, what);
     return Transform::from_pov_matrix(v.v.data());
   } catch (const std::invalid_argument& e) {
     throw_error(arg.loc, std::string("'") + it.word + "': " + e.what());
@@ -152,11 +156,12 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_light(const Block& b) {
   d->loc = b.loc;
   d->keyword = b.word;
   Light& l = d->light;
-  l.position = eval_vec3(*b.positional[0]);
+  l.position = require_finite(eval_vec3(*b.positional[0]), b.positional[0]->loc, "light_source position");
   walk(b.items, [&](const Item& it) {
     const std::string& w = it.word;
     if (it.kind == ItemKind::Expr) {
-      l.color = eval_color(*it.args[0]).rgb;  // only rgb matters for a light
+      l.color = require_finite(eval_color(*it.args[0]).rgb, it.args[0]->loc,
+                               "light_source colour");  // only rgb matters for a light
     } else if (w == "fade_distance") {
       l.fade_distance = eval_float(*it.args[0]);
     } else if (w == "fade_power") {
@@ -164,12 +169,23 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_light(const Block& b) {
     } else if (w == "shadowless") {
       l.shadowless = true;
     } else if (w == "area_light") {
-      l.axis1 = eval_vec3(*it.args[0]);
-      l.axis2 = eval_vec3(*it.args[1]);
-      const double n1 = eval_float(*it.args[2]), n2 = eval_float(*it.args[3]);
-      if (n1 < 1 || n2 < 1) throw_error(it.args[n1 < 1 ? 2 : 3]->loc, "area_light sizes must be at least 1");
-      l.size1 = static_cast<int>(n1);
-      l.size2 = static_cast<int>(n2);
+      l.axis1 = require_finite(eval_vec3(*it.args[0]), it.args[0]->loc, "area_light axis");
+      l.axis2 = require_finite(eval_vec3(*it.args[1]), it.args[1]->loc, "area_light axis");
+      // Sizes are truncated as in POV-Ray; the bound keeps the grid (n1*n2 shadow rays per
+      // hit) affordable and the int conversion defined (NaN fails the test too).
+      int sizes[2];
+      for (int k = 0; k < 2; ++k) {
+        const Expr& a = *it.args[static_cast<size_t>(2 + k)];
+        const double n = eval_float(a);
+        if (!(n >= 1 && n < 257)) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%g", std::isnan(n) ? std::fabs(n) : n);  // "nan", not "-nan"
+          throw_error(a.loc, std::string("area_light sizes must be finite numbers from 1 to 256, found ") + buf);
+        }
+        sizes[k] = static_cast<int>(n);
+      }
+      l.size1 = sizes[0];
+      l.size2 = sizes[1];
     } else if (w == "adaptive") {
       eval_float(*it.args[0]);  // the full grid is always sampled, which adaptive 100 means
     } else if (w == "jitter" || w == "circular" || w == "orient") {

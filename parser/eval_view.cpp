@@ -16,21 +16,24 @@ Camera Evaluator::eval_camera(const Block& b) {
   std::optional<double> angle;
   FileLoc angle_loc, look_at_loc;
   std::vector<Transform> xfs;
+  auto fin = [&](const Item& it, const char* what) {
+    return require_finite(eval_vec3(*it.args[0]), it.args[0]->loc, what);
+  };
   walk(b.items, [&](const Item& it) {
     const std::string& w = it.word;
     if (w == "perspective") c.type = Camera::Type::Perspective;
     else if (w == "orthographic") c.type = Camera::Type::Orthographic;
-    else if (w == "location") location = eval_vec3(*it.args[0]);
+    else if (w == "location") location = fin(it, "camera location");
     else if (w == "look_at") {
-      look_at = eval_vec3(*it.args[0]);
+      look_at = fin(it, "camera look_at");
       look_at_loc = it.loc;
     } else if (w == "angle") {
-      angle = eval_float(*it.args[0]);
+      angle = require_finite(eval_float(*it.args[0]), it.args[0]->loc, "camera angle");
       angle_loc = it.args[0]->loc;
-    } else if (w == "right") right = eval_vec3(*it.args[0]);
-    else if (w == "up") up = eval_vec3(*it.args[0]);
-    else if (w == "sky") sky = eval_vec3(*it.args[0]);
-    else if (w == "direction") direction = eval_vec3(*it.args[0]);
+    } else if (w == "right") right = fin(it, "camera right");
+    else if (w == "up") up = fin(it, "camera up");
+    else if (w == "sky") sky = fin(it, "camera sky");
+    else if (w == "direction") direction = fin(it, "camera direction");
     else if (w == "translate" || w == "rotate" || w == "scale" || w == "matrix") xfs.push_back(eval_transform(it));
     else not_allowed(it, "camera");
   });
@@ -96,17 +99,17 @@ void Evaluator::eval_globals(const Block& b) {
     const std::string& w = it.word;
     if (w == "max_trace_level") {
       const double n = eval_float(*it.args[0]);
-      if (n < 1 || n > 256) throw_error(it.args[0]->loc, "max_trace_level must be between 1 and 256");
+      if (!(n >= 1 && n <= 256)) throw_error(it.args[0]->loc, "max_trace_level must be between 1 and 256");
       g.max_trace_level = static_cast<int>(n);
     } else if (w == "adc_bailout") {
-      g.adc_bailout = eval_float(*it.args[0]);
+      g.adc_bailout = require_finite(eval_float(*it.args[0]), it.args[0]->loc, "adc_bailout");
     } else if (w == "assumed_gamma") {
       const double ga = eval_float(*it.args[0]);
-      if (ga <= 0) throw_error(it.args[0]->loc, "assumed_gamma must be positive");
+      if (!(ga > 0 && std::isfinite(ga))) throw_error(it.args[0]->loc, "assumed_gamma must be positive and finite");
       g.assumed_gamma = ga;
       assumed_gamma_given_ = true;
     } else if (w == "ambient_light") {
-      g.ambient_light = eval_rgb_or_float(*it.args[0]);
+      g.ambient_light = require_finite(eval_rgb_or_float(*it.args[0]), it.args[0]->loc, "ambient_light");
     } else {
       not_allowed(it, "global_settings");
     }

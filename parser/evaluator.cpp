@@ -2,6 +2,7 @@
 // #include, #version bookkeeping, and the top-level statements.
 #include "parser/evaluator.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -17,6 +18,7 @@ namespace {
 
 constexpr int kMaxLoopIterations = 100000;
 constexpr size_t kMaxIncludeDepth = 64;
+constexpr int kMaxEvalDepth = 4000;
 
 std::string folder_of(const std::string& path) {
   const std::string f = std::filesystem::path(path).parent_path().string();
@@ -24,6 +26,32 @@ std::string folder_of(const std::string& path) {
 }
 
 }  // namespace
+
+Evaluator::EvalDepthGuard::EvalDepthGuard(Evaluator& e, const FileLoc& loc) : ev(e) {
+  if (ev.eval_depth_ >= kMaxEvalDepth)
+    throw_error(loc, "nesting too deep while evaluating (limit " + std::to_string(kMaxEvalDepth) +
+                         " levels, counting macro calls and include files)");
+  ++ev.eval_depth_;
+}
+
+void Evaluator::count_work(const FileLoc& loc) {
+  if (++work_ > options_.max_loop_work)
+    throw_error(loc, "scene exceeded " + std::to_string(options_.max_loop_work) +
+                         " loop iterations and macro calls in total");
+}
+
+double Evaluator::require_finite(double v, const FileLoc& loc, const std::string& what) {
+  if (!std::isfinite(v)) throw_error(loc, what + " must be finite");
+  return v;
+}
+Vec3 Evaluator::require_finite(const Vec3& v, const FileLoc& loc, const std::string& what) {
+  if (!v.allFinite()) throw_error(loc, what + " must be finite");
+  return v;
+}
+RGB Evaluator::require_finite(const RGB& v, const FileLoc& loc, const std::string& what) {
+  if (!v.allFinite()) throw_error(loc, what + " must be finite");
+  return v;
+}
 
 void Evaluator::warn(const FileLoc& loc, const std::string& message) {
   desc_.warnings.push_back(format_warning(loc, message));
@@ -65,6 +93,7 @@ const Value* Evaluator::lookup(const std::string& name) const {
 // Every item list goes through walk: directives run here, everything else goes to fn.
 void Evaluator::walk(const std::vector<Item>& items, const ItemFn& fn) {
   for (const Item& it : items) {
+    const EvalDepthGuard guard(*this, it.loc);
     switch (it.kind) {
       case ItemKind::Expr:
       case ItemKind::Keyword:
@@ -104,6 +133,7 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       while (eval_float(*it.args[0]) != 0) {
         if (++n > kMaxLoopIterations)
           throw_error(it.loc, "#while loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
+        count_work(it.loc);
         walk(it.body, fn);
       }
       break;
@@ -116,6 +146,7 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       for (double i = start; step > 0 ? i <= end : i >= end;) {
         if (++n > kMaxLoopIterations)
           throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
+        count_work(it.loc);
         scopes_.back()[it.word] = Value::number(i);
         walk(it.body, fn);
         const Value* cur = lookup(it.word);
@@ -189,6 +220,7 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
                          std::to_string(args.size()));
   if (macro_depth_ >= kMaxMacroDepth)
     throw_error(loc, "too many nested macro calls (limit " + std::to_string(kMaxMacroDepth) + ")");
+  count_work(loc);
   std::map<std::string, Value> frame;
   for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = eval(*args[i]);  // by value
   auto key = std::make_tuple(&macro, static_cast<int>(ctx), shape);

@@ -66,6 +66,20 @@ class Evaluator {
   // Macro bodies parsed per calling context: (macro, context, shape keyword) -> items.
   std::map<std::tuple<const Item*, int, std::string>, std::vector<Item>> macro_trees_;
   int macro_depth_ = 0;
+  // The parser bounds one tree's nesting; macro calls and includes stack trees, so the walk
+  // keeps its own bound (errors instead of stack overflow) across all of them.
+  int eval_depth_ = 0;
+  // Loop iterations and macro calls of the whole scene: nested loops would otherwise multiply
+  // their per-loop limits.
+  long long work_ = 0;
+  void count_work(const FileLoc& loc);
+  struct EvalDepthGuard {
+    Evaluator& ev;
+    EvalDepthGuard(Evaluator& e, const FileLoc& loc);
+    ~EvalDepthGuard() { --ev.eval_depth_; }
+    EvalDepthGuard(const EvalDepthGuard&) = delete;
+    EvalDepthGuard& operator=(const EvalDepthGuard&) = delete;
+  };
 
   // ---- items (evaluator.cpp)
   void walk(const std::vector<Item>& items, const ItemFn& fn);
@@ -101,6 +115,12 @@ class Evaluator {
   Camera eval_camera(const Block& b);
   Color eval_background(const Block& b);
   void eval_globals(const Block& b);
+
+  // A value used where a finite number is needed (1/0 alone is fine, as in POV-Ray):
+  // "<what> must be finite" at loc otherwise. Returns the value.
+  static double require_finite(double v, const FileLoc& loc, const std::string& what);
+  static Vec3 require_finite(const Vec3& v, const FileLoc& loc, const std::string& what);
+  static RGB require_finite(const RGB& v, const FileLoc& loc, const std::string& what);
 
   [[noreturn]] void not_allowed(const Item& it, const std::string& owner);
 };

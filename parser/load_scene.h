@@ -15,6 +15,8 @@ struct ParseOptions {
   // What the image_width / image_height keywords read (the render size, +W +H).
   int image_width = 320;
   int image_height = 240;
+  // Loop iterations plus macro calls the whole scene may run (nested loops multiply).
+  long long max_loop_work = 10000000;
 };
 
 // Both throw SceneError (what() = "file:line:col: error: message", the line, a caret line).

@@ -46,6 +46,7 @@ bool Parser::starts_expression(const BodyCtx& bc) const {
 ExprPtr Parser::expr() {
   ExprPtr cond = binary(1);
   if (!cur().is_punct("?")) return cond;
+  const DepthGuard guard(*this);  // a ? b : c ? d : ... nests to the right
   auto e = std::make_unique<Expr>();
   e->kind = ExprKind::Ternary;
   e->loc = cur().loc;
@@ -91,6 +92,7 @@ ExprPtr Parser::binary(int min_prec) {
 // unary -> ('-' | '+' | '!') unary | postfix
 ExprPtr Parser::unary() {
   if (cur().is_punct("-") || cur().is_punct("+") || cur().is_punct("!")) {
+    const DepthGuard guard(*this);
     auto e = std::make_unique<Expr>();
     e->kind = ExprKind::Unary;
     e->loc = cur().loc;
@@ -120,6 +122,7 @@ ExprPtr Parser::postfix() {
 
 // primary -> number | string | '(' expr ')' | vector | colour | word ['(' args ')']
 ExprPtr Parser::primary() {
+  const DepthGuard guard(*this);  // ( < and calls nest through here
   const Token& t = cur();
   auto e = std::make_unique<Expr>();
   e->loc = t.loc;

@@ -82,6 +82,7 @@ std::vector<Item> Parser::file() {
 
 // items -> { item }, up to '}', end of file, #end, #else or #elseif
 void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
+  const DepthGuard guard(*this);
   while (!ends_item_list(cur())) item(bc, out);
 }
 

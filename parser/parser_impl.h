@@ -33,6 +33,23 @@ class Parser {
   const std::vector<Token>& toks_;
   size_t pos_ = 0;
   bool in_vector_ = false;  // a bare '>' closes the vector instead of comparing
+  int depth_ = 0;           // nesting of blocks, directives and expressions being parsed
+
+  // Bounds the recursion (so deep input gives an error, not a stack overflow); the evaluator
+  // and builder follow the tree, so this bounds them too.
+  static constexpr int kMaxNesting = 1000;
+  struct DepthGuard {
+    Parser& p;
+    explicit DepthGuard(Parser& parser) : p(parser) {
+      if (++p.depth_ > kMaxNesting) {
+        --p.depth_;
+        throw_error(p.cur().loc, "nesting too deep (limit " + std::to_string(kMaxNesting) + ")");
+      }
+    }
+    ~DepthGuard() { --p.depth_; }
+    DepthGuard(const DepthGuard&) = delete;
+    DepthGuard& operator=(const DepthGuard&) = delete;
+  };
 
   // ---- token helpers
   const Token& cur() const { return toks_[pos_]; }

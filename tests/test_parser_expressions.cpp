@@ -82,8 +82,9 @@ TEST_CASE("parser expressions: functions") {
 }
 
 TEST_CASE("parser expressions: division by zero renders, with a warning") {
-  Scene s = load37("light_source { <1/0, 0, 0>, rgb 1 }\n");
-  CHECK(std::isinf(s.lights[0].position.x()));
+  // (A light at infinity is an error since positions must be finite; test the value itself.)
+  Scene s = load37("#declare V = 1/0;\n#if (V > 1e308) sphere { 0, 1 } #end\n");
+  CHECK(s.objects.size() == 1);
   REQUIRE(s.warnings.size() == 1);
-  CHECK(s.warnings[0] == "t.pss:3:18: warning: divide by zero");
+  CHECK(s.warnings[0] == "t.pss:3:15: warning: divide by zero");
 }
