@@ -18,7 +18,7 @@ namespace {
 
 constexpr int kMaxLoopIterations = 100000;
 constexpr size_t kMaxIncludeDepth = 64;
-constexpr int kMaxEvalDepth = 4000;
+constexpr int kMaxEvalDepth = 1024;
 
 std::string folder_of(const std::string& path) {
   const std::string f = std::filesystem::path(path).parent_path().string();

@@ -37,7 +37,7 @@ class Parser {
 
   // Bounds the recursion (so deep input gives an error, not a stack overflow); the evaluator
   // and builder follow the tree, so this bounds them too.
-  static constexpr int kMaxNesting = 1000;
+  static constexpr int kMaxNesting = 256;  // deep enough for hand-written scenes, and safe for an 8 MB stack under ASan
   struct DepthGuard {
     Parser& p;
     explicit DepthGuard(Parser& parser) : p(parser) {

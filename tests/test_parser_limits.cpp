@@ -18,29 +18,29 @@ std::string repeat(const std::string& s, int n) {
 }  // namespace
 
 TEST_CASE("parser limits: nesting too deep is an error, not a stack overflow") {
-  // One level per line; the error is at the token that would open level 1001.
-  CHECK(error_of(repeat("union {\n", 1100)) ==
-        "scene.pss:1001:1: error: nesting too deep (limit 1000)\n"
+  // One level per line; the error is at the token that would open level 257.
+  CHECK(error_of(repeat("union {\n", 300)) ==
+        "scene.pss:257:1: error: nesting too deep (limit 256)\n"
         "union {\n"
         "^");
-  CHECK(error_of(repeat("#if (1)\n", 1100)) ==
-        "scene.pss:999:6: error: nesting too deep (limit 1000)\n"
+  CHECK(error_of(repeat("#if (1)\n", 300)) ==
+        "scene.pss:255:6: error: nesting too deep (limit 256)\n"
         "#if (1)\n"
         "     ^");
-  const std::string parens = "#declare X = " + repeat("(", 1100) + "1" + repeat(")", 1100) + ";";
+  const std::string parens = "#declare X = " + repeat("(", 300) + "1" + repeat(")", 300) + ";";
   CHECK(error_of(parens) ==
-        "scene.pss:1:1013: error: nesting too deep (limit 1000)\n" + parens + "\n" +
-            std::string(1012, ' ') + "^");
-  const std::string minus = "#declare X = " + repeat("-", 1100) + "1;";
+        "scene.pss:1:269: error: nesting too deep (limit 256)\n" + parens + "\n" +
+            std::string(268, ' ') + "^");
+  const std::string minus = "#declare X = " + repeat("-", 300) + "1;";
   CHECK(error_of(minus) ==
-        "scene.pss:1:1013: error: nesting too deep (limit 1000)\n" + minus + "\n" +
-            std::string(1012, ' ') + "^");
+        "scene.pss:1:269: error: nesting too deep (limit 256)\n" + minus + "\n" +
+            std::string(268, ' ') + "^");
   // Just under the limit still loads.
-  CHECK(error_of(scene37("#declare X = " + repeat("(", 900) + "1" + repeat(")", 900) + ";")).empty());
+  CHECK(error_of(scene37("#declare X = " + repeat("(", 200) + "1" + repeat(")", 200) + ";")).empty());
   // Macro bodies are parsed on their own; the evaluator bounds the stacked depth.
   CHECK(error_of("#macro M(N)\n" + repeat("#if (1) ", 30) + "M(N + 1) " + repeat("#end ", 30) +
                  "\n#end\nM(0)")
-            .find("error: nesting too deep while evaluating (limit 4000 levels, counting macro "
+            .find("error: nesting too deep while evaluating (limit 1024 levels, counting macro "
                   "calls and include files)") != std::string::npos);
 }
 
