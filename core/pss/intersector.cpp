@@ -257,6 +257,15 @@ bool PssIntersector::find_missing(const Ray& ray, const std::vector<Segment>& se
   return false;
 }
 
+int PssIntersector::centre_roots(const Ray& ray, const Segment& seg, LocalSurface& centre, double& a,
+                                 double& b, double roots[2], TraceStats& stats) const {
+  centre = centre_fit(seg.ball, stats);
+  if (!centre.valid()) return 0;
+  double c;
+  centre.ray_quadratic(ray.at(seg.t0), ray.dir, a, b, c);
+  return quadratic_roots_in(a, b, c, 0, seg.t1 - seg.t0, roots);
+}
+
 bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only,
                            std::vector<LocalCrossing>* out, TraceStats& stats) const {
   double tb0, tb1;
@@ -280,12 +289,9 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
   for (const Segment& seg : segs) {
     // Past the range and past the first crossing: nothing left that can change the answer.
     if (seg.t0 > need_to && seg.t0 > first_t) break;
-    const LocalSurface centre = centre_fit(seg.ball, stats);
-    if (!centre.valid()) continue;
-    double a, b, c, roots[2];
-    const Vec3 x0 = ray.at(seg.t0);
-    centre.ray_quadratic(x0, ray.dir, a, b, c);
-    const int n = quadratic_roots_in(a, b, c, 0, seg.t1 - seg.t0, roots);
+    LocalSurface centre;
+    double a, b, roots[2];
+    const int n = centre_roots(ray, seg, centre, a, b, roots, stats);
     bool tried = false;
     for (int i = 0; i < n; ++i) {
       const double r = seg.t0 + roots[i];
@@ -412,12 +418,9 @@ bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, TraceSta
     }
   }
   for (const Segment& seg : segs) {
-    const LocalSurface centre = centre_fit(seg.ball, stats);
-    if (!centre.valid()) continue;
-    double a, b, c, roots[2];
-    const Vec3 x0 = ray.at(seg.t0);
-    centre.ray_quadratic(x0, ray.dir, a, b, c);
-    const int n = quadratic_roots_in(a, b, c, 0, seg.t1 - seg.t0, roots);
+    LocalSurface centre;
+    double a, b, roots[2];
+    const int n = centre_roots(ray, seg, centre, a, b, roots, stats);
     if (n > 0) ++stats.pss_balls_tried;
     for (int i = 0; i < n; ++i) {
       if (seg.t0 + roots[i] < skip_to && (2 * a * roots[i] + b > 0) == skip_exiting) continue;

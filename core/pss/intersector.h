@@ -75,6 +75,10 @@ class PssIntersector {
   // Balls met by the ray within [t0, t1], with exact segments clipped to it.
   void segments(const Ray& ray, double t0, double t1, std::vector<Segment>& out) const;
   LocalSurface centre_fit(uint32_t ball, TraceStats& stats) const;
+  // Roots (offsets from seg.t0, within the segment) of the ray with the ball's cached centre
+  // polynomial, whose ray quadratic is a t^2 + b t + c; 0 when the centre fit is invalid.
+  int centre_roots(const Ray& ray, const Segment& seg, LocalSurface& centre, double& a, double& b,
+                   double roots[2], TraceStats& stats) const;
   // Makes the per-thread neighbourhood hold exactly the ball's neighbours.
   void ball_neighbours(uint32_t ball) const;
   // Iterates from t_start inside seg; on convergence fills `hit` and returns true.
