@@ -97,13 +97,12 @@ TEST_CASE("bunny primary rays: every hit within 1e-6 h of its projection, no pin
   CHECK(not_alternating == 0);
   CHECK(pinholes == 0);
   // Every projection counts, including those of balls that gave no hit (see intersector.h).
-  // Measured 3.2 at 1e-6 h: the first guess from the cached centre polynomials is ~5e-3 h
-  // off and each projection gains 30-100x (two projections, then the secant), so most hits
-  // take three. The issue asks for <= 3; kept visible here without failing the suite.
-  CHECK(mean <= 3.4);
+  // Measured 2.26 here (2.29 at 640 x 480): the polynomials carry the MLS surface's own
+  // slope (mls_projection.cpp), so most hits converge on the second projection.
+  CHECK(mean <= 3.0);
 }
 
-TEST_CASE("bunny mean projections per hit <= 3 at 1e-6 h (not met: 3.2)" * doctest::may_fail()) {
+TEST_CASE("bunny mean projections per hit <= 3 at 1e-6 h, over a grid of the whole box") {
   const PointSetShape& s = bunny();
   const AABB box = cloud_box(s);
   ThreadContext ctx;
@@ -116,7 +115,9 @@ TEST_CASE("bunny mean projections per hit <= 3 at 1e-6 h (not met: 3.2)" * docte
       s.intersect({o, Vec3(0, 0, -1)}, 0, kInfinity, out, ctx);
     }
   REQUIRE(ctx.stats.pss_hits > 0);
-  CHECK(double(ctx.stats.pss_projections) / double(ctx.stats.pss_hits) <= 3.0);
+  const double mean = double(ctx.stats.pss_projections) / double(ctx.stats.pss_hits);
+  MESSAGE("bunny 40x40 over the box: projections per hit " << mean);
+  CHECK(mean <= 3.0);
 }
 
 TEST_CASE("bunny random rays: crossings alternate and agree with inside() in between") {

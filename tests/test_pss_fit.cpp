@@ -122,6 +122,39 @@ TEST_CASE("APSS reproduces a sphere exactly; MLS within its known bias") {
   }
 }
 
+TEST_CASE("MLS normal is the normal of the MLS surface, not of the fitted polynomial") {
+  // A wavy height field (wavelength 4 h) that a quadratic cannot follow: the fitted
+  // polynomial's own slope differs from the slope of the surface rho traces out, because the
+  // fit changes with its weight centre. The fit's normal (and linear terms) include that
+  // change; compare with the normal of the surface itself, from projections of nearby points.
+  const double h = 0.03, k = 2 * M_PI / (4 * h), amp = 0.2 * h;
+  auto f = [&](double x, double y) { return amp * std::sin(k * x) * std::cos(0.7 * k * y); };
+  auto g = [&](double x, double y) {
+    return std::pair{amp * k * std::cos(k * x) * std::cos(0.7 * k * y), -0.7 * amp * k * std::sin(k * x) * std::sin(0.7 * k * y)};
+  };
+  Fixture fx(test::height_field(40, 0.01, f, g), make_params(h, ProjectionKind::mls));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.1, 0.1), dz(-0.3 * h, 0.3 * h);
+  double worst = 0, worst_value = 0;
+  for (int i = 0; i < 100; ++i) {
+    const LocalSurface fit = fx.proj->fit(Vec3(u(rng), u(rng), dz(rng)));
+    REQUIRE(fit.valid());
+    const Vec3 p = fit.projected;
+    const double d = 0.01 * h;
+    const Vec3 tu = fx.proj->project(p + d * fit.u) - fx.proj->project(p - d * fit.u);
+    const Vec3 tv = fx.proj->project(p + d * fit.v) - fx.proj->project(p - d * fit.v);
+    const Vec3 surface_normal = tu.cross(tv).normalized();
+    worst = std::max(worst, std::acos(std::min(1.0, std::abs(surface_normal.dot(fit.normal)))));
+    // The polynomial still passes through rho: its height there is the projection.
+    worst_value = std::max(worst_value, std::abs((p - fit.origin).dot(fit.n) - fit.c[0]));
+  }
+  MESSAGE("worst angle between the fit's normal and the MLS surface's: " << worst << " rad");
+  // Measured 1.2e-3 rad (the plane's own motion, left out, is second order); without the
+  // correction the polynomial's own normal is up to 0.116 rad off here.
+  CHECK(worst < 5e-3);
+  CHECK(worst_value < 1e-15);
+}
+
 TEST_CASE("a fit far from the points is invalid") {
   PointCloud ico = test::icosphere(3);
   Fixture f(ico, make_params(0.2, ProjectionKind::mls));

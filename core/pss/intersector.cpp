@@ -94,20 +94,19 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, TraceStats& stats) const 
       ball,
       [&] {
         ball_neighbours(ball);
-        return projector_.fit(centres_[ball], tls.nb, nullptr);
+        return projector_.fit(centres_[ball], tls.nb);
       },
       hit);
   ++(hit ? stats.pss_cache_hits : stats.pss_cache_misses);
   return fit;
 }
 
-bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurface& start, double t_start,
-                           LocalCrossing& hit, TraceStats& stats) const {
+bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit,
+                           TraceStats& stats) const {
   Scratch& s = tls;
   ball_neighbours(seg.ball);
   const double eps = params_.eps();
   double t = t_start;
-  LocalSurface prev = start;
   // The latest iterates on either side of the surface (f = offset > 0 outside, < 0 inside):
   // once both exist they bracket a root of the continuous f(t), and every later iterate is
   // kept inside the bracket, so the iteration cannot cycle.
@@ -123,7 +122,7 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
   int limit = params_.max_iterations;
   while (proj < limit) {
     const Vec3 x = ray.at(t);
-    const LocalSurface fit = projector_.fit(x, s.nb, &prev);
+    const LocalSurface fit = projector_.fit(x, s.nb);
     ++proj;
     ++stats.pss_projections;
     if (!fit.valid()) break;
@@ -176,7 +175,6 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
       }
     }
     t = tn;
-    prev = fit;
   }
   if (!converged) {
     // Only a ball that used up its iterations is stalled; one whose iterate left it (or left
@@ -195,7 +193,7 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, const LocalSurfac
 }
 
 void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg,
-                                  double& r, LocalSurface& start, TraceStats& stats) const {
+                                  double& r, TraceStats& stats) const {
   const Vec3 x0 = ray.at(r);
   uint32_t best = seg.ball;
   double best_d2 = (centres_[seg.ball] - x0).squaredNorm();
@@ -214,7 +212,6 @@ void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& se
   const int n = quadratic_roots_in(a, b, c, seg.t0 - r, seg.t1 - r, roots);
   if (n == 0) return;
   r += (n == 2 && std::abs(roots[1]) < std::abs(roots[0])) ? roots[1] : roots[0];
-  start = near;
 }
 
 bool PssIntersector::find_missing(const Ray& ray, const std::vector<Segment>& segs, double lo, double hi,
@@ -250,8 +247,7 @@ bool PssIntersector::find_missing(const Ray& ray, const std::vector<Segment>& se
                  std::min(std::max(sa.t1, sb.t1), hi - gap), 0};
     if (!(span.t0 < span.t1)) continue;
     const double t_start = std::clamp(0.5 * (probes[k].t + probes[k + 1].t), span.t0, span.t1);
-    const LocalSurface start = centre_fit(span.ball, stats);
-    if (solve(ray, span, start, t_start, hit, stats) && hit.entering == entering && hit.t > lo && hit.t < hi)
+    if (solve(ray, span, t_start, hit, stats) && hit.entering == entering && hit.t > lo && hit.t < hi)
       return true;
   }
   return false;
@@ -303,9 +299,8 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
       tried = true;
       LocalCrossing hit;
       double r0 = r;
-      LocalSurface start = centre;
-      refine_start(ray, segs, seg, r0, start, stats);
-      if (solve(ray, seg, start, r0, hit, stats)) {
+      refine_start(ray, segs, seg, r0, stats);
+      if (solve(ray, seg, r0, hit, stats)) {
         found.push_back(hit);
         first_t = std::min(first_t, hit.t);
       }
@@ -426,9 +421,8 @@ bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, TraceSta
       if (seg.t0 + roots[i] < skip_to && (2 * a * roots[i] + b > 0) == skip_exiting) continue;
       LocalCrossing hit;
       double r0 = seg.t0 + roots[i];
-      LocalSurface start = centre;
-      refine_start(ray, segs, seg, r0, start, stats);
-      if (solve(ray, seg, start, r0, hit, stats) && hit.t > tmin && hit.t < tmax) return true;
+      refine_start(ray, segs, seg, r0, stats);
+      if (solve(ray, seg, r0, hit, stats) && hit.t > tmin && hit.t < tmax) return true;
     }
   }
   return false;

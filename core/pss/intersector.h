@@ -82,13 +82,12 @@ class PssIntersector {
   // Makes the per-thread neighbourhood hold exactly the ball's neighbours.
   void ball_neighbours(uint32_t ball) const;
   // Iterates from t_start inside seg; on convergence fills `hit` and returns true.
-  bool solve(const Ray& ray, const Segment& seg, const LocalSurface& start, double t_start,
-             LocalCrossing& hit, TraceStats& stats) const;
+  bool solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit, TraceStats& stats) const;
   // A better first guess than the root r of seg's centre fit: the root of the fit of the
   // crossed ball whose centre is nearest ray.at(r) (the centre polynomials are good near
   // their centre and err like distance^3 away from it). Costs cache lookups, no projection.
   void refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg, double& r,
-                    LocalSurface& start, TraceStats& stats) const;
+                    TraceStats& stats) const;
   // A crossing of the given orientation in (lo, hi) that the ball-by-ball search missed (it
   // broke the entry/exit alternation): where the cached centre polynomials of consecutive
   // crossed balls change sign along the ray, the iteration is started between them, over the

@@ -40,7 +40,7 @@ void tangent_frame(const Vec3& n, Vec3& u, Vec3& v) {
   v = n.cross(u);
 }
 
-LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurface* warm) const {
+LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   LocalSurface out;
   const double h = params_.h;
   // Convergence of the plane's fixed point: a small fraction of the projection epsilon, with
@@ -52,14 +52,10 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
   Vec3 q = xr, n = Vec3::UnitZ();
   bool have_n = false;
   // The plane iteration always starts from q = x (the paper's definition, which makes rho a
-  // function of x alone). A warm fit only lends its normal as the start vector of inverse
-  // iteration: starting q on the warm plane as well saves about one plane iteration but
-  // lands on a different fixed point where two sheets share a support (bunny: 609 hits up to
-  // 0.4 h from their own cold projection), so it is not done.
-  if (warm && warm->kind == LocalSurface::Kind::height) {
-    n = warm->n;
-    have_n = true;
-  }
+  // function of x alone). No warm start from an earlier fit: starting q on a nearby plane
+  // saves about one plane iteration but lands on a different fixed point where two sheets
+  // share a support (bunny: 609 hits up to 0.4 h from their own cold projection), and even
+  // lending only the normal to the first pass moved a few converged hits by up to 8e-4 h.
   const bool agreement = params_.normal_agreement > -1.25;
   const double agree_lo = params_.normal_agreement - 0.25, agree_span = 0.5;
 
@@ -67,6 +63,9 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
   // Weights of the last plane pass, reused by the polynomial pass: its centre differs from
   // the final q by less than tol, and exp() is the largest single cost of a projection.
   thread_local std::vector<double> ws;
+  // ... and their derivatives with respect to d2 = |p_i - q|^2 (the normal-agreement factor
+  // held fixed), for the fit's derivative with respect to q (see below).
+  thread_local std::vector<double> wd;
   for (int it = 0; it < params_.max_plane_iterations; ++it) {
     if (!nb.covers(nb.anchor + q, params_.support())) {
       const Vec3 qa = nb.anchor + q;
@@ -76,6 +75,7 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
     }
     const size_t m = nb.points.size();
     ws.resize(m);
+    wd.resize(m);
     double W = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
     Vec3 s1 = Vec3::Zero(), sn = Vec3::Zero();
     int count = 0;
@@ -86,7 +86,8 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
         ws[i] = 0;
         continue;
       }
-      double w = weight(d2);
+      double dw;
+      double w = weight(d2, dw);
       if (agreement && it > 0) {
         // Not in the first pass: its normal is not yet this fit's own.
         const double a = (nb.normals[i].dot(n) - agree_lo) / agree_span;
@@ -94,9 +95,14 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
           ws[i] = 0;
           continue;
         }
-        if (a < 1) w *= a * a * (3 - 2 * a);
+        if (a < 1) {
+          const double f = a * a * (3 - 2 * a);
+          w *= f;
+          dw *= f;
+        }
       }
       ws[i] = w;
+      wd[i] = dw;
       W += w;
       s1 += w * r;
       sxx += w * r.x() * r.x();
@@ -179,17 +185,47 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
   if (!(W > 1e-300)) return out;
   Vec6 coef = Vec6::Zero();
   bool solved = false;
+  Eigen::LDLT<Mat6> ldlt;
   if (count >= 6) {
-    Eigen::LDLT<Mat6> ldlt(A);
+    ldlt.compute(A);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-13) {
       coef = ldlt.solve(bz);
       solved = coef.allFinite();
     }
   }
+  const double residual = std::sqrt(std::max(0.0, zz - coef.dot(bz)) / W);
   if (!solved) {
     // Too few or degenerate neighbours for a quadric: the plane alone (weighted mean height).
     coef.setZero();
     coef[0] = bz[0] / W;
+  } else {
+    // The MLS surface is not the polynomial: it is the set of the polynomials' values at
+    // their own weight centres, rho = q + g_q(0) n, and g_q changes with q through the
+    // weights. Its slope at rho is therefore dg_q(0)/dq = (the polynomial's own slope) plus
+    // the derivative of the weighted least-squares solution with respect to the weight
+    // centre, M^-1 sum_i (dw_i/dq) m_i r_i (r_i the residuals), taken with the plane held
+    // still (the plane's own motion changes the slope only to second order). On the bunny the
+    // polynomial's own normal is 0.04 rad (median) off the surface's; cutting the ray with
+    // the corrected polynomial converges in about one projection fewer, and the shading
+    // normal is the surface's own.
+    Vec6 e0 = Vec6::Zero();
+    e0[0] = 1;
+    const Vec6 y = ldlt.solve(e0);
+    double su = 0, sv = 0;
+    for (size_t i = 0; i < nb.points.size(); ++i) {
+      if (ws[i] == 0 || wd[i] == 0) continue;
+      const Vec3 r = nb.points[i] - q;
+      const double px = r.dot(u) * inv_h, py = r.dot(v) * inv_h, pz = r.dot(n);
+      const double xx = px * px, xy = px * py, yy = py * py;
+      const double ym = y[0] + y[1] * px + y[2] * py + y[3] * xx + y[4] * xy + y[5] * yy;
+      const double res = pz - (coef[0] + coef[1] * px + coef[2] * py + coef[3] * xx + coef[4] * xy + coef[5] * yy);
+      const double k = wd[i] * res * ym;
+      su += k * px;
+      sv += k * py;
+    }
+    // d(d_i^2)/dq along u is -2 (p_i - q).u = -2 h px_i; in units of h for the coefficient.
+    coef[1] += -2 * h * h * su;
+    coef[2] += -2 * h * h * sv;
   }
 
   out.kind = LocalSurface::Kind::height;
@@ -203,7 +239,7 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, const LocalSurf
   out.offset = s - coef[0];
   out.projected = out.origin + coef[0] * n;
   out.normal = (n - coef[1] * inv_h * u - coef[2] * inv_h * v).normalized();
-  out.residual = std::sqrt(std::max(0.0, zz - coef.dot(bz)) / W);
+  out.residual = residual;
   return out;
 }
 

@@ -12,7 +12,7 @@ class MlsProjector final : public Projector {
  public:
   using Projector::Projector;
   using Projector::fit;
-  LocalSurface fit(const Vec3& x, Neighbourhood& nb, const LocalSurface* warm) const override;
+  LocalSurface fit(const Vec3& x, Neighbourhood& nb) const override;
 };
 
 // An orthonormal tangent frame (u, v) for unit n, a fixed function of n.

@@ -36,7 +36,7 @@ void Projector::gather(const Vec3& centre, double radius, Neighbourhood& nb) con
 LocalSurface Projector::fit(const Vec3& x) const {
   static thread_local Neighbourhood nb;
   nb.radius = -1;
-  return fit(x, nb, nullptr);
+  return fit(x, nb);
 }
 
 std::unique_ptr<Projector> make_projector(const std::vector<Vec3>& points,

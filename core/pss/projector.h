@@ -38,11 +38,12 @@ class Projector {
             const PointKdTree& tree, const PssParams& params);
   virtual ~Projector() = default;
 
-  // The local surface fitted at x. `nb` holds neighbours gathered by the caller; the fit
-  // re-gathers into it when they do not cover its weight support. `warm` is an earlier fit near
-  // x to start from (MLS: its plane), or null. Returns kind == invalid where x has too few
-  // neighbours (outside the surface's support).
-  virtual LocalSurface fit(const Vec3& x, Neighbourhood& nb, const LocalSurface* warm) const = 0;
+  // The local surface fitted at x, a function of x alone (no warm start: where two sheets
+  // share a support a warm start can land on another fixed point, and the hit would not be
+  // within epsilon of its own projection). `nb` holds neighbours gathered by the caller; the
+  // fit re-gathers into it when they do not cover its weight support. Returns kind == invalid
+  // where x has too few neighbours (outside the surface's support).
+  virtual LocalSurface fit(const Vec3& x, Neighbourhood& nb) const = 0;
 
   // Convenience forms that gather their own neighbours.
   LocalSurface fit(const Vec3& x) const;
@@ -70,6 +71,24 @@ class Projector {
     }
     const double t = 1 - d2 / support2_;
     const double t2 = t * t;
+    return t2 * t2;
+  }
+  // The same weight and, in `slope`, its derivative with respect to d2 (for the derivative of
+  // a fit with respect to its weight centre).
+  double weight(double d2, double& slope) const {
+    if (d2 >= support2_) {
+      slope = 0;
+      return 0;
+    }
+    if (params_.weight == WeightKind::gaussian) {
+      const double u = d2 * inv_h2_;
+      const double e = std::exp(-u);
+      slope = (tail_ - e) * inv_h2_;
+      return e - tail_ * (tail_at_ - u);
+    }
+    const double t = 1 - d2 / support2_;
+    const double t2 = t * t;
+    slope = -4 * t2 * t / support2_;
     return t2 * t2;
   }
   double support2() const { return support2_; }
