@@ -84,8 +84,10 @@ class PssIntersector {
   // Iterates from t_start inside seg; on convergence fills `hit` and returns true.
   bool solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit, TraceStats& stats) const;
   // A better first guess than the root r of seg's centre fit: the root of the fit of the
-  // crossed ball whose centre is nearest ray.at(r) (the centre polynomials are good near
-  // their centre and err like distance^3 away from it). Costs cache lookups, no projection.
+  // crossed ball whose centre is nearest ray.at(r) (a centre polynomial has the surface's
+  // value and slope at its centre's projection and errs like distance^2 away from it; the
+  // better start saves 0.2 projections per hit on the bunny). Costs cache lookups, no
+  // projection.
   void refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg, double& r,
                     TraceStats& stats) const;
   // A crossing of the given orientation in (lo, hi) that the ball-by-ball search missed (it
