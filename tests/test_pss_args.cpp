@@ -66,6 +66,11 @@ std::string write_grid() {
   return path.string();
 }
 
+const PointSetShape* surface_of(const std::unique_ptr<Shape>& shape) {
+  auto* shared = dynamic_cast<const SharedPointSet*>(shape.get());
+  return shared ? &shared->surface() : nullptr;
+}
+
 std::string error_of(const FakeArgs& a) {
   try {
     make_point_set(a);
@@ -81,7 +86,7 @@ TEST_CASE("point_set defaults: h = 2.5 x spacing, Br 0.75 h, epsilon 1e-6 h, mls
   FakeArgs a;
   a.file = write_ico(true);
   auto shape = make_point_set(a);
-  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  const PointSetShape* ps = surface_of(shape);
   REQUIRE(ps);
   CHECK(std::string(ps->name()) == "point_set");
   CHECK(ps->cloud().points.size() == 2562);
@@ -104,7 +109,7 @@ TEST_CASE("point_set keywords are read and validated") {
   a.numbers = {{"feature_size", 0.2}, {"sphere_radius", 0.9}, {"precision", 1e-8}};
   a.words = {{"projection", "apss"}, {"normals", "file"}};
   auto shape = make_point_set(a);
-  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  const PointSetShape* ps = surface_of(shape);
   REQUIRE(ps);
   CHECK(ps->params().h == 0.2);
   CHECK(ps->params().ball_radius == 0.9);
@@ -141,7 +146,7 @@ TEST_CASE("point_set normals: file needs them, estimate makes them, default fall
   auto shape = make_point_set(b);
   REQUIRE(b.warnings.size() == 1);
   CHECK(b.warnings[0] == b.file + " has no normals: estimating them");
-  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  const PointSetShape* ps = surface_of(shape);
   REQUIRE(ps);
   // Estimated normals are oriented outward: the solid is the ball, not its complement.
   CHECK(ps->inside(Vec3(0.2, -0.1, 0.3)));
@@ -171,7 +176,7 @@ TEST_CASE("point_set feature_size larger than the cloud is an error, not an N^2 
   a.numbers = {{"feature_size", 1.2}};  // just under the diagonal: legal, with the warning
   a.warnings.clear();
   auto shape = make_point_set(a);
-  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  const PointSetShape* ps = surface_of(shape);
   REQUIRE(ps);
   CHECK(ps->params().h == 1.2);
   CHECK(ps->params().open_surface);  // the grid's normals all face +z
@@ -187,8 +192,43 @@ TEST_CASE("point_set: a closed cloud with inward normals is flipped, with a warn
   auto shape = make_point_set(a);
   REQUIRE(a.warnings.size() == 1);
   CHECK(a.warnings[0] == a.file + ": its normals point inward; flipped them");
-  auto* ps = dynamic_cast<PointSetShape*>(shape.get());
+  const PointSetShape* ps = surface_of(shape);
   REQUIRE(ps);
   CHECK(ps->inside(Vec3(0.2, -0.1, 0.3)));
   CHECK_FALSE(ps->inside(Vec3(1.3, 0, 0)));
+}
+
+TEST_CASE("identical point_set statements share one surface and its cache; other options do not") {
+  FakeArgs a;
+  a.file = write_ico(false);  // no normals: estimated, with a warning
+  auto first = make_point_set(a);
+  auto second = make_point_set(a);
+  REQUIRE(surface_of(first));
+  CHECK(surface_of(first) == surface_of(second));
+  // Each statement reports the surface's warning (at its own location, in the parser).
+  REQUIRE(a.warnings.size() == 2);
+  CHECK(a.warnings[0] == a.warnings[1]);
+  // One ball cache: what a ray through the first fills, the second reuses.
+  const Ray ray{Vec3(-3, 0.1, 0.05), Vec3(1, 0, 0)};
+  ThreadContext c1, c2;
+  std::vector<LocalCrossing> o1, o2;
+  first->intersect(ray, 0, kInfinity, o1, c1);
+  second->intersect(ray, 0, kInfinity, o2, c2);
+  CHECK(c1.stats.pss_cache_misses > 0);
+  CHECK(c2.stats.pss_cache_misses == 0);
+  REQUIRE(o1.size() == 2);
+  REQUIRE(o2.size() == 2);
+  CHECK(o1[0].t == o2[0].t);
+
+  FakeArgs b = a;
+  b.numbers = {{"precision", 1e-5}};
+  CHECK(surface_of(make_point_set(b)) != surface_of(first));
+  // A file changed on disk is loaded again.
+  {
+    std::ofstream f(a.file, std::ios::app);
+    f << "0 0 1.001\n";
+  }
+  auto third = make_point_set(a);
+  CHECK(surface_of(third) != surface_of(first));
+  CHECK(surface_of(third)->cloud().points.size() == surface_of(first)->cloud().points.size() + 1);
 }

@@ -2,6 +2,9 @@
 #include "core/pss/point_set.h"
 
 #include <cmath>
+#include <filesystem>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "core/pointcloud/load.h"
@@ -35,6 +38,44 @@ bool normals_point_inward(const PointCloud& cloud) {
     inward += cloud.normals[hi][axis] < 0;
   }
   return inward >= 5;
+}
+
+}  // namespace
+
+SharedPointSet::SharedPointSet(std::shared_ptr<const PointSetShape> s) : s_(std::move(s)) {}
+bool SharedPointSet::intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
+                               ThreadContext& ctx) const {
+  return s_->intersect(ray, tmin, tmax, out, ctx);
+}
+bool SharedPointSet::occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {
+  return s_->occluded(ray, tmin, tmax, ctx);
+}
+bool SharedPointSet::inside(const Vec3& p) const { return s_->inside(p); }
+AABB SharedPointSet::bounds() const { return s_->bounds(); }
+const char* SharedPointSet::name() const { return s_->name(); }
+
+namespace {
+
+// Surfaces made so far, with the warnings their statement gave (repeated for every statement
+// that shares one, so each names its own location). An entry lives as long as a scene holds it.
+struct MadeSurface {
+  std::weak_ptr<const PointSetShape> shape;
+  std::vector<std::string> warnings;
+};
+std::mutex made_mutex;
+std::map<std::string, MadeSurface> made;
+
+// What makes two statements the same surface: the file as it is on disk now, and every option.
+std::string surface_key(const std::string& path, const PssParams& p, const std::string& normals) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec);
+  std::ostringstream k;
+  k.precision(17);
+  k << std::filesystem::absolute(path, ec).string() << '\n'
+    << size << ' ' << time.time_since_epoch().count() << ' ' << p.h << ' ' << p.ball_radius << ' ' << p.precision
+    << ' ' << int(p.projection) << ' ' << int(p.weight) << ' ' << normals;
+  return k.str();
 }
 
 }  // namespace
@@ -80,6 +121,24 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
   if (normals && *normals != "file" && *normals != "estimate")
     throw ShapeError("normals must be file or estimate, got " + *normals);
 
+  const std::string key = surface_key(path, p, normals.value_or(""));
+  {
+    std::lock_guard<std::mutex> lock(made_mutex);
+    auto it = made.find(key);
+    if (it != made.end()) {
+      if (auto shared = it->second.shape.lock()) {
+        for (const auto& w : it->second.warnings) args.warn(w);
+        return std::make_unique<SharedPointSet>(std::move(shared));
+      }
+      made.erase(it);
+    }
+  }
+  std::vector<std::string> said;  // this statement's warnings, for later sharers
+  auto warn = [&](const std::string& w) {
+    said.push_back(w);
+    args.warn(w);
+  };
+
   std::vector<std::string> warnings;
   PointCloud cloud;
   try {
@@ -87,11 +146,11 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
   } catch (const PointCloudError& e) {
     throw ShapeError(e.what());
   }
-  for (const auto& w : warnings) args.warn(w);
+  for (const auto& w : warnings) warn(w);
   if (normals && *normals == "file" && !cloud.has_normals())
     throw ShapeError("normals file: " + file + " has no normals (use normals estimate)");
   if ((normals && *normals == "estimate") || !cloud.has_normals()) {
-    if (!normals) args.warn(file + " has no normals: estimating them");
+    if (!normals) warn(file + " has no normals: estimating them");
     try {
       estimate_normals(cloud);
     } catch (const PointCloudError& e) {
@@ -106,13 +165,13 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
   const double mean_normal = normal_sum.norm() / double(cloud.normals.size());
   if (mean_normal > kOpenSurfaceMeanNormal) {
     p.open_surface = true;
-    args.warn(file + ": its normals do not enclose a volume (mean normal length " + num(mean_normal) +
-              "): rendered as an open surface, not a solid");
+    warn(file + ": its normals do not enclose a volume (mean normal length " + num(mean_normal) +
+         "): rendered as an open surface, not a solid");
   } else if (normals_point_inward(cloud)) {
     // A closed surface seen with inward normals is the complement of the solid: from outside,
     // every ray would start "inside" it and nothing would show.
     for (Vec3& n : cloud.normals) n = -n;
-    args.warn(file + ": its normals point inward; flipped them");
+    warn(file + ": its normals point inward; flipped them");
   }
 
   if (p.h > 0) {
@@ -128,19 +187,21 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
                        "'s units, about 2.5 x the point spacing, or leave it out for that default");
   }
 
-  auto shape = std::make_unique<PointSetShape>(std::move(cloud), p);
+  auto shape = std::make_shared<const PointSetShape>(std::move(cloud), p);
   if (p.h > 0) {
     // A feature size far from the spacing is legal but rarely meant (e.g. a value in the
     // wrong units): say what the spacing is.
     const double spacing = shape->tree().mean_spacing(2000);
     if (p.h < 1.5 * spacing)
-      args.warn("feature_size " + num(p.h) + " is below 1.5 x the point spacing " + num(spacing) +
+      warn("feature_size " + num(p.h) + " is below 1.5 x the point spacing " + num(spacing) +
                 ": expect holes in the surface");
     else if (p.h > 10 * spacing)
-      args.warn("feature_size " + num(p.h) + " is over 10 x the point spacing " + num(spacing) +
+      warn("feature_size " + num(p.h) + " is over 10 x the point spacing " + num(spacing) +
                 ": the surface will be blurred and slow");
   }
-  return shape;
+  std::lock_guard<std::mutex> lock(made_mutex);
+  made[key] = {shape, said};
+  return std::make_unique<SharedPointSet>(std::move(shape));
 }
 
 }  // namespace pss
