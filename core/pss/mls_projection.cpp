@@ -1,5 +1,6 @@
 #include "core/pss/mls_projection.h"
 
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -224,8 +225,10 @@ LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb) const {
       sv += k * py;
     }
     // d(d_i^2)/dq along u is -2 (p_i - q).u = -2 h px_i; in units of h for the coefficient.
-    coef[1] += -2 * h * h * su;
-    coef[2] += -2 * h * h * sv;
+    if (std::isfinite(su) && std::isfinite(sv)) {
+      coef[1] += -2 * h * h * su;
+      coef[2] += -2 * h * h * sv;
+    }
   }
 
   out.kind = LocalSurface::Kind::height;
