@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <random>
+#include <string>
 
 #include "core/pss/point_set_shape.h"
 #include "tests/pss_test_clouds.h"
@@ -88,9 +89,17 @@ TEST_CASE("random rays: two crossings, on the sphere, radial normals, <= 3 proje
     CHECK(st.pss_non_converged == 0);
     CHECK(st.pss_hits == 8000);
     const double mean = double(st.pss_projections) / double(st.pss_hits);
-    MESSAGE("projections per hit " << mean << ", max |r-1| " << worst_r << ", max normal angle " << worst_a
-                                   << ", cache hits " << st.pss_cache_hits << " misses " << st.pss_cache_misses);
+    std::string histogram;
+    for (int k = 1; k < TraceStats::kProjHistogram; ++k)
+      histogram += ' ' + std::to_string(k) + ':' + std::to_string(st.pss_projections_per_hit[size_t(k)]);
+    MESSAGE("projections per hit " << mean << " (histogram" << histogram << "), max |r-1| " << worst_r
+                                   << ", max normal angle " << worst_a << ", cache hits " << st.pss_cache_hits
+                                   << " misses " << st.pss_cache_misses);
     CHECK(mean <= 3.0);
+    // The paper's claim per hit, not only on average: measured 2: 594, 3: 7,406, none more.
+    uint64_t over3 = 0;
+    for (int k = 4; k < TraceStats::kProjHistogram; ++k) over3 += st.pss_projections_per_hit[size_t(k)];
+    CHECK(over3 == 0);
     if (kind == ProjectionKind::mls) {
       CHECK(worst_r < kRadiusBound);
       CHECK(worst_a < kNormalAngle);
