@@ -262,6 +262,21 @@ int PssIntersector::centre_roots(const Ray& ray, const Segment& seg, LocalSurfac
   return quadratic_roots_in(a, b, c, 0, seg.t1 - seg.t0, roots);
 }
 
+PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, const std::vector<Segment>& segs,
+                                                          TraceStats& stats) const {
+  StartSurface start;
+  const Vec3& o = ray.origin;
+  if (segs.size() < 2 || (o.array() < bounds_.lo.array()).any() || (o.array() > bounds_.hi.array()).any())
+    return start;
+  const LocalSurface at = projector_.fit(o);
+  ++stats.pss_projections;
+  if (at.valid() && std::abs(at.offset) < kStartSurface * params_.eps()) {
+    start.skip_to = 0.1 * params_.h / ray.dir.norm();
+    start.exiting = at.normal.dot(ray.dir) > 0;
+  }
+  return start;
+}
+
 bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only,
                            std::vector<LocalCrossing>* out, TraceStats& stats) const {
   double tb0, tb1;
@@ -282,6 +297,7 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
   const double match = 0.25 * params_.h / len;  // same crossing seen from another ball
   double first_t = kInfinity;
   const double need_to = first_only ? tmin : tmax;
+  const StartSurface start = first_only ? StartSurface{} : start_surface(ray, segs, stats);
   for (const Segment& seg : segs) {
     // Past the range and past the first crossing: nothing left that can change the answer.
     if (seg.t0 > need_to && seg.t0 > first_t) break;
@@ -292,6 +308,7 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
     for (int i = 0; i < n; ++i) {
       const double r = seg.t0 + roots[i];
       const bool exiting = 2 * a * roots[i] + b > 0;
+      if (start.skips(r, exiting)) continue;
       bool known = false;
       for (const LocalCrossing& f : found)
         if (f.entering != exiting && std::abs(f.t - r) < match) known = true;
@@ -396,29 +413,14 @@ bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, TraceSta
   std::sort(segs.begin(), segs.end(), [](const Segment& a, const Segment& b) {
     return a.key != b.key ? a.key > b.key : a.ball < b.ball;
   });
-  // A shadow ray usually starts on this very surface, a hair above t = 0. Every ball around
-  // its start then has a centre root just after tmin that iterates back to the start, leaves
-  // the ball and fails: about five wasted projections per shadow ray on the bunny. One
-  // projection at the start tells whether it lies on the surface; centre roots within h/10
-  // of it with the orientation of that crossing are that crossing (another one of the same
-  // orientation would need an opposite one in between, a sheet thinner than h/10).
-  double skip_to = -kInfinity;
-  bool skip_exiting = false;
-  if (segs.size() > 1 && tb0 == tmin) {
-    const LocalSurface at = projector_.fit(ray.at(tmin));
-    ++stats.pss_projections;
-    if (at.valid() && std::abs(at.offset) < 0.01 * params_.h) {
-      skip_to = tmin + 0.1 * params_.h / ray.dir.norm();
-      skip_exiting = at.normal.dot(ray.dir) > 0;
-    }
-  }
+  const StartSurface start = start_surface(ray, segs, stats);
   for (const Segment& seg : segs) {
     LocalSurface centre;
     double a, b, roots[2];
     const int n = centre_roots(ray, seg, centre, a, b, roots, stats);
     if (n > 0) ++stats.pss_balls_tried;
     for (int i = 0; i < n; ++i) {
-      if (seg.t0 + roots[i] < skip_to && (2 * a * roots[i] + b > 0) == skip_exiting) continue;
+      if (start.skips(seg.t0 + roots[i], 2 * a * roots[i] + b > 0)) continue;
       LocalCrossing hit;
       double r0 = seg.t0 + roots[i];
       refine_start(ray, segs, seg, r0, stats);

@@ -97,6 +97,20 @@ class PssIntersector {
   // steep, sparsely sampled parts, where no ball's own centre root falls inside its segment).
   bool find_missing(const Ray& ray, const std::vector<Segment>& segs, double lo, double hi, bool entering,
                     LocalCrossing& hit, TraceStats& stats) const;
+  // A secondary or shadow ray usually starts on this very surface (its origin is a hit, and
+  // tmin a hair past it). Every ball around its start then has a centre root just after tmin
+  // that iterates back to the start, leaves the ball and fails. One projection of the origin
+  // tells whether it lies on the surface (within kStartSurface epsilon); centre roots within
+  // h/10 of it with the orientation of that crossing are that crossing (another one of the
+  // same orientation would need an opposite one in between, a sheet thinner than h/10), and
+  // are not iterated. Not for inside(), whose rays start anywhere.
+  static constexpr double kStartSurface = 10;
+  struct StartSurface {
+    double skip_to = -kInfinity;
+    bool exiting = false;
+    bool skips(double t, bool root_exiting) const { return t < skip_to && root_exiting == exiting; }
+  };
+  StartSurface start_surface(const Ray& ray, const std::vector<Segment>& segs, TraceStats& stats) const;
   // Shared by intersect() and inside(): with first_only, stops at the first crossing.
   bool trace(const Ray& ray, double tmin, double tmax, bool first_only,
              std::vector<LocalCrossing>* out, TraceStats& stats) const;
