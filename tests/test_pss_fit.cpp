@@ -3,6 +3,8 @@
 
 #include <random>
 
+#include "core/pss/ball_cache.h"
+#include "core/ray.h"
 #include "core/pss/kd_tree.h"
 #include "core/pss/local_surface.h"
 #include "core/pss/projector.h"
@@ -153,6 +155,30 @@ TEST_CASE("MLS normal is the normal of the MLS surface, not of the fitted polyno
   // correction the polynomial's own normal is up to 0.116 rad off here.
   CHECK(worst < 5e-3);
   CHECK(worst_value < 1e-15);
+}
+
+TEST_CASE("a cached (compact, float) fit cuts rays where the fit it was packed from does") {
+  const PointCloud ico = test::icosphere(4);
+  for (auto kind : {ProjectionKind::mls, ProjectionKind::apss}) {
+    CAPTURE(static_cast<int>(kind));
+    Fixture f(ico, make_params(0.15, kind));
+    const Vec3 centre = ico.points[17];
+    const LocalSurface fit = f.proj->fit(centre);
+    REQUIRE(fit.valid());
+    const LocalSurface back = CompactFit::pack(fit, centre).unpack(centre, 1 / 0.15);
+    CHECK(back.kind == fit.kind);
+    // A ray through the fit's neighbourhood: the same root to float precision (of h).
+    const Ray ray{centre + 0.05 * ico.normals[17] + Vec3(0.3, 0.2, 0.1), -Vec3(0.3, 0.2, 0.1) - 0.05 * ico.normals[17]};
+    double a1, b1, c1, a2, b2, c2, r1[2], r2[2];
+    fit.ray_quadratic(ray.origin, ray.dir, a1, b1, c1);
+    back.ray_quadratic(ray.origin, ray.dir, a2, b2, c2);
+    REQUIRE(quadratic_roots_in(a1, b1, c1, 0, 2, r1) >= 1);
+    REQUIRE(quadratic_roots_in(a2, b2, c2, 0, 2, r2) >= 1);
+    CHECK(std::abs(r1[0] - r2[0]) * ray.dir.norm() < 1e-6 * 0.15);
+    CHECK((back.projected - fit.projected).norm() < 1e-6 * 0.15);
+  }
+  CHECK_FALSE(CompactFit::pack(LocalSurface{}, Vec3::Zero()).unpack(Vec3::Zero(), 1).valid());
+  CHECK(sizeof(CompactFit) <= 64);
 }
 
 TEST_CASE("a fit far from the points is invalid") {

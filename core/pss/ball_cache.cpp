@@ -2,6 +2,47 @@
 
 namespace pss {
 
+namespace {
+
+std::array<float, 3> to_float(const Vec3& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+Vec3 to_double(const std::array<float, 3>& v) { return Vec3(v[0], v[1], v[2]); }
+
+}  // namespace
+
+CompactFit CompactFit::pack(const LocalSurface& fit, const Vec3& centre) {
+  CompactFit out;
+  out.kind = fit.kind;
+  if (!fit.valid()) return out;
+  out.origin = to_float(fit.origin - centre);
+  out.n = to_float(fit.n);
+  out.u = to_float(fit.u);
+  for (size_t i = 0; i < out.c.size(); ++i) out.c[i] = static_cast<float>(fit.c[i]);
+  return out;
+}
+
+LocalSurface CompactFit::unpack(const Vec3& centre, double inv_h) const {
+  LocalSurface s;
+  s.kind = kind;
+  if (kind == LocalSurface::Kind::invalid) return s;
+  s.origin = centre + to_double(origin);
+  s.inv_h = inv_h;
+  for (size_t i = 0; i < c.size(); ++i) s.c[i] = c[i];
+  if (kind == LocalSurface::Kind::height) {
+    // Re-orthonormalised: the frame only has to be the one the coefficients were fitted in
+    // to float precision.
+    s.n = to_double(n).normalized();
+    s.u = (to_double(u) - to_double(u).dot(s.n) * s.n).normalized();
+    s.v = s.n.cross(s.u);
+    s.projected = s.origin + s.c[0] * s.n;
+    s.normal = (s.n - s.c[1] * inv_h * s.u - s.c[2] * inv_h * s.v).normalized();
+  } else {
+    s.projected = s.origin;
+  }
+  return s;
+}
+
 BallCache::BallCache(size_t balls) : slots_(balls), states_(new std::atomic<uint8_t>[balls]) {
   for (size_t i = 0; i < balls; ++i) states_[i].store(kEmpty, std::memory_order_relaxed);
 }

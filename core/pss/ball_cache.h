@@ -6,8 +6,13 @@
 // publishes with a release store (-> ready); readers load the state with acquire and read the
 // slot only when it is ready. A thread that loses the race (or sees "writing") uses its own
 // copy, which is identical because the fit is a pure function of the ball: nobody waits.
+//
+// Slots are compact (CompactFit, 64 bytes instead of LocalSurface's 216): one per point of a
+// scan of millions. Every caller, the computing thread included, gets the unpacked compact
+// form, so all rays see the same fit whichever thread filled the slot.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -17,28 +22,43 @@
 
 namespace pss {
 
+// A cached fit in floats, its origin relative to the ball's centre. The cached fits only seed
+// the iteration (first points, signs along the ray); projections refine those to epsilon, so
+// float precision (1e-7 of h here) is far below what they need (first points are ~1e-3 h off).
+struct CompactFit {
+  std::array<float, 3> origin{};  // fit origin minus the ball's centre
+  std::array<float, 3> n{}, u{};  // height fits: the plane's normal and first tangent
+  std::array<float, 6> c{};
+  LocalSurface::Kind kind = LocalSurface::Kind::invalid;
+
+  static CompactFit pack(const LocalSurface& fit, const Vec3& centre);
+  // The local surface for ray cutting (projected, normal and offset describe the fit point
+  // itself and are not kept: projected and normal are recomputed, offset is 0).
+  LocalSurface unpack(const Vec3& centre, double inv_h) const;
+};
+
 class BallCache {
  public:
   explicit BallCache(size_t balls);
 
   // The ball's fit: from the cache when ready (hit = true), else computed by make() (a
-  // callable returning LocalSurface) and published for later rays.
+  // callable returning LocalSurface) and published for later rays. centre: the ball's centre.
   template <class Make>
-  LocalSurface get(uint32_t ball, Make&& make, bool& hit) {
+  LocalSurface get(uint32_t ball, const Vec3& centre, double inv_h, Make&& make, bool& hit) {
     std::atomic<uint8_t>& state = states_[ball];
     if (state.load(std::memory_order_acquire) == kReady) {
       hit = true;
-      return slots_[ball];
+      return slots_[ball].unpack(centre, inv_h);
     }
     hit = false;
-    LocalSurface fit = make();
+    const CompactFit fit = CompactFit::pack(make(), centre);
     uint8_t expected = kEmpty;
     if (state.compare_exchange_strong(expected, kWriting, std::memory_order_acquire,
                                       std::memory_order_relaxed)) {
       slots_[ball] = fit;
       state.store(kReady, std::memory_order_release);
     }
-    return fit;
+    return fit.unpack(centre, inv_h);
   }
 
   size_t size() const { return slots_.size(); }
@@ -46,7 +66,7 @@ class BallCache {
 
  private:
   static constexpr uint8_t kEmpty = 0, kWriting = 1, kReady = 2;
-  std::vector<LocalSurface> slots_;
+  std::vector<CompactFit> slots_;
   std::unique_ptr<std::atomic<uint8_t>[]> states_;
 };
 

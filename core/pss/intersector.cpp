@@ -91,7 +91,7 @@ void PssIntersector::ball_neighbours(uint32_t ball) const {
 LocalSurface PssIntersector::centre_fit(uint32_t ball, TraceStats& stats) const {
   bool hit = false;
   LocalSurface fit = cache_.get(
-      ball,
+      ball, centres_[ball], 1.0 / params_.h,
       [&] {
         ball_neighbours(ball);
         return projector_.fit(centres_[ball], tls.nb);
