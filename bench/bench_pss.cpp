@@ -1,18 +1,22 @@
 // Point set surface intersector benchmark: orthographic primary rays over a point cloud's
 // front view (70% of the image height), optional shadow rays, on all cores.
 //
-//   bench_pss [cloud.ply|.xyz|...] [--size W H] [--h H] [--precision E] [--apss]
+//   bench_pss [cloud.ply|.xyz|...] [--fibonacci N] [--size W H] [--h H] [--precision E] [--apss]
 //             [--wendland] [--threads N] [--shadows] [--repeat N] [--verify]
 //
 // Without a file: the unit icosphere of level 5 (10,242 points), the paper's experiment.
+// --fibonacci N: N points spread evenly on the unit sphere (a Fibonacci lattice), for scale.
+// The last line gives the process's peak resident memory.
 // Prints hits, pinholes (miss pixels whose four neighbours hit), projections per hit
 // (histogram), non-converged balls, us per projection and rays per second. --verify re-traces
 // the primary rays after timing and projects every crossing found: it prints how many sit
 // farther than epsilon from their own projection, and the worst distance in units of h.
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +33,7 @@ using namespace pss;
 int main(int argc, char** argv) {
   std::string file;
   int width = 640, height = 480, threads = 0, repeat = 1;
+  long fibonacci = 0;
   bool shadows = false, verify = false;
   PssParams params;
   for (int i = 1; i < argc; ++i) {
@@ -50,6 +55,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads") threads = std::atoi(next());
     else if (a == "--shadows") shadows = true;
     else if (a == "--verify") verify = true;
+    else if (a == "--fibonacci") fibonacci = std::atol(next());
     else if (a == "--repeat") repeat = std::atoi(next());
     else if (!a.empty() && a[0] != '-') file = a;
     else {
@@ -64,7 +70,16 @@ int main(int argc, char** argv) {
 
   PointCloud cloud;
   try {
-    if (file.empty()) {
+    if (fibonacci > 0) {
+      // Point i at height z_i = 1 - (2i + 1)/N, turned by the golden angle from the last.
+      const double golden = M_PI * (3 - std::sqrt(5.0));
+      for (long i = 0; i < fibonacci; ++i) {
+        const double z = 1 - (2.0 * double(i) + 1) / double(fibonacci), r = std::sqrt(1 - z * z);
+        const Vec3 p(r * std::cos(golden * double(i)), r * std::sin(golden * double(i)), z);
+        cloud.points.push_back(p);
+        cloud.normals.push_back(p);
+      }
+    } else if (file.empty()) {
       cloud = test::icosphere(5);
     } else {
       std::vector<std::string> warnings;
@@ -189,5 +204,8 @@ int main(int argc, char** argv) {
     std::printf("verify: crossings farther than epsilon from their projection %llu, worst %.3g h\n",
                 (unsigned long long)n_over, w / p.h);
   }
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  std::printf("peak memory %.1f MiB\n", double(ru.ru_maxrss) / 1024.0);  // Linux: KiB
   return 0;
 }
