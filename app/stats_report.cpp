@@ -18,7 +18,13 @@ long peak_memory_kib() {
 
 namespace {
 
-double mean_projections_per_hit(const TraceStats& t) {
+// Every projection (also those of balls that gave no hit, and start-surface probes) per hit.
+double projections_per_hit(const TraceStats& t) {
+  return t.pss_hits ? double(t.pss_projections) / double(t.pss_hits) : 0.0;
+}
+
+// The histogram's mean: projections of the balls that converged, per hit.
+double converging_projections_per_hit(const TraceStats& t) {
   uint64_t hits = 0, weighted = 0;
   for (int i = 0; i < TraceStats::kProjHistogram; ++i) {
     hits += t.pss_projections_per_hit[size_t(i)];
@@ -39,7 +45,8 @@ std::string stats_summary(const RenderStats& s, const RunTimes& times) {
     << "shape tests " << t.shape_tests << ", with crossings " << t.shape_hits << "\n";
   if (t.pss_rays > 0) {
     o << "point sets: rays " << t.pss_rays << ", hits " << t.pss_hits << ", projections " << t.pss_projections
-      << ", per hit " << mean_projections_per_hit(t) << ", cache hits " << t.pss_cache_hits << ", misses "
+      << ", per hit " << projections_per_hit(t) << " (" << converging_projections_per_hit(t)
+      << " in the converging balls), cache hits " << t.pss_cache_hits << ", misses "
       << t.pss_cache_misses << ", non-converged " << t.pss_non_converged << "\n";
     o << "projections per hit histogram:";
     for (int i = 0; i < TraceStats::kProjHistogram; ++i)
@@ -70,7 +77,8 @@ void write_stats_json(const std::string& path, const RenderStats& s, const RunTi
                      {"balls_tried", t.pss_balls_tried},
                      {"hits", t.pss_hits},
                      {"projections", t.pss_projections},
-                     {"projections_per_hit_mean", mean_projections_per_hit(t)},
+                     {"projections_per_hit_mean", projections_per_hit(t)},
+                     {"projections_per_hit_converging_mean", converging_projections_per_hit(t)},
                      {"projections_per_hit_histogram", t.pss_projections_per_hit},
                      {"cache_hits", t.pss_cache_hits},
                      {"cache_misses", t.pss_cache_misses},

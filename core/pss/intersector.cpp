@@ -1,6 +1,7 @@
 #include "core/pss/intersector.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -15,6 +16,12 @@ struct Scratch {
   Neighbourhood nb;
   uint32_t nb_ball = UINT32_MAX;  // the ball whose neighbours nb holds
   uint64_t nb_owner = 0;           // ... of which intersector (serial, never reused)
+  // The crossings this thread's latest rays returned (object space), and of which
+  // intersector: the integrator starts its shadow, reflected and refracted rays at them.
+  static constexpr size_t kRecent = 16;
+  std::array<Vec3, kRecent> recent_at, recent_normal;
+  size_t recent_count = 0, recent_next = 0;
+  uint64_t recent_owner = 0;
 };
 thread_local Scratch tls;
 // Intersector serials: an address could be reused by a later point set, a serial is not.
@@ -268,6 +275,21 @@ PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, const
   const Vec3& o = ray.origin;
   if (segs.size() < 2 || (o.array() < bounds_.lo.array()).any() || (o.array() > bounds_.hi.array()).any())
     return start;
+  // A crossing this thread just returned: its point is within epsilon of its projection, so the
+  // probe below would find the origin on the surface, with the same orientation unless the ray
+  // grazes it (then the probe decides): the same answer without the projection.
+  const Scratch& s = tls;
+  if (s.recent_owner == serial_) {
+    const double len = ray.dir.norm(), near = 0.5 * params_.eps();
+    for (size_t i = 0; i < s.recent_count; ++i) {
+      if ((s.recent_at[i] - o).squaredNorm() >= near * near) continue;
+      const double cosine = s.recent_normal[i].dot(ray.dir) / len;
+      if (std::abs(cosine) < 0.05) break;
+      start.skip_to = 0.1 * params_.h / len;
+      start.exiting = cosine > 0;
+      return start;
+    }
+  }
   const LocalSurface at = projector_.fit(o);
   ++stats.pss_projections;
   if (at.valid() && std::abs(at.offset) < kStartSurface * params_.eps()) {
@@ -275,6 +297,18 @@ PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, const
     start.exiting = at.normal.dot(ray.dir) > 0;
   }
   return start;
+}
+
+void PssIntersector::remember(const Vec3& at, const Vec3& normal) const {
+  Scratch& s = tls;
+  if (s.recent_owner != serial_) {
+    s.recent_owner = serial_;
+    s.recent_count = s.recent_next = 0;
+  }
+  s.recent_at[s.recent_next] = at;
+  s.recent_normal[s.recent_next] = normal;
+  s.recent_next = (s.recent_next + 1) % Scratch::kRecent;
+  s.recent_count = std::min(s.recent_count + 1, Scratch::kRecent);
 }
 
 bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only,
@@ -369,7 +403,10 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
     for (const LocalCrossing& f : found) {
       if (f.entering == inside) continue;
       inside = f.entering;
-      if (f.t > tmin && f.t < tmax) out->push_back(f);
+      if (f.t > tmin && f.t < tmax) {
+        out->push_back(f);
+        remember(ray.at(f.t), f.normal);
+      }
     }
     // The ray leaves the box within range, so around a solid it must end outside: a lone
     // last entry is spurious. An open scan keeps it: that is where the ray meets the sheet.

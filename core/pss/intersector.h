@@ -111,6 +111,8 @@ class PssIntersector {
     bool skips(double t, bool root_exiting) const { return t < skip_to && root_exiting == exiting; }
   };
   StartSurface start_surface(const Ray& ray, const std::vector<Segment>& segs, TraceStats& stats) const;
+  // Keeps a returned crossing in the thread's short list of recent ones (see start_surface).
+  void remember(const Vec3& at, const Vec3& normal) const;
   // Shared by intersect() and inside(): with first_only, stops at the first crossing.
   bool trace(const Ray& ray, double tmin, double tmax, bool first_only,
              std::vector<LocalCrossing>* out, TraceStats& stats) const;
