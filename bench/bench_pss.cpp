@@ -26,6 +26,7 @@
 #include "core/pointcloud/load.h"
 #include "core/pointcloud/normals.h"
 #include "core/pss/point_set_shape.h"
+#include "tests/pss_front_view.h"
 #include "tests/pss_test_clouds.h"
 
 using namespace pss;
@@ -106,14 +107,9 @@ int main(int argc, char** argv) {
   // Orthographic view down -z; the object's height fills 70% of the image.
   AABB box;
   for (const Vec3& q : shape.cloud().points) box.extend(q);
-  const Vec3 c = box.center();
-  const double pixel = (box.hi.y() - box.lo.y()) / (0.7 * height);
-  const double z0 = box.hi.z() + 10 * p.h;
+  const test::FrontView view(box, p.h, width, height);
   const Vec3 light = Vec3(0.3, 0.8, 0.5).normalized();
-  auto primary = [&](int x, int y) {
-    return Ray{Vec3(c.x() + (x + 0.5 - 0.5 * width) * pixel, c.y() + (0.5 * height - y - 0.5) * pixel, z0),
-               Vec3(0, 0, -1)};
-  };
+  auto primary = [&](int x, int y) { return view.ray(x, y); };
 
   std::vector<uint8_t> hit(size_t(width) * size_t(height));
   TraceStats total;
@@ -146,17 +142,14 @@ int main(int argc, char** argv) {
     }
   }
 
-  int pinholes = 0, hits = 0;
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const size_t i = size_t(y) * size_t(width) + size_t(x);
-      hits += hit[i];
-      if (hit[i] || x == 0 || y == 0 || x == width - 1 || y == height - 1) continue;
-      if (hit[i - 1] && hit[i + 1] && hit[i - size_t(width)] && hit[i + size_t(width)]) {
-        if (pinholes < 10) std::printf("pinhole at pixel %d %d (ray origin %.9g %.9g)\n", x, y, primary(x, y).origin.x(), primary(x, y).origin.y());
-        ++pinholes;
-      }
-    }
+  int hits = 0;
+  for (uint8_t v : hit) hits += v;
+  const std::vector<size_t> holes = test::pinholes(hit, width, height);
+  const int pinholes = int(holes.size());
+  for (size_t k = 0; k < holes.size() && k < 10; ++k) {
+    const int x = int(holes[k] % size_t(width)), y = int(holes[k] / size_t(width));
+    std::printf("pinhole at pixel %d %d (ray origin %.9g %.9g)\n", x, y, primary(x, y).origin.x(), primary(x, y).origin.y());
+  }
   const double per_hit = total.pss_hits ? double(total.pss_projections) / double(total.pss_hits) : 0;
   std::printf("image %dx%d x%d  pixels hit %d  pinholes %d\n", width, height, repeat, hits, pinholes);
   std::printf("rays %llu (+%llu shadow, %llu blocked)  %.3f s  %.0f rays/s  %.3f us/projection\n",

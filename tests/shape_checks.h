@@ -69,17 +69,22 @@ struct PropertyStats {
   int samples_checked = 0;
 };
 
+// Where random ray origins and targets are drawn: opt.region, or the shape's bounds grown by
+// half their size on every side.
+inline AABB sampling_region(const Shape& s, const PropertyOptions& opt) {
+  if (!opt.region.empty()) return opt.region;
+  AABB region = s.bounds();
+  const Vec3 grow = 0.5 * (region.hi - region.lo);
+  region.lo -= grow;
+  region.hi += grow;
+  return region;
+}
+
 inline PropertyStats check_random_rays(const Shape& s, PropertyOptions opt) {
   std::mt19937_64 rng(opt.seed);
   std::uniform_real_distribution<double> u01(0, 1);
   std::normal_distribution<double> gauss(0, 1);
-  AABB region = opt.region;
-  if (region.empty()) {
-    region = s.bounds();
-    const Vec3 grow = 0.5 * (region.hi - region.lo);
-    region.lo -= grow;
-    region.hi += grow;
-  }
+  const AABB region = sampling_region(s, opt);
   const AABB b = s.bounds();
   const double tol = 1e-7 * opt.scale;
   PropertyStats st;
@@ -148,13 +153,7 @@ inline int check_reintersection(const Shape& s, PropertyOptions opt) {
   std::mt19937_64 rng(opt.seed + 1);
   std::uniform_real_distribution<double> u01(0, 1);
   std::normal_distribution<double> gauss(0, 1);
-  AABB region = opt.region;
-  if (region.empty()) {
-    region = s.bounds();
-    const Vec3 grow = 0.5 * (region.hi - region.lo);
-    region.lo -= grow;
-    region.hi += grow;
-  }
+  const AABB region = sampling_region(s, opt);
   int checked = 0;
   for (int i = 0; i < opt.rays; ++i) {
     Ray r;

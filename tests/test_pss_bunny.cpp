@@ -9,6 +9,7 @@
 #include "core/pointcloud/load.h"
 #include "core/pointcloud/normals.h"
 #include "core/pss/point_set_shape.h"
+#include "tests/pss_front_view.h"
 #include "tests/test_support.h"
 
 using namespace pss;
@@ -53,10 +54,7 @@ TEST_CASE("bunny primary rays: every hit within 1e-6 h of its projection, no pin
   CHECK(eps == doctest::Approx(1e-6 * h));
   // Orthographic view down -z, the bunny's height filling 70% of a 120 x 90 grid.
   const int width = 120, height = 90;
-  const AABB box = cloud_box(s);
-  const Vec3 c = box.center();
-  const double pixel = (box.hi.y() - box.lo.y()) / (0.7 * height);
-  const double z0 = box.hi.z() + 10 * h;
+  const test::FrontView view(cloud_box(s), h, width, height);
   std::vector<uint8_t> hit(size_t(width) * size_t(height));
   ThreadContext ctx;
   std::vector<LocalCrossing> out;
@@ -64,8 +62,7 @@ TEST_CASE("bunny primary rays: every hit within 1e-6 h of its projection, no pin
   double worst = 0;
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
-      const Ray ray{Vec3(c.x() + (x + 0.5 - 0.5 * width) * pixel, c.y() + (0.5 * height - y - 0.5) * pixel, z0),
-                    Vec3(0, 0, -1)};
+      const Ray ray = view.ray(x, y);
       out.clear();
       CHECK_FALSE(s.intersect(ray, 0, kInfinity, out, ctx));
       hit[size_t(y) * size_t(width) + size_t(x)] = !out.empty();
@@ -77,14 +74,9 @@ TEST_CASE("bunny primary rays: every hit within 1e-6 h of its projection, no pin
         ++crossings;
       }
     }
-  int pinholes = 0, hits = 0;
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const size_t i = size_t(y) * size_t(width) + size_t(x);
-      hits += hit[i];
-      if (hit[i] || x == 0 || y == 0 || x == width - 1 || y == height - 1) continue;
-      if (hit[i - 1] && hit[i + 1] && hit[i - size_t(width)] && hit[i + size_t(width)]) ++pinholes;
-    }
+  int hits = 0;
+  for (uint8_t v : hit) hits += v;
+  const size_t pinholes = test::pinholes(hit, width, height).size();
   const TraceStats& st = ctx.stats;
   const double mean = double(st.pss_projections) / double(st.pss_hits);
   std::ostringstream histogram;

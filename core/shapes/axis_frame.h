@@ -42,6 +42,13 @@ struct AxisFrame {
     const Vec3 e = r * (Vec3::Ones() - u.cwiseAbs2()).cwiseMax(0).cwiseSqrt();
     return {p - e, p + e};
   }
+
+  // Bounds of the solid between the base disc (radius r_base) and the cap disc (r_cap).
+  AABB frustum_bounds(double r_base, double r_cap) const {
+    AABB b = disc_bounds(base, r_base);
+    b.extend(disc_bounds(base + h * u, r_cap));
+    return b;
+  }
 };
 
 }  // namespace pss::shapes_detail

@@ -80,11 +80,7 @@ class Cone final : public Shape {
     return ax_.radial(p).squaredNorm() < r * r;
   }
 
-  AABB bounds() const override {
-    AABB b = ax_.disc_bounds(ax_.base, r0_);
-    b.extend(ax_.disc_bounds(ax_.base + ax_.h * ax_.u, r1_));
-    return b;
-  }
+  AABB bounds() const override { return ax_.frustum_bounds(r0_, r1_); }
 
   const char* name() const override { return "cone"; }
 

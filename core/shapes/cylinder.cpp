@@ -61,11 +61,7 @@ class Cylinder final : public Shape {
     return z > 0 && z < ax_.h && ax_.radial(p).squaredNorm() < r2_;
   }
 
-  AABB bounds() const override {
-    AABB b = ax_.disc_bounds(ax_.base, r_);
-    b.extend(ax_.disc_bounds(ax_.base + ax_.h * ax_.u, r_));
-    return b;
-  }
+  AABB bounds() const override { return ax_.frustum_bounds(r_, r_); }
 
   const char* name() const override { return "cylinder"; }
 
