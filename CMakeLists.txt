@@ -14,6 +14,15 @@ if(PSSRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer targets (tests/fuzz/fuzz_*.cpp); needs clang: CC=clang CXX=clang++. See docs/robustness.md.
+option(PSSRAY_FUZZ "Build the libFuzzer targets (clang) with ASan and UBSan" OFF)
+if(PSSRAY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PSSRAY_FUZZ needs clang: CC=clang CXX=clang++ cmake -DPSSRAY_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---------------------------------------------------------------- dependencies
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -97,6 +106,28 @@ set(PSSRAY_DEV_MODULE "" CACHE STRING "module whose tests alone go into dev_test
 if(PSSRAY_DEV_MODULE)
   pssray_test_binary(dev_tests "tests/test_${PSSRAY_DEV_MODULE}_*.cpp" pssray_${PSSRAY_DEV_MODULE})
 endif()
+
+# Fuzz targets: each tests/fuzz/fuzz_<name>.cpp defines LLVMFuzzerTestOneInput. With
+# PSSRAY_FUZZ it becomes the libFuzzer binary fuzz_<name>; in every other build it is linked
+# with a replay driver into replay_<name>, and ctest replays tests/fuzz/regressions/<name>/
+# (the inputs fuzzing once crashed on) through it.
+file(GLOB PSSRAY_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
+foreach(src ${PSSRAY_FUZZ_SOURCES})
+  get_filename_component(target ${src} NAME_WE)
+  string(REGEX REPLACE "^fuzz_" "" name ${target})
+  if(PSSRAY_FUZZ)
+    add_executable(${target} ${src})
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    set(target replay_${name})
+    add_executable(${target} ${src} tests/fuzz/replay_main.cpp)
+    add_test(NAME fuzz_regressions/${name}
+             COMMAND ${target} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz/regressions/${name})
+  endif()
+  target_compile_options(${target} PRIVATE ${PSSRAY_WARNINGS})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE pssray_parser)
+endforeach()
 
 # ---------------------------------------------------------------- benchmarks
 file(GLOB PSSRAY_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.cpp)
