@@ -101,13 +101,24 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
     return integrator.trace_camera_ray(scene.camera.ray(x0, y0), ctx);
   };
 
+  // Cancellation is polled once per tile row: a row is short enough to stop within a
+  // fraction of a second, and a relaxed load per row costs nothing.
+  std::atomic<bool> stopped{false};
+  auto cancelled = [&] {
+    if (!opt.cancel || !opt.cancel->load(std::memory_order_relaxed)) return false;
+    stopped.store(true, std::memory_order_relaxed);
+    return true;
+  };
+  std::atomic<uint64_t> pixels_done{0};
+
   // Pass 1: one ray through each pixel centre.
   arena.execute([&] {
     tbb::parallel_for(size_t(0), tiles.size(), [&](size_t ti) {
       RenderContext& ctx = contexts.local();
       const Tile& t = tiles[ti];
       const uint64_t rays_before = ctx.stats.camera_rays;
-      for (int y = t.y0; y < t.y1; ++y)
+      uint64_t done = 0;
+      for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
         for (int x = t.x0; x < t.x1; ++x) {
           const TraceResult r = camera_sample(x + 0.5, y + 0.5, ctx);
           const size_t i = img.index(x, y);
@@ -115,12 +126,14 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
           if (opt.want_depth) img.depth[i] = float(r.depth);
           if (opt.want_normal) img.normal[i] = r.normal;
         }
-      progress.advance(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0), ctx.stats.camera_rays - rays_before);
+      pixels_done += done;
+      progress.advance(done, ctx.stats.camera_rays - rays_before);
     });
   });
   stats.pixels = uint64_t(w) * uint64_t(h);
+  stats.pixels_done = pixels_done.load();
 
-  if (aa) {
+  if (aa && !stopped.load()) {
     // Pass 2: POV-Ray's method 1 decision. A pixel differing from its left or top neighbour
     // by at least the threshold (sum of |delta| over r, g, b on colours encoded with gamma
     // 2.5; POV-Ray adds the transmit channel, which is 0 without alpha output) is
@@ -148,8 +161,8 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
         RenderContext& ctx = contexts.local();
         const Tile& t = tiles[ti];
         const uint64_t rays_before = ctx.stats.camera_rays;
-        uint64_t count = 0;
-        for (int y = t.y0; y < t.y1; ++y)
+        uint64_t count = 0, done = 0;
+        for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
           for (int x = t.x0; x < t.x1; ++x) {
             const size_t i = img.index(x, y);
             if (!marked[i]) continue;
@@ -167,11 +180,12 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
             img.color[i] = sum / double(r * r + 1);
           }
         supersampled += count;
-        progress.advance(uint64_t(t.x1 - t.x0) * uint64_t(t.y1 - t.y0), ctx.stats.camera_rays - rays_before);
+        progress.advance(done, ctx.stats.camera_rays - rays_before);
       });
     });
     stats.supersampled_pixels = supersampled.load();
   }
+  stats.completed = !stopped.load();
   progress.finish();
   stats.seconds_render = seconds_since(t_render);
   for (const RenderContext& ctx : contexts) stats.trace.add(ctx.stats);

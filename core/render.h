@@ -1,6 +1,7 @@
 // The render loop: tiles over all cores, anti-aliasing, progress, statistics.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -20,6 +21,9 @@ struct RenderOptions {
   bool progress = false;     // a progress line on stderr
   bool want_depth = false;
   bool want_normal = false;
+  // Set (e.g. by a signal handler) to stop early: tiles not yet started are skipped and
+  // started ones stop at their next pixel row. Unrendered pixels stay black.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RenderStats {
@@ -29,6 +33,8 @@ struct RenderStats {
   double seconds_prepare = 0;  // bounding hierarchy and per-object preparation
   double seconds_render = 0;
   int threads = 1;
+  bool completed = true;      // false: stopped by RenderOptions::cancel
+  uint64_t pixels_done = 0;   // pixels of the first pass (one ray each) that were rendered
 };
 
 Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats);
