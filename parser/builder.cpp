@@ -31,13 +31,12 @@ class EvaluatedShapeArgs final : public ShapeArgs {
     auto it = v_.words.find(k);
     return it == v_.words.end() ? std::nullopt : std::optional<std::string>(it->second);
   }
+  // A file that is missing or may not be read is reported at the string that names it.
   std::string resolve_path(const std::string& path) const override {
     const std::filesystem::path folder = std::filesystem::path(d_.loc.file_name()).parent_path();
-    const std::string found = find_(path, folder.empty() ? std::filesystem::path(".").string() : folder.string());
-    if (found.empty()) {
-      throw ShapeError("cannot find file \"" + path + "\"");
-    }
-    return found;
+    const FileLookup found = find_(path, folder.empty() ? std::string(".") : folder.string(), "file");
+    if (found.path.empty()) throw_error(location_of_string(path), d_.keyword + ": " + found.error);
+    return found.path;
   }
   void warn(const std::string& message) const override {
     warnings_.push_back(format_warning(d_.loc, d_.keyword + ": " + message));
@@ -48,6 +47,13 @@ class EvaluatedShapeArgs final : public ShapeArgs {
   const ShapeValues& v_;
   const FileFinder& find_;
   std::vector<std::string>& warnings_;
+
+  // Factories pass resolve_path a string argument they read: the first one equal to it.
+  FileLoc location_of_string(const std::string& s) const {
+    for (size_t i = 0; i < v_.positional.size() && i < v_.positional_locs.size(); ++i)
+      if (v_.positional[i].kind == ValueKind::String && v_.positional[i].s == s) return v_.positional_locs[i];
+    return d_.loc;
+  }
 
   const Value& at(int i, ValueKind k) const {
     if (i < 0 || static_cast<size_t>(i) >= v_.positional.size() || v_.positional[static_cast<size_t>(i)].kind != k)

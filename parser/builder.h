@@ -10,8 +10,8 @@
 
 namespace pss {
 
-// find_file(name, folder) -> path or "" (the scene language's search rule).
-using FileFinder = std::function<std::string(const std::string&, const std::string&)>;
+// find_file(name, folder, what): the scene language's search and read rule (file_access.h).
+using FileFinder = std::function<FileLookup(const std::string&, const std::string&, const std::string&)>;
 
 // Calls the shape factories; a ShapeError becomes a SceneError at the object's location.
 Scene build_scene(SceneDesc desc, const FileFinder& find_file);

@@ -99,6 +99,7 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
           args->positional.push_back(Value::string(eval_string(e)));
           break;
       }
+      args->positional_locs.push_back(e.loc);
     }
     walk(b.items, [&](const Item& it) {
       if (it.kind == ItemKind::Keyword)

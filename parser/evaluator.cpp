@@ -57,28 +57,13 @@ void Evaluator::warn(const FileLoc& loc, const std::string& message) {
   desc_.warnings.push_back(format_warning(loc, message));
 }
 
-std::string Evaluator::find_file(const std::string& name, const std::string& from_dir) const {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::path(name).is_absolute()) return fs::is_regular_file(name, ec) ? name : std::string();
-  // The including file's folder, the +L folders, then the working directory (where POV-Ray
-  // looks first; last here so a scene never depends on where it is run from when it need not).
-  std::vector<std::string> dirs{from_dir};
-  dirs.insert(dirs.end(), options_.include_paths.begin(), options_.include_paths.end());
-  dirs.push_back(".");
-  for (const std::string& d : dirs) {
-    const fs::path p = d == "." ? fs::path(name) : fs::path(d) / name;
-    if (fs::is_regular_file(p, ec)) return p.string();
-  }
-  return {};
-}
-
 SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) {
   sources_.push_back(std::make_unique<SourceFile>(SourceFile{file_name, text}));
   const SourceFile& main = *sources_.back();
   const std::vector<Item> tree = parse_file(tokenize(main));
   scopes_.assign(1, {});
   dirs_.assign(1, folder_of(file_name));
+  access_ = FileAccess(options_, dirs_.front());
   walk(tree, [this](const Item& it) { top_item(it); });
   finish_versions({&main, 1, 1});
   return std::move(desc_);
@@ -251,12 +236,16 @@ void Evaluator::include(const Item& it, const ItemFn& fn) {
   const std::string name = eval_string(*it.args[0]);
   if (dirs_.size() >= kMaxIncludeDepth)
     throw_error(it.loc, "too many nested include files (limit " + std::to_string(kMaxIncludeDepth) + ")");
-  const std::string path = find_file(name, dirs_.back());
-  if (path.empty()) throw_error(it.args[0]->loc, "cannot find include file \"" + name + "\"");
+  const FileLookup found = find_file(name, dirs_.back(), "include file");
+  if (found.path.empty()) throw_error(it.args[0]->loc, found.error);
+  const std::string& path = found.path;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw_error(it.args[0]->loc, "cannot read include file \"" + path + "\"");
   std::ostringstream ss;
   ss << in.rdbuf();
+  if (!in) throw_error(it.args[0]->loc, "cannot read include file \"" + path + "\"");
+  // A binary file (a .ply, an image) would fail in the lexer, whose message quotes the line.
+  if (ss.view().find('\0') != std::string_view::npos)
+    throw_error(it.args[0]->loc, "include file \"" + path + "\" is not a scene file (it contains NUL bytes)");
   sources_.push_back(std::make_unique<SourceFile>(SourceFile{path, ss.str()}));
   include_trees_.push_back(std::make_unique<const std::vector<Item>>(parse_file(tokenize(*sources_.back()))));
   const std::vector<Item>& tree = *include_trees_.back();

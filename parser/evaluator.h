@@ -12,6 +12,7 @@
 #include "core/camera.h"
 #include "core/scene.h"
 #include "parser/ast.h"
+#include "parser/file_access.h"
 #include "parser/grammar.h"
 #include "parser/load_scene.h"
 #include "parser/values.h"
@@ -34,9 +35,11 @@ class Evaluator {
   // Evaluates a main file whose text is given; returns the description.
   SceneDesc run(const std::string& text, const std::string& file_name);
 
-  // Finds a data or include file: relative to `from_dir`, then the include paths, then the
-  // working directory. Empty when not found.
-  std::string find_file(const std::string& name, const std::string& from_dir) const;
+  // Finds a data or include file where the scene may read (parser/file_access.h); `what`
+  // names it in the error ("include file").
+  FileLookup find_file(const std::string& name, const std::string& from_dir, const std::string& what) const {
+    return access_.find(name, from_dir, what);
+  }
   void warn(const FileLoc& loc, const std::string& message);
 
   // ---- expressions (eval_expr.cpp)
@@ -53,6 +56,7 @@ class Evaluator {
   using ItemFn = std::function<void(const Item&)>;
 
   const ParseOptions& options_;
+  FileAccess access_;  // set by run(), from the main file's folder
   std::vector<std::unique_ptr<SourceFile>> sources_;
   std::vector<std::unique_ptr<const std::vector<Item>>> include_trees_;  // keeps included trees alive
   std::vector<std::map<std::string, Value>> scopes_;  // [0] global; one more per include

@@ -11,8 +11,8 @@ namespace pss {
 Scene load_scene_string(const std::string& text, const std::string& file_name, const ParseOptions& options) {
   Evaluator ev(options);
   SceneDesc desc = ev.run(text, file_name);
-  return build_scene(std::move(desc), [&ev](const std::string& name, const std::string& folder) {
-    return ev.find_file(name, folder);
+  return build_scene(std::move(desc), [&ev](const std::string& name, const std::string& folder, const std::string& what) {
+    return ev.find_file(name, folder, what);
   });
 }
 

@@ -12,6 +12,15 @@ namespace pss {
 
 struct ParseOptions {
   std::vector<std::string> include_paths;  // +L folders, searched after the including file's folder
+  // POV-Ray's own include folder (colors.inc, ...), searched after the +L folders and before
+  // the working directory, as in POV-Ray's default library path. Empty: not searched.
+  std::string default_include_path = "/usr/share/povray-3.7/include";
+  // Folders the scene may read beyond its own folder, the include folders and the working
+  // directory (parser/file_access.h).
+  std::vector<std::string> allow_read;
+  // Folders file writes from the scene language may use. The language has no file writes
+  // yet (#fopen / #write); when they come they are refused outside these folders.
+  std::vector<std::string> allow_write;
   // What the image_width / image_height keywords read (the render size, +W +H).
   int image_width = 320;
   int image_height = 240;

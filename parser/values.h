@@ -49,6 +49,7 @@ struct Value {
 // A primitive's evaluated arguments, in the types its registry entry declares.
 struct ShapeValues {
   std::vector<Value> positional;
+  std::vector<FileLoc> positional_locs;  // where each was written: errors about a file name point there
   std::map<std::string, double> numbers;  // keyword numbers (and named optional positionals)
   std::map<std::string, std::string> words;
   std::set<std::string> flags;

@@ -23,7 +23,7 @@ TEST_CASE("parser point_set: file relative to the scene, then the +L folders") {
 TEST_CASE("parser point_set: errors name the object's location") {
   const std::string scene = source_path("tests/data/parser/ps.pss");
   const std::string e = error_of(scene37("point_set { \"missing.ply\" }\n"), scene);
-  CHECK(e.rfind(scene + ":3:1: error: point_set: cannot find file \"missing.ply\"", 0) == 0);
+  CHECK(e.rfind(scene + ":3:13: error: point_set: cannot find file \"missing.ply\"", 0) == 0);  // at the string
   const std::string f =
       error_of(scene37("point_set { \"../pointcloud/sphere_ascii.ply\" projection foo }\n"), scene);
   CHECK(f.rfind(scene + ":3:1: error: point_set: projection must be mls or apss, got foo", 0) == 0);

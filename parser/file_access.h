@@ -1,0 +1,39 @@
+// Which files a scene may read, and the search for include and data files. Like POV-Ray's
+// I/O restrictions, and enforced whoever runs it (root too): a scene reads only files under
+// its own folder, the include folders (+L and POV-Ray's), the working directory and the
+// folders ParseOptions::allow_read adds. Paths are compared after resolving `..` and
+// symbolic links, so neither leads out. A file outside is never opened or even tested for
+// existence, so its content, or whether it exists, never shows in a message.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "parser/load_scene.h"
+
+namespace pss {
+
+struct FileLookup {
+  std::string path;   // the file to open (as found, not canonical: messages show it)
+  std::string error;  // when path is empty: why, e.g. `cannot find include file "a.inc"`
+};
+
+class FileAccess {
+ public:
+  FileAccess() = default;  // reads nothing
+  // main_folder: the folder of the scene file.
+  FileAccess(const ParseOptions& options, const std::string& main_folder);
+
+  // Searches `name` in from_dir (the including file's folder), the +L folders, POV-Ray's
+  // include folder, then the working directory; an absolute name only as itself. Only regular
+  // files inside the readable folders count. `what` names the file in errors ("include file").
+  FileLookup find(const std::string& name, const std::string& from_dir, const std::string& what) const;
+
+ private:
+  std::vector<std::string> search_after_from_dir_;
+  std::vector<std::filesystem::path> readable_roots_;  // canonical
+  bool readable(const std::filesystem::path& canonical) const;
+};
+
+}  // namespace pss
