@@ -1,11 +1,52 @@
 #include "app/cli.h"
 
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
 #include <stdexcept>
 
 namespace pss {
 
 namespace {
+
+constexpr int kExitUsage = 2;
+
+const char* kFooter = R"(POV-Ray style options are accepted too (case-insensitive, one per argument):
+  +I<scene> +O<out> +W<n> +H<n> +A[threshold] -A +FN (PNG) +FE (OpenEXR) +WT<n>
+  +L<include dir> -D (no display: ignored) -V (ignored)
+
+Output format follows the extension of -o (.png or .exr); the default output is the scene
+name with .png. EXR files are half-float linear RGBA; --aov depth,normal adds Z (float)
+and N.X/N.Y/N.Z layers. Files are written under a temporary name and renamed when complete;
+the output folder is checked before the scene is read.
+
+Include and data files are searched in the including file's folder, the -L folders,
+POV-Ray's include folder (/usr/share/povray-3.7/include; --no-default-include drops it),
+then the working directory. A scene reads only files under its own folder, the include
+folders and the working directory (symbolic links resolved), plus any --allow-read folder,
+and writes nothing but the files named here.
+
+SIGINT or SIGTERM during the render stops it within a second and writes the pixels finished
+so far (the rest black; --no-partial: nothing), then exits 130 or 143. A signal before or
+during the write exits at once with nothing written.
+
+Anti-aliasing (--aa T): one ray per pixel, then every pixel whose colour differs from its
+left or top neighbour by at least T (POV-Ray's measure) is supersampled on a jittered 3x3
+grid, as POV-Ray's method 1 does; the jitter is a hash of the position, so images are
+identical whatever the thread count.
+
+Exit codes: 0 success, 1 scene, data or output error, 2 usage error, 130 / 143 interrupted.)";
+
+bool ends_with_ci(const std::string& s, const std::string& suffix) {
+  if (s.size() < suffix.size()) return false;
+  for (size_t i = 0; i < suffix.size(); ++i)
+    if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) != suffix[i]) return false;
+  return true;
+}
 
 bool starts_with_ci(const std::string& s, const std::string& prefix) {
   if (s.size() < prefix.size()) return false;
@@ -14,7 +55,80 @@ bool starts_with_ci(const std::string& s, const std::string& prefix) {
   return true;
 }
 
+void add_options(CLI::App& app, CliOptions& opt, std::string& format) {
+  app.add_option("scene", opt.scene, "scene file (.pss or .pov)")->required();
+  app.add_option("-o,--output", opt.output, "output image (.png or .exr)");
+  app.add_option("-W,--width", opt.width, "image width in pixels (default 320)")->check(CLI::Range(1, 65536));
+  app.add_option("-H,--height", opt.height, "image height in pixels (default 240)")->check(CLI::Range(1, 65536));
+  app.add_option("--aa", opt.aa_threshold, "anti-aliasing threshold, e.g. 0.3 (default off)");
+  app.add_option("-j,--threads", opt.threads, "render threads (default: all cores)")->check(CLI::Range(0, 1024));
+  app.add_flag("-q,--quiet", opt.quiet, "no progress line and no summary");
+  app.add_option("--stats", opt.stats_file, "write render statistics as JSON to this file");
+  app.add_option("--aov", opt.aovs, "extra EXR layers: depth, normal")->delimiter(',')->check(CLI::IsMember({"depth", "normal"}));
+  app.add_option("-L,--include", opt.include_paths, "include / data search directory (repeatable)");
+  app.add_flag("--no-default-include", opt.no_default_include, "do not search POV-Ray's include folder");
+  app.add_option("--allow-read", opt.allow_read, "let the scene read files under this folder too (repeatable)");
+  app.add_option("--allow-write", opt.allow_write,
+                 "folder for file writes from the scene language (repeatable; the language has none yet)");
+  app.add_flag("--no-partial", opt.no_partial, "when interrupted, write no image");
+  app.add_option("--format", format, "output format when -o has no known extension: png or exr")
+      ->check(CLI::IsMember({"png", "exr"}));
+  app.footer(kFooter);
+}
+
+// The checks CLI11 cannot express; prints the message and returns false on a usage error.
+bool check_options(CliOptions& opt, const std::string& format) {
+  constexpr long kMaxPixels = 1L << 28;  // 16384 x 16384: beyond that the image buffers alone exceed 8 GiB
+  if (long(opt.width) * long(opt.height) > kMaxPixels) {
+    std::cerr << "pssray: " << opt.width << " x " << opt.height << " pixels is more than the limit of " << kMaxPixels << "\n";
+    return false;
+  }
+  if (std::isnan(opt.aa_threshold)) {
+    std::cerr << "pssray: --aa needs a number\n";
+    return false;
+  }
+  if (opt.output.empty())
+    opt.output = std::filesystem::path(opt.scene).filename().replace_extension(format == "exr" ? ".exr" : ".png").string();
+  if (ends_with_ci(opt.output, ".exr") || ends_with_ci(opt.output, ".png")) {
+    opt.exr = ends_with_ci(opt.output, ".exr");
+  } else if (!format.empty()) {
+    opt.exr = format == "exr";
+  } else {
+    std::cerr << "pssray: cannot tell the output format of '" << opt.output << "' (use .png or .exr)\n";
+    return false;
+  }
+  if ((opt.want_depth() || opt.want_normal()) && !opt.exr) {
+    std::cerr << "pssray: --aov needs OpenEXR output (-o name.exr)\n";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+bool CliOptions::want_depth() const { return std::find(aovs.begin(), aovs.end(), "depth") != aovs.end(); }
+bool CliOptions::want_normal() const { return std::find(aovs.begin(), aovs.end(), "normal") != aovs.end(); }
+
+std::optional<int> parse_command_line(int argc, char** argv, CliOptions& opt) {
+  CLI::App app{"pssray - ray tracer for POV-Ray scenes with point set surfaces", "pssray"};
+  std::string format;
+  add_options(app, opt, format);
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
+  try {
+    args = translate_povray_args(args);
+    std::reverse(args.begin(), args.end());  // CLI11 takes them in reverse order
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "pssray: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  if (!check_options(opt, format)) return kExitUsage;
+  return std::nullopt;
+}
 
 std::vector<std::string> translate_povray_args(const std::vector<std::string>& args) {
   std::vector<std::string> out;

@@ -1,6 +1,7 @@
 // Command-line options of the pssray command, in both GNU style and POV-Ray's +/- style.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@ namespace pss {
 struct CliOptions {
   std::string scene;
   std::string output;          // empty: scene name with the format's extension
+  bool exr = false;            // OpenEXR output (from -o's extension, else --format); else PNG
   int width = 320, height = 240;
   double aa_threshold = -1;    // < 0: off
   int threads = 0;             // 0: all cores
@@ -16,8 +18,17 @@ struct CliOptions {
   std::string stats_file;
   std::vector<std::string> aovs;  // depth, normal
   std::vector<std::string> include_paths;
-  char format = 0;             // 'N' PNG, 'E' EXR, 0: from the output file's extension
+  bool no_default_include = false;     // do not search POV-Ray's include folder
+  std::vector<std::string> allow_read;   // folders the scene may read beyond the default ones
+  std::vector<std::string> allow_write;  // folders language file writes may use (none exist yet)
+  bool no_partial = false;     // interrupted: write no image at all
+  bool want_depth() const;
+  bool want_normal() const;
 };
+
+// Parses and checks the command line into opt. Returns the exit code when the program should
+// stop now (0 after --help, 2 on a usage error, with the message printed), else nothing.
+std::optional<int> parse_command_line(int argc, char** argv, CliOptions& opt);
 
 // Rewrites POV-Ray style arguments (+Iscene +Oout +W640 +H480 +A0.3 -A +FN +FE -D +L<dir>
 // +WT2) into the GNU style ones that the option parser understands. Throws

@@ -3,10 +3,11 @@
 #include <sys/resource.h>
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include "core/file_output.h"
 
 namespace pss {
 
@@ -86,14 +87,7 @@ void write_stats_json(const std::string& path, const RenderStats& s, const RunTi
   j["seconds"] = {{"parse", times.parse_seconds}, {"shape_setup", times.shape_setup_seconds}, {"prepare", s.seconds_prepare}, {"render", s.seconds_render},
                   {"write", times.write_seconds}};
   j["peak_memory_bytes"] = peak_memory_kib() * 1024L;
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error(path + ": cannot write statistics file");
-    f << j.dump(2) << "\n";
-    if (!f) throw std::runtime_error(path + ": cannot write statistics file");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot write statistics file");
+  write_file_whole(path, j.dump(2) + "\n");
 }
 
 }  // namespace pss

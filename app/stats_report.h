@@ -14,7 +14,7 @@ struct RunTimes {
 };
 
 std::string stats_summary(const RenderStats& stats, const RunTimes& times);
-// Throws std::runtime_error naming the file when it cannot be written.
+// Whole or not at all (write_file_whole); throws std::runtime_error naming the file.
 void write_stats_json(const std::string& path, const RenderStats& stats, const RunTimes& times);
 long peak_memory_kib();
 

@@ -34,8 +34,8 @@ OutputGamma output_gamma_for(const GlobalSettings& globals);
 // 8-bit value of a linear component: clip to [0,1], encode, floor(v*255+0.5).
 unsigned char encode_8bit(double linear, const OutputGamma& g);
 
-// Writers go through a temporary file renamed into place, so a file is whole or absent.
-// Both throw std::runtime_error naming the file on failure.
+// Writers go through write_file_whole (core/file_output.h): a file is whole or absent, and
+// an existing one is untouched on failure. Both throw std::runtime_error naming the file.
 void write_png(const std::string& path, const Image& img, const OutputGamma& g);
 // Half-float RGBA (linear); depth adds a Z layer and normal adds N.X/N.Y/N.Z when present.
 void write_exr(const std::string& path, const Image& img, bool with_depth, bool with_normal);

@@ -1,20 +1,25 @@
-// PNG (stb_image_write) and OpenEXR writers; both write to a temporary file in the target's
-// folder and rename it into place, so an output file is either complete or absent.
-#include <stb_image_write.h>
-
+// PNG (stb_image_write) and OpenEXR writers. Both encode in memory and hand the bytes to
+// write_file_whole, which checks every step of the write, so a full disk or a file-size
+// limit is an error and an output file is either complete or absent.
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfOutputFile.h>
+#include <ImfStdIO.h>
 #include <half.h>
 
-#include <cstdio>
-#include <filesystem>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <stdexcept>
-#include <unistd.h>
 
+#include "core/file_output.h"
 #include "core/image.h"
 #include "core/scene.h"
+
+// Defined in libstb but declared by stb_image_write.h only in its implementation part.
+extern "C" unsigned char* stbi_write_png_to_mem(const unsigned char* pixels, int stride_bytes, int x, int y,
+                                                 int n, int* out_len);
 
 namespace pss {
 
@@ -26,19 +31,6 @@ namespace {
 
 double srgb_encode(double v) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
-
-std::string temporary_name(const std::string& path) {
-  return path + ".tmp" + std::to_string(static_cast<long>(::getpid()));
-}
-
-void commit_file(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write: " + ec.message());
-  }
 }
 
 }  // namespace
@@ -57,13 +49,11 @@ void write_png(const std::string& path, const Image& img, const OutputGamma& g) 
   std::vector<unsigned char> bytes(size_t(img.width) * size_t(img.height) * 3);
   for (size_t i = 0; i < img.color.size(); ++i)
     for (int c = 0; c < 3; ++c) bytes[3 * i + size_t(c)] = encode_8bit(img.color[i][c], g);
-  const std::string tmp = temporary_name(path);
-  if (!stbi_write_png(tmp.c_str(), img.width, img.height, 3, bytes.data(), img.width * 3)) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write PNG file");
-  }
-  commit_file(tmp, path);
+  int size = 0;
+  const std::unique_ptr<unsigned char, decltype(&std::free)> png(
+      stbi_write_png_to_mem(bytes.data(), img.width * 3, img.width, img.height, 3, &size), &std::free);
+  if (!png) throw std::runtime_error(path + ": cannot encode PNG (out of memory)");
+  write_file_whole(path, std::string_view(reinterpret_cast<const char*>(png.get()), size_t(size)));
 }
 
 void write_exr(const std::string& path, const Image& img, bool with_depth, bool with_normal) {
@@ -110,17 +100,15 @@ void write_exr(const std::string& path, const Image& img, bool with_depth, bool 
     fb.insert("N.Y", slice_h(ny));
     fb.insert("N.Z", slice_h(nz));
   }
-  const std::string tmp = temporary_name(path);
+  Imf::StdOSStream stream;
   try {
-    Imf::OutputFile file(tmp.c_str(), header);
+    Imf::OutputFile file(stream, header);
     file.setFrameBuffer(fb);
     file.writePixels(img.height);
   } catch (const std::exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot write OpenEXR file: " + e.what());
+    throw std::runtime_error(path + ": cannot encode OpenEXR: " + e.what());
   }
-  commit_file(tmp, path);
+  write_file_whole(path, stream.str());
 }
 
 }  // namespace pss
