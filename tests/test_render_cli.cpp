@@ -53,7 +53,8 @@ const std::string kSmall = pss::test::source_path("tests/data/cli/small.pss");
 TEST_CASE("cli: --help documents the options and exits 0") {
   const RunResult r = run_pssray("--help");
   CHECK(r.exit_code == 0);
-  for (const char* opt : {"--output", "--width", "--height", "--aa", "--threads", "--quiet", "--stats", "--aov", "+W"})
+  for (const char* opt : {"--output", "--width", "--height", "--aa", "--threads", "--quiet", "--stats", "--aov", "+W",
+                          "--no-default-include", "--allow-read", "--allow-write", "--no-partial", "130 / 143"})
     CHECK_MESSAGE(r.output.find(opt) != std::string::npos, opt);
 }
 
