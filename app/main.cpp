@@ -49,7 +49,8 @@ void write_image(const pss::CliOptions& opt, const pss::Image& img, const pss::S
   else pss::write_png(opt.output, img, pss::output_gamma_for(scene.globals));
 }
 
-// After a signal stopped the render: the finished part, or nothing with --no-partial.
+// After a signal stopped the render: the finished part, or nothing with --no-partial or when
+// no pixel was finished.
 int finish_interrupted(const pss::CliOptions& opt, const pss::Image& img, const pss::Scene& scene,
                        const pss::RenderStats& stats, int sig) {
   char done[160];
@@ -59,8 +60,10 @@ int finish_interrupted(const pss::CliOptions& opt, const pss::Image& img, const 
     std::snprintf(done, sizeof done, "%llu of %llu pixels rendered (%.1f%%), the rest black",
                   (unsigned long long)stats.pixels_done, (unsigned long long)stats.pixels,
                   100.0 * double(stats.pixels_done) / double(stats.pixels));
-  if (opt.no_partial) {
-    std::cerr << "pssray: interrupted by " << pss::signal_name(sig) << " with " << done << "; nothing written (--no-partial)\n";
+  // An image with no pixel rendered would replace the old file with nothing of value.
+  if (opt.no_partial || stats.pixels_done == 0) {
+    std::cerr << "pssray: interrupted by " << pss::signal_name(sig) << " with " << done << "; nothing written"
+              << (opt.no_partial ? " (--no-partial)\n" : "\n");
   } else {
     write_image(opt, img, scene);
     std::cerr << "pssray: interrupted by " << pss::signal_name(sig) << ": wrote partial image " << opt.output << " with "
