@@ -42,9 +42,10 @@ bool FileAccess::readable(const fs::path& canonical) const {
 }
 
 FileLookup FileAccess::find(const std::string& name, const std::string& from_dir, const std::string& what) const {
-  const std::string quoted = what + " \"" + name + "\"";
   // The operating system would stop at a NUL: the name checked would not be the name opened.
-  if (name.find('\0') != std::string::npos) return {{}, "cannot read " + quoted + ": the name contains a NUL byte"};
+  // (Nor is the name quoted: a NUL would cut the message short.)
+  if (name.find('\0') != std::string::npos) return {{}, "cannot read " + what + ": its name contains a NUL byte"};
+  const std::string quoted = what + " \"" + name + "\"";
   std::vector<fs::path> candidates;
   if (fs::path(name).is_absolute()) {
     candidates.emplace_back(name);

@@ -59,6 +59,9 @@ TEST_CASE("app access: .. and absolute paths out of the allowed folders are refu
   e = error_loading(path);
   CHECK(e.rfind(path + ":3:10: error: cannot read include file \"" + l.other_dir + "/secret.inc\"" + kRefused, 0) == 0);
   CHECK(e.find("SECRET") == std::string::npos);
+  // A NUL in the name: the system would open the part before it, so the name is refused.
+  path = l.scene("#include concat(\"../other/ok.inc\", chr(0), \"x\")\n");
+  CHECK(error_loading(path).rfind(path + ":3:10: error: cannot read include file: its name contains a NUL byte\n", 0) == 0);
   // Refused whether or not the file exists: the message tells nothing about the outside.
   path = l.scene("#include \"/nonexistent/x.inc\"\n");
   CHECK(error_loading(path).find("cannot read include file \"/nonexistent/x.inc\"" + kRefused) != std::string::npos);
