@@ -44,9 +44,8 @@ void install_interrupt_handlers() {
   signal(SIGXFSZ, SIG_IGN);
 }
 
-void begin_interruptible_render() { render_running.store(true); }
-
-void end_interruptible_render() { render_running.store(false); }
+InterruptibleRender::InterruptibleRender() { render_running.store(true); }
+InterruptibleRender::~InterruptibleRender() { render_running.store(false); }
 
 const std::atomic<bool>& interrupt_flag() { return stop_requested; }
 int interrupt_signal() { return stop_requested.load() ? caught_signal.load() : 0; }

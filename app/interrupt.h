@@ -14,9 +14,13 @@ namespace pss {
 // fail with EFBIG (reported as an output error) rather than kill the process.
 void install_interrupt_handlers();
 
-// Between these two calls a signal sets interrupt_flag() instead of ending the process.
-void begin_interruptible_render();
-void end_interruptible_render();
+// While one exists, a signal sets interrupt_flag() instead of ending the process.
+struct InterruptibleRender {
+  InterruptibleRender();
+  ~InterruptibleRender();
+  InterruptibleRender(const InterruptibleRender&) = delete;
+  InterruptibleRender& operator=(const InterruptibleRender&) = delete;
+};
 
 const std::atomic<bool>& interrupt_flag();
 int interrupt_signal();  // the signal that set the flag (0: none)

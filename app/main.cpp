@@ -85,9 +85,10 @@ int run(const pss::CliOptions& opt) {
   for (const std::string& w : scene.warnings) std::cerr << w << "\n";
 
   pss::RenderStats stats;
-  pss::begin_interruptible_render();
-  const pss::Image img = pss::render(scene, render_options_for(opt), stats);
-  pss::end_interruptible_render();
+  const pss::Image img = [&] {
+    const pss::InterruptibleRender during_render;
+    return pss::render(scene, render_options_for(opt), stats);
+  }();
   if (const int sig = pss::interrupt_signal()) return finish_interrupted(opt, img, scene, stats, sig);
 
   const auto t1 = Clock::now();
