@@ -89,7 +89,8 @@ int run(const pss::CliOptions& opt) {
     const pss::InterruptibleRender during_render;
     return pss::render(scene, render_options_for(opt), stats);
   }();
-  if (const int sig = pss::interrupt_signal()) return finish_interrupted(opt, img, scene, stats, sig);
+  // A signal after the last pixel row leaves a complete image: it is written as usual.
+  if (!stats.completed) return finish_interrupted(opt, img, scene, stats, pss::interrupt_signal());
 
   const auto t1 = Clock::now();
   write_image(opt, img, scene);
