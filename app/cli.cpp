@@ -64,12 +64,17 @@ void add_options(CLI::App& app, CliOptions& opt, std::string& format) {
   app.add_option("-j,--threads", opt.threads, "render threads (default: all cores)")->check(CLI::Range(0, 1024));
   app.add_flag("-q,--quiet", opt.quiet, "no progress line and no summary");
   app.add_option("--stats", opt.stats_file, "write render statistics as JSON to this file");
-  app.add_option("--aov", opt.aovs, "extra EXR layers: depth, normal")->delimiter(',')->check(CLI::IsMember({"depth", "normal"}));
-  app.add_option("-L,--include", opt.include_paths, "include / data search directory (repeatable)");
+  // Repeatable options take one value each time (allow_extra_args(false)): otherwise CLI11
+  // would take the scene that follows `-L dir` as a second folder.
+  app.add_option("--aov", opt.aovs, "extra EXR layers: depth, normal")
+      ->delimiter(',')->allow_extra_args(false)->check(CLI::IsMember({"depth", "normal"}));
+  app.add_option("-L,--include", opt.include_paths, "include / data search directory (repeatable)")->allow_extra_args(false);
   app.add_flag("--no-default-include", opt.no_default_include, "do not search POV-Ray's include folder");
-  app.add_option("--allow-read", opt.allow_read, "let the scene read files under this folder too (repeatable)");
+  app.add_option("--allow-read", opt.allow_read, "let the scene read files under this folder too (repeatable)")
+      ->allow_extra_args(false);
   app.add_option("--allow-write", opt.allow_write,
-                 "folder for file writes from the scene language (repeatable; the language has none yet)");
+                 "folder for file writes from the scene language (repeatable; the language has none yet)")
+      ->allow_extra_args(false);
   app.add_flag("--no-partial", opt.no_partial, "when interrupted, write no image");
   app.add_option("--format", format, "output format when -o has no known extension: png or exr")
       ->check(CLI::IsMember({"png", "exr"}));

@@ -90,8 +90,8 @@ TEST_CASE("app access: --allow-read widens the readable folders") {
   opt.allow_read.push_back(l.other_dir);
   const Scene s = load_scene_file(path, opt);
   CHECK(s.objects.size() == 1);
-  // Through the command line too.
-  PssrayProcess p({path, "-q", "-W", "4", "-H", "3", "-o", l.root / "out.png", "--allow-read", l.other_dir});
+  // Through the command line too (before the scene: a repeatable option takes one value).
+  PssrayProcess p({"--allow-read", l.other_dir, path, "-q", "-W", "4", "-H", "3", "-o", l.root / "out.png"});
   CHECK_MESSAGE(p.finish() == 0, p.output());
   PssrayProcess q({path, "-q", "-W", "4", "-H", "3", "-o", l.root / "out2.png"});
   CHECK(q.finish() == 1);
