@@ -25,7 +25,23 @@ namespace pss::test {
 struct SpawnOptions {
   bool terminal = false;     // stdout and stderr on a pseudo-terminal, else on a pipe
   long file_size_limit = 0;  // RLIMIT_FSIZE in bytes (0: none)
+  std::string cwd;           // working directory (empty: the test's)
 };
+inline SpawnOptions on_terminal() {
+  SpawnOptions so;
+  so.terminal = true;
+  return so;
+}
+inline SpawnOptions with_file_size_limit(long bytes) {
+  SpawnOptions so;
+  so.file_size_limit = bytes;
+  return so;
+}
+inline SpawnOptions in_folder(const std::string& cwd) {
+  SpawnOptions so;
+  so.cwd = cwd;
+  return so;
+}
 
 class PssrayProcess {
  public:
@@ -54,6 +70,7 @@ class PssrayProcess {
         const rlimit lim{rlim_t(so.file_size_limit), rlim_t(so.file_size_limit)};
         setrlimit(RLIMIT_FSIZE, &lim);
       }
+      if (!so.cwd.empty() && chdir(so.cwd.c_str()) != 0) _exit(126);
       execv(argv[0], argv.data());
       _exit(127);
     }

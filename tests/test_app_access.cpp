@@ -134,3 +134,19 @@ TEST_CASE("app access: POV-Ray's include folder is searched by default, after th
   CHECK(p.finish() == 1);
   CHECK(p.output().find(path + ":3:10: error: cannot find include file \"colors.inc\"") != std::string::npos);
 }
+
+TEST_CASE("app access: the working directory is searched and readable, after POV-Ray's folder") {
+  Layout l;
+  const std::string work = l.root / "work";
+  std::filesystem::create_directory(work);
+  write_bytes(work + "/colors.inc", "#declare Mine = 1;\n");
+  write_bytes(work + "/here.inc", "#declare R = 3;\n");
+  const std::string path = l.scene("#include \"colors.inc\"\n#include \"here.inc\"\nsphere { 0, R pigment { NeonPink } }\n");
+  // POV-Ray's colors.inc (with NeonPink) comes before the working directory's.
+  PssrayProcess p({path, "-q", "-W", "4", "-H", "3", "-o", l.root / "out.png"}, in_folder(work));
+  CHECK_MESSAGE(p.finish() == 0, p.output());
+  // Without it, the working directory's is found.
+  PssrayProcess q({path, "-q", "-W", "4", "-H", "3", "-o", l.root / "out.png", "--no-default-include"}, in_folder(work));
+  CHECK(q.finish() == 1);
+  CHECK_MESSAGE(q.output().find(path + ":5:25: error: unknown identifier 'NeonPink'") != std::string::npos, q.output());
+}

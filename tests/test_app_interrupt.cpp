@@ -50,7 +50,7 @@ TEST_CASE("app interrupt: a signal during the render writes the finished pixels,
     CAPTURE(name);
     TempFolder dir("interrupt_" + name);
     const std::string out = dir / "out.png";
-    PssrayProcess p({kSlow, "-W", std::to_string(kW), "-H", std::to_string(kH), "-j", "2", "-o", out}, {.terminal = true});
+    PssrayProcess p({kSlow, "-W", std::to_string(kW), "-H", std::to_string(kH), "-j", "2", "-o", out}, on_terminal());
     start_render(p);
     int code = 0;
     const double seconds = signal_and_wait(p, sig, code);
@@ -75,7 +75,7 @@ TEST_CASE("app interrupt: --no-partial writes nothing and keeps the old file byt
   TempFolder dir("interrupt_no_partial");
   const std::string out = dir / "out.png";
   write_bytes(out, "an older image\n");
-  PssrayProcess p({kSlow, "-W", std::to_string(kW), "-H", std::to_string(kH), "--no-partial", "-o", out}, {.terminal = true});
+  PssrayProcess p({kSlow, "-W", std::to_string(kW), "-H", std::to_string(kH), "--no-partial", "-o", out}, on_terminal());
   start_render(p);
   int code = 0;
   const double seconds = signal_and_wait(p, SIGINT, code);

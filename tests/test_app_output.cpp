@@ -24,7 +24,7 @@ struct Run {
 };
 
 Run run(const std::vector<std::string>& args, long file_size_limit = 0) {
-  PssrayProcess p(args, {.file_size_limit = file_size_limit});
+  PssrayProcess p(args, with_file_size_limit(file_size_limit));
   const int code = p.finish();
   return {code, p.output()};
 }
