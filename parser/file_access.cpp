@@ -58,7 +58,7 @@ FileLookup FileAccess::find(const std::string& name, const std::string& from_dir
     const fs::path canonical = resolved(c);
     if (canonical.empty()) continue;
     if (!readable(canonical)) {
-      refused = true;  // not looked at: whether it exists is not ours to tell
+      refused = true;  // whether it exists is not looked at: the message must not tell
       continue;
     }
     std::error_code ec;

@@ -2,8 +2,8 @@
 // I/O restrictions, and enforced whoever runs it (root too): a scene reads only files under
 // its own folder, the include folders (+L and POV-Ray's), the working directory and the
 // folders ParseOptions::allow_read adds. Paths are compared after resolving `..` and
-// symbolic links, so neither leads out. A file outside is never opened or even tested for
-// existence, so its content, or whether it exists, never shows in a message.
+// symbolic links, so neither leads out. A file outside is never opened, and the refusal is
+// the same whether it exists or not: neither its content nor its existence shows in a message.
 #pragma once
 
 #include <filesystem>
