@@ -144,13 +144,15 @@ list_scenes() {
 # (so "unsupported keyword 'X'" counts per X).
 summarise() {
     local table=$1 skipped=$2
-    awk -F'\t' -v skipped="$skipped" '
+    awk -F'\t' -v skipped="$skipped" -v timeout="$TIMEOUT" '
         function match_at(p, m) { return p == "inf" || (p ~ /^[0-9.]+$/ && p + 0 >= m) }
         NR > 1 {
             n++; folder = $1; sub(/\/.*/, "", folder); f[folder]++
             if ($2 == 0) { pss++; fp[folder]++ }
             if ($7 == 1) { pov++; fv[folder]++ }
             if ($2 == 0 && $7 == 1) both++
+            if ($2 == 124 || $2 == 137) tp_out++
+            if ($6 == 124 || $6 == 137) tv_out++
             if (match_at($4, 30)) { m30++; f30[folder]++ }
             if (match_at($4, 40)) { m40++; f40[folder]++ }
             tp += $5; tv += $8
@@ -159,7 +161,8 @@ summarise() {
             printf "scenes %d (animation-only skipped: %d)\n", n, skipped
             printf "pssray renders %d, POV-Ray renders %d, both %d\n", pss, pov, both
             printf "matches: PSNR >= 30 dB %d, >= 40 dB %d\n", m30, m40
-            printf "time: pssray %.0f s, POV-Ray %.0f s\n\n", tp, tv
+            printf "timeouts (%s s): pssray %d, POV-Ray %d\n", timeout, tp_out, tv_out
+            printf "wall time: pssray %.0f s, POV-Ray %.0f s\n\n", tp, tv
             printf "per folder: scenes, pssray renders, POV-Ray renders, >= 30 dB, >= 40 dB\n"
             for (k in f) printf "  %-12s %4d %4d %4d %4d %4d\n", k, f[k], fp[k], fv[k], f30[k], f40[k] | "sort"
             close("sort")
@@ -214,7 +217,7 @@ printf '%s\n' "${scenes[@]}" |
     xargs -d '\n' -P "$JOBS" -I{} bash -c 'run_one "$1"' _ {} |
     tee "$rows" |
     awk -F'\t' '{ printf "%-48s exit %-3s %-8s pssray %6.2fs povray %6.2fs  %s\n", $1, $2,
-                  ($4 == "" ? "-" : $4), $5, $8, substr($3, 1, 90) }'
+                  ($4 == "" ? "-" : $4), $5, $8, substr($3, 1, 90); fflush() }'
 {
     printf 'scene\tpssray_exit\tpssray_first_error\tpsnr_db\tpssray_s\tpovray_exit\tpovray_image\tpovray_s\tpovray_first_error\n'
     sort "$rows"
