@@ -28,7 +28,7 @@ TEST_CASE("pointcloud sizes: PLY vertex counts beyond the file") {
   CHECK(error_of("huge_count_binary.ply") ==
         data("huge_count_binary.ply") + ": truncated file: header declares 3000000000 vertices, file has 1");
   CHECK(error_of("negative_count.ply") ==
-        data("negative_count.ply") + ": PLY header declares -1 vertices (a negative count)");
+        data("negative_count.ply") + ":3: PLY header declares -1 vertices (a negative count)");
   // the ordinary truncated files still say how much is there
   CHECK(error_of("truncated_ascii.ply") ==
         data("truncated_ascii.ply") + ": truncated file: header declares 50 vertices, file has 30");
@@ -42,7 +42,7 @@ TEST_CASE("pointcloud sizes: PCD WIDTH x HEIGHT beyond the file") {
   // ASCII: non-blank lines are counted (the blank one in the body is not a point)
   CHECK(error_of("huge_width_ascii.pcd") ==
         data("huge_width_ascii.pcd") + ": truncated file: header declares 200000000 points, file has 2");
-  CHECK(error_of("negative_width.pcd") == data("negative_width.pcd") + ": PCD header declares WIDTH -1 (a negative count)");
+  CHECK(error_of("negative_width.pcd") == data("negative_width.pcd") + ":7: PCD header declares WIDTH -1 (a negative count)");
   // 150 body bytes of 12-byte points
   CHECK(error_of("truncated_binary.pcd") ==
         data("truncated_binary.pcd") + ": truncated file: header declares 15 points, file has 12");

@@ -63,14 +63,19 @@ void repair_point_cloud(PointCloud& cloud, const std::string& name, std::vector<
     throw PointCloudError(name + ": " + std::to_string(cloud.normals.size()) + " normals for " +
                           std::to_string(cloud.points.size()) + " points");
 
-  // One pass drops non-finite points and merges duplicates, compacting in place (stable).
+  // One pass drops non-finite and far-off points and merges duplicates, compacting in place
+  // (stable).
   std::unordered_map<PositionKey, std::size_t, PositionKeyHash> seen;
   seen.reserve(cloud.points.size());
-  std::size_t non_finite = 0, duplicates = 0, out = 0;
+  std::size_t non_finite = 0, far_off = 0, duplicates = 0, out = 0;
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
     const Vec3 p = cloud.points[i];
     if (!p.allFinite()) {
       ++non_finite;
+      continue;
+    }
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+      ++far_off;
       continue;
     }
     if (!seen.emplace(key_of(p), out).second) {
@@ -84,6 +89,8 @@ void repair_point_cloud(PointCloud& cloud, const std::string& name, std::vector<
   cloud.points.resize(out);
   if (with_normals) cloud.normals.resize(out);
   if (non_finite > 0) warnings.push_back("dropped " + plural(non_finite, "point") + " with non-finite coordinates");
+  if (far_off > 0)
+    warnings.push_back("dropped " + plural(far_off, "point") + " with a coordinate beyond 1e15 in magnitude");
   if (duplicates > 0) warnings.push_back("merged " + plural(duplicates, "duplicate point"));
 
   if (with_normals) {
@@ -101,9 +108,14 @@ void repair_point_cloud(PointCloud& cloud, const std::string& name, std::vector<
     }
   }
 
-  if (cloud.points.size() < kMinSurfacePoints)
+  if (cloud.points.size() < kMinSurfacePoints) {
+    // The warnings are lost with the exception, so say here where the points went.
+    const std::size_t dropped = non_finite + far_off;
     throw PointCloudError(name + ": needs at least " + std::to_string(kMinSurfacePoints) +
-                          " points for a surface fit, has " + std::to_string(cloud.points.size()));
+                          " points for a surface fit, has " + std::to_string(cloud.points.size()) +
+                          (dropped > 0 ? " (after dropping " + plural(dropped, "unusable point") + ")" : "") +
+                          (duplicates > 0 ? " (after merging " + plural(duplicates, "duplicate") + ")" : ""));
+  }
 }
 
 PointCloud load_point_cloud(const std::string& path, std::vector<std::string>& warnings) {

@@ -24,6 +24,8 @@ namespace pss {
 // Repairs, in this order, each reported as one line appended to `warnings`:
 //   - points with a NaN or infinite coordinate are dropped
 //       "dropped 3 points with non-finite coordinates"
+//   - points with a coordinate beyond kMaxCoordinate (1e15) in magnitude are dropped
+//       "dropped 1 point with a coordinate beyond 1e15 in magnitude"
 //   - points at exactly the same position as an earlier one are merged into it (the first one
 //     and its normal are kept)           "merged 12 duplicate points"
 //   - if any normal is zero or non-finite, the whole set of normals is dropped (the cloud then
@@ -34,7 +36,8 @@ namespace pss {
 // formats), for: a missing or unreadable file, an unknown extension, a malformed or truncated
 // file, and fewer than 10 points after the repairs (an MLS surface fit needs neighbours):
 //   "bunny.ply: file not found", "x.xyz:17: expected 3 or 6 numbers, found 2",
-//   "few.xyz: needs at least 10 points for a surface fit, has 4".
+//   "few.xyz: needs at least 10 points for a surface fit, has 4" (with "(after dropping 3
+//   unusable points)" and/or "(after merging 5 duplicates)" when the repairs took them).
 PointCloud load_point_cloud(const std::string& path, std::vector<std::string>& warnings);
 
 // The repairs described above, on a cloud from any source; `name` prefixes the error message.
@@ -42,5 +45,13 @@ PointCloud load_point_cloud(const std::string& path, std::vector<std::string>& w
 void repair_point_cloud(PointCloud& cloud, const std::string& name, std::vector<std::string>& warnings);
 
 inline constexpr std::size_t kMinSurfacePoints = 10;
+
+// Coordinates beyond this are dropped on loading. No scan in any unit comes near it (the
+// Earth's diameter is 1.3e13 mm), while the surface code needs headroom above the points:
+// squared distances and the fit's moment sums (fourth powers, 1e60 here) must stay finite in
+// double, and Embree's balls are floats (largest 3.4e38: a point at 2.4e18 used to end in a
+// blank image). Clouds far from the origin are fine: Embree stores them relative to their
+// centre (the feature-size check in PointSetShape covers their spread).
+inline constexpr double kMaxCoordinate = 1e15;
 
 }  // namespace pss

@@ -6,6 +6,7 @@
 
 #include <tiny_gltf.h>  // Debian's compiled libtinygltf: no TINYGLTF_IMPLEMENTATION here
 
+#include "core/pointcloud/gltf_input.h"
 #include "core/pointcloud/loaders.h"
 
 namespace pss::detail {
@@ -50,10 +51,14 @@ std::vector<Vec3> read_vec3(const tinygltf::Model& model, int index, const std::
   if (stride < int(3 * sizeof(float))) throw PointCloudError(where + "invalid byteStride");
   std::vector<Vec3> out;
   if (acc.count == 0) return out;
-  const std::size_t first = view.byteOffset + acc.byteOffset;
-  const std::size_t last_end = acc.byteOffset + std::size_t(stride) * (acc.count - 1) + 3 * sizeof(float);
-  if (last_end > view.byteLength || view.byteOffset + view.byteLength > data.size())
+  // In this order, so that nothing overflows: the view inside its buffer, the accessor's
+  // first element inside the view, then the count against what the rest of the view holds.
+  const std::size_t step = std::size_t(stride), element = 3 * sizeof(float);
+  if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset ||
+      acc.byteOffset > view.byteLength || element > view.byteLength - acc.byteOffset ||
+      acc.count - 1 > (view.byteLength - acc.byteOffset - element) / step)
     throw PointCloudError(where + "runs past the end of its buffer");
+  const std::size_t first = view.byteOffset + acc.byteOffset;
   out.reserve(acc.count);
   for (std::size_t i = 0; i < acc.count; ++i) {
     float v[3];
@@ -63,11 +68,17 @@ std::vector<Vec3> read_vec3(const tinygltf::Model& model, int index, const std::
   return out;
 }
 
+// Instancing is not bounded by the file's size: ten nodes each listing the next ten times
+// make 10^10 instances of one mesh from a few hundred bytes. Real scenes stay far below these.
+constexpr std::size_t kMaxGltfPoints = 20'000'000;
+constexpr std::size_t kMaxNodeVisits = 1'000'000;
+
 struct Collector {
   const tinygltf::Model& model;
   const std::string& path;
   PointCloud cloud;
   bool any_without_normals = false;
+  std::size_t visits = 0;
 
   void add_mesh(const tinygltf::Mesh& mesh, const Mat4& world) {
     const Mat3 linear = world.topLeftCorner<3, 3>();
@@ -76,6 +87,9 @@ struct Collector {
       const auto pos = prim.attributes.find("POSITION");
       if (pos == prim.attributes.end()) continue;  // nothing to sample
       const std::vector<Vec3> p = read_vec3(model, pos->second, path, "POSITION");
+      if (p.size() > kMaxGltfPoints - cloud.points.size())
+        throw PointCloudError(path + ": the scene's meshes give more than " + std::to_string(kMaxGltfPoints) +
+                              " points (instanced too often?)");
       std::vector<Vec3> n;
       if (const auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
         n = read_vec3(model, nrm->second, path, "NORMAL");
@@ -89,12 +103,17 @@ struct Collector {
         cloud.normals.push_back(wn);
       }
       if (n.empty()) any_without_normals = true;
+      if (cloud.points.size() > kMaxGltfPoints)
+        throw PointCloudError(path + ": the scene's meshes give more than " + std::to_string(kMaxGltfPoints) +
+                              " points (instanced too often?)");
     }
   }
 
   void visit(int index, const Mat4& parent, int depth) {
     if (index < 0 || std::size_t(index) >= model.nodes.size()) throw PointCloudError(path + ": node index out of range");
     if (depth > 64) throw PointCloudError(path + ": node hierarchy deeper than 64 (a cycle?)");
+    if (++visits > kMaxNodeVisits)
+      throw PointCloudError(path + ": more than " + std::to_string(kMaxNodeVisits) + " node instances (instanced too often?)");
     const tinygltf::Node& node = model.nodes[std::size_t(index)];
     const Mat4 world = parent * local_transform(node);
     if (node.mesh >= 0) {
@@ -105,15 +124,43 @@ struct Collector {
   }
 };
 
+// No images are decoded: only the geometry is used (and stb_image is a wide attack surface).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+  return true;
+}
+
+// tinygltf's file access, confined as gltf_input.h describes.
+tinygltf::FsCallbacks confined_files(const GltfFolder& folder) {
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = [](const std::string& p, void* user) {
+    return gltf_file_allowed(p, *static_cast<const GltfFolder*>(user));
+  };
+  fs.ExpandFilePath = [](const std::string& p, void*) { return p; };
+  fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& p, void* user) {
+    return gltf_read_file(out, err, p, *static_cast<const GltfFolder*>(user));
+  };
+  fs.WriteWholeFile = [](std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    if (err) *err += "writing is not allowed\n";
+    return false;
+  };
+  fs.user_data = const_cast<GltfFolder*>(&folder);
+  return fs;
+}
+
 }  // namespace
 
 PointCloud read_gltf(const std::string& path) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string err, warn;
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   const bool binary = ext == ".glb";
+  check_gltf_nesting(path, binary);
+  // The glTF file itself is read through the same callbacks: its folder is where it is.
+  const GltfFolder folder{std::filesystem::path(path).parent_path().string()};
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(skip_image, nullptr);
+  loader.SetFsCallbacks(confined_files(folder));
+  tinygltf::Model model;
+  std::string err, warn;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
   if (!ok) {

@@ -4,12 +4,15 @@
 // by field, so float, double and integer properties all work and no fromPCLPointCloud2 field
 // matching (and its console noise about missing 'curvature') is involved.
 //
-// Truncation: PCL allocates the declared point count before reading the body, so the header's
-// count is checked against the file's size first (ply_header.cpp, pcd_header.cpp). PCL's own
-// failures and a successful read's count are still checked afterwards.
+// PCL trusts its headers (it allocates the declared point count before reading the body, and
+// some layouts make it write outside a point), so ply_header.cpp and pcd_header.cpp check every
+// header and its counts against the file first and refuse layouts PCL mishandles. PCL's own
+// failures and a successful read's count and fields are still checked afterwards.
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <new>
+#include <stdexcept>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -65,12 +68,35 @@ double read_value(const std::uint8_t* p, std::uint8_t type) {
   }
 }
 
+std::size_t value_bytes(std::uint8_t type) {
+  using F = pcl::PCLPointField;
+  switch (type) {
+    case F::INT8: case F::UINT8: return 1;
+    case F::INT16: case F::UINT16: return 2;
+    case F::INT32: case F::UINT32: case F::FLOAT32: return 4;
+    case F::INT64: case F::UINT64: case F::FLOAT64: return 8;
+    default: return 0;
+  }
+}
+
+// The field must lie inside one point: the headers were checked, but this is what keeps the
+// copy below inside the blob whatever PCL made of them.
+void check_field(const pcl::PCLPointField& f, const pcl::PCLPointCloud2& blob, const std::string& path) {
+  const std::size_t bytes = value_bytes(f.datatype);
+  if (bytes == 0 || f.count == 0 || std::size_t(f.offset) + bytes > blob.point_step)
+    throw PointCloudError(path + ": field '" + f.name + "' does not fit in a point of " +
+                          std::to_string(blob.point_step) + " bytes");
+}
+
 PointCloud from_blob(const pcl::PCLPointCloud2& blob, const std::string& path) {
   const pcl::PCLPointField* xyz[3] = {find_field(blob, {"x"}), find_field(blob, {"y"}), find_field(blob, {"z"})};
   if (!xyz[0] || !xyz[1] || !xyz[2]) throw PointCloudError(path + ": no x, y, z point fields");
   const pcl::PCLPointField* nrm[3] = {find_field(blob, {"nx", "normal_x"}), find_field(blob, {"ny", "normal_y"}),
                                       find_field(blob, {"nz", "normal_z"})};
   const bool with_normals = nrm[0] && nrm[1] && nrm[2];
+  for (const pcl::PCLPointField* f : xyz) check_field(*f, blob, path);
+  if (with_normals)
+    for (const pcl::PCLPointField* f : nrm) check_field(*f, blob, path);
 
   const std::size_t n = std::size_t(blob.width) * blob.height;
   if (std::size_t(blob.point_step) * n > blob.data.size())
@@ -91,21 +117,35 @@ PointCloud from_blob(const pcl::PCLPointCloud2& blob, const std::string& path) {
   return cloud;
 }
 
+// PCL reports most failures by return value, but some of its parsing throws (boost, the
+// standard library): those become the file's error too. std::bad_alloc passes through to
+// load_point_cloud, which names it.
+template <typename Read>
+int pcl_read(const std::string& path, Read read) {
+  try {
+    return read();
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw PointCloudError(path + ": cannot read the file: " + e.what());
+  }
+}
+
 }  // namespace
 
 PointCloud read_ply(const std::string& path) {
   const PlyHeader header = read_ply_header(path);
   const PlyElement* vertex = header.vertex();
   if (!vertex) throw PointCloudError(path + ": PLY file has no vertex element");
-  if (vertex->count == 0) return {};
   // Before PCL, which allocates the declared count up front: a header claiming 4e9 vertices
   // in a 100-byte file must be a clear error, not std::bad_alloc (or gigabytes and seconds).
   if (const std::string truncation = describe_ply_truncation(path, header); !truncation.empty())
     throw PointCloudError(path + ": " + truncation);
+  if (vertex->count == 0) return {};
   QuietPcl quiet;
   pcl::PCLPointCloud2 blob;
   pcl::PLYReader reader;
-  if (reader.read(path, blob) < 0) {
+  if (pcl_read(path, [&] { return reader.read(path, blob); }) < 0) {
     const std::string truncation = describe_ply_truncation(path, header);
     throw PointCloudError(path + ": " + (truncation.empty() ? "malformed or truncated PLY file" : truncation));
   }
@@ -117,15 +157,17 @@ PointCloud read_ply(const std::string& path) {
 }
 
 PointCloud read_pcd(const std::string& path) {
-  check_pcd_size(path);  // before PCL: its readHeader already allocates WIDTH * HEIGHT points
+  check_pcd_header(path);  // before PCL: its readHeader already allocates WIDTH * HEIGHT points
   QuietPcl quiet;
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;
-  if (reader.readHeader(path, header) < 0) throw PointCloudError(path + ": malformed PCD header");
+  if (pcl_read(path, [&] { return reader.readHeader(path, header); }) < 0)
+    throw PointCloudError(path + ": malformed PCD header");
   const std::size_t declared = std::size_t(header.width) * header.height;
   if (declared == 0) return {};
   pcl::PCLPointCloud2 blob;
-  if (reader.read(path, blob) < 0) throw PointCloudError(path + ": malformed or truncated PCD file");
+  if (pcl_read(path, [&] { return reader.read(path, blob); }) < 0)
+    throw PointCloudError(path + ": malformed or truncated PCD file");
   const std::size_t got = std::size_t(blob.width) * blob.height;
   if (got != declared)
     throw PointCloudError(path + ": truncated file: header declares " + std::to_string(declared) + " points, read " +

@@ -1,10 +1,12 @@
-// Minimal PLY header parsing; see ply_header.h.
+// Strict PLY header parsing; see ply_header.h for what is refused and why.
 #include "core/pointcloud/ply_header.h"
 
 #include <charconv>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "core/pointcloud/point_cloud.h"
@@ -13,6 +15,7 @@ namespace pss::detail {
 
 namespace {
 
+// The scalar types of the PLY format (both spellings); 0 for anything else.
 std::size_t type_bytes(const std::string& t) {
   if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
@@ -21,9 +24,180 @@ std::size_t type_bytes(const std::string& t) {
   return 0;
 }
 
+bool is_integer_type(const std::string& t) { return type_bytes(t) != 0 && t.find("float") == std::string::npos && t != "double"; }
+bool is_uchar(const PlyProperty& p) { return !p.list && (p.type == "uchar" || p.type == "uint8"); }
+
 std::string element_noun(const std::string& name) {
   return name == "vertex" ? " vertices" : " '" + name + "' elements";
 }
+
+// PCL packs uchar red, green, blue (or diffuse_*) into one rgb field and alpha into it, and
+// writes them assuming exactly that order: any other use of those names writes outside the
+// point. Returns an empty string when the vertex properties are safe for it.
+std::string colour_problem(const std::vector<PlyProperty>& props) {
+  const char* const triples[2][3] = {{"red", "green", "blue"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+  std::set<std::size_t> in_triple;
+  for (std::size_t i = 0; i < props.size(); ++i)
+    for (const auto& t : triples)
+      if (i + 2 < props.size() && props[i].name == t[0] && props[i + 1].name == t[1] && props[i + 2].name == t[2] &&
+          is_uchar(props[i]) && is_uchar(props[i + 1]) && is_uchar(props[i + 2])) {
+        in_triple.insert({i, i + 1, i + 2});
+        if (i + 3 < props.size() && props[i + 3].name == "alpha") in_triple.insert(i + 3);
+      }
+  for (std::size_t i = 0; i < props.size(); ++i) {
+    if (!is_uchar(props[i]) || in_triple.count(i)) continue;
+    for (const char* name : {"red", "green", "blue", "diffuse_red", "diffuse_green", "diffuse_blue", "alpha"})
+      if (props[i].name == name)
+        return "uchar vertex property '" + props[i].name +
+               "' is not part of a red, green, blue sequence (alpha only right after blue)";
+  }
+  return {};
+}
+
+class PlyHeaderParser {
+ public:
+  explicit PlyHeaderParser(const std::string& path) : path_(path) {}
+
+  PlyHeader parse() {
+    std::ifstream in(path_, std::ios::binary);
+    std::string text;
+    if (!std::getline(in, text) || trimmed(text) != "ply") throw PointCloudError(path_ + ": not a PLY file");
+    while (std::getline(in, text)) {
+      ++line_;
+      std::istringstream words(trimmed(text));
+      std::string keyword;
+      words >> keyword;
+      if (keyword == "end_header") {
+        finish();
+        header_.header_bytes = std::size_t(in.tellg());
+        return header_;
+      }
+      if (keyword == "format") format(words);
+      else if (keyword == "element") element(words);
+      else if (keyword == "property") property(words);
+      else if (keyword == "obj_info") obj_info(words);
+      else if (keyword != "comment") fail("unknown PLY header keyword '" + keyword + "'");
+    }
+    throw PointCloudError(path_ + ": PLY header has no end_header");
+  }
+
+ private:
+  const std::string& path_;
+  std::size_t line_ = 1;
+  PlyHeader header_;
+  bool have_format_ = false;
+  std::optional<std::size_t> num_cols_, num_rows_;  // obj_info: PCL sizes the cloud by them
+  std::size_t obj_info_line_ = 0;
+
+  static std::string trimmed(std::string s) {
+    if (!s.empty() && s.back() == '\r') s.pop_back();
+    return s;
+  }
+  [[noreturn]] void fail(const std::string& message, std::size_t line = 0) const {
+    throw PointCloudError(path_ + ":" + std::to_string(line ? line : line_) + ": " + message);
+  }
+
+  // Parsed by hand: istream would wrap "-1" to SIZE_MAX and PCL would then try to allocate it.
+  std::size_t count(const std::string& word, const std::string& what) const {
+    if (!word.empty() && word[0] == '-') fail("PLY header declares " + word + what + " (a negative count)");
+    std::size_t v = 0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (word.empty() || ec != std::errc{} || end != word.data() + word.size())
+      fail("'" + word + "' is not a count");
+    return v;
+  }
+
+  void format(std::istringstream& words) {
+    std::string format, version;
+    words >> format >> version;
+    if (have_format_) fail("a second format line");
+    if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+      fail("unknown PLY format '" + format + "' (expected ascii, binary_little_endian or binary_big_endian)");
+    if (version != "1.0") fail("unsupported PLY version '" + version + "' (expected 1.0)");
+    have_format_ = true;
+    header_.ascii = format == "ascii";
+  }
+
+  void element(std::istringstream& words) {
+    close_element();
+    PlyElement e;
+    std::string n;
+    if (!(words >> e.name >> n)) fail("malformed element line (expected: element <name> <count>)");
+    e.count = count(n, element_noun(e.name));
+    e.line = line_;
+    if (e.name == "range_grid") fail("range_grid elements are not supported");
+    for (const auto& other : header_.elements)
+      if (other.name == e.name) fail("a second '" + e.name + "' element");
+    if (e.name == "vertex" && e.count > UINT32_MAX)
+      fail("declares " + n + " vertices, more than the 4294967295 a PLY reader supports");
+    header_.elements.push_back(e);
+  }
+
+  void property(std::istringstream& words) {
+    if (header_.elements.empty()) fail("property before any element");
+    PlyElement& e = header_.elements.back();
+    PlyProperty p;
+    std::string type;
+    words >> type;
+    std::size_t bytes = 0;
+    if (type == "list") {
+      std::string count_type;
+      words >> count_type >> p.type;
+      if (!is_integer_type(count_type)) fail("list count type '" + count_type + "' is not an integer type");
+      if (type_bytes(p.type) == 0) fail("unknown PLY property type '" + p.type + "'");
+      p.list = true;
+      bytes = type_bytes(count_type);
+    } else {
+      p.type = type;
+      bytes = type_bytes(type);
+      if (bytes == 0) fail("unknown PLY property type '" + type + "'");
+    }
+    if (!(words >> p.name)) fail("property without a name");
+    if (e.name == "vertex") {
+      if (p.list) fail("list property '" + p.name + "' in the vertex element is not supported");
+      for (const auto& q : e.properties)
+        if (q.name == p.name) fail("vertex property '" + p.name + "' listed twice");
+    }
+    e.min_bytes += bytes;
+    e.has_lists = e.has_lists || p.list;
+    e.properties.push_back(p);
+  }
+
+  void obj_info(std::istringstream& words) {
+    std::string key, value;
+    words >> key >> value;
+    if (key != "num_cols" && key != "num_rows") return;  // free text, ignored by PCL too
+    (key == "num_cols" ? num_cols_ : num_rows_) = count(value, " " + key);
+    obj_info_line_ = line_;
+  }
+
+  // An element with records but no properties: PCL would spin through `count` empty records.
+  void close_element() const {
+    if (header_.elements.empty()) return;
+    const PlyElement& e = header_.elements.back();
+    if (e.count > 0 && e.properties.empty()) fail("element '" + e.name + "' has no properties", e.line);
+    if (e.name != "vertex") return;
+    if (const std::string problem = colour_problem(e.properties); !problem.empty()) fail(problem, e.line);
+    for (const char* axis : {"x", "y", "z"}) {
+      bool found = false;
+      for (const auto& p : e.properties) found = found || p.name == axis;
+      if (!found) fail(std::string("the vertex element has no '") + axis + "' property", e.line);
+    }
+  }
+
+  void finish() {
+    close_element();
+    if (!have_format_) fail("PLY header has no format line");
+    if (!num_cols_ && !num_rows_) return;
+    const PlyElement* v = header_.vertex();
+    const std::size_t vertices = v ? v->count : 0;
+    if (!num_cols_ || !num_rows_ || (*num_rows_ != 0 && *num_cols_ > vertices / *num_rows_) ||
+        *num_cols_ * *num_rows_ != vertices)
+      fail("obj_info num_cols and num_rows must both be given and multiply to the vertex count (" +
+               std::to_string(vertices) + ")",
+           obj_info_line_);
+  }
+};
 
 }  // namespace
 
@@ -58,50 +232,7 @@ const PlyElement* PlyHeader::vertex() const {
   return nullptr;
 }
 
-PlyHeader read_ply_header(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) throw PointCloudError(path + ": not a PLY file");
-  PlyHeader header;
-  bool has_lists = false;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format") {
-      std::string format;
-      words >> format;
-      header.ascii = format == "ascii";
-    } else if (keyword == "element") {
-      PlyElement e;
-      std::string count;
-      if (!(words >> e.name >> count)) throw PointCloudError(path + ": malformed PLY element line '" + line + "'");
-      // Parsed by hand: istream would wrap "-1" to SIZE_MAX and PCL would then try to allocate it.
-      if (count[0] == '-')
-        throw PointCloudError(path + ": PLY header declares " + count + element_noun(e.name) + " (a negative count)");
-      const auto [end, ec] = std::from_chars(count.data(), count.data() + count.size(), e.count);
-      if (ec != std::errc{} || end != count.data() + count.size())
-        throw PointCloudError(path + ": malformed PLY element line '" + line + "'");
-      header.elements.push_back(e);
-      has_lists = false;
-    } else if (keyword == "property" && !header.elements.empty()) {
-      std::string type;
-      words >> type;
-      PlyElement& e = header.elements.back();
-      if (type == "list" || has_lists) {
-        has_lists = true;
-        e.record_bytes = 0;
-      } else {
-        e.record_bytes += type_bytes(type);
-      }
-    } else if (keyword == "end_header") {
-      header.header_bytes = std::size_t(in.tellg());
-      return header;
-    }
-  }
-  throw PointCloudError(path + ": PLY header has no end_header");
-}
+PlyHeader read_ply_header(const std::string& path) { return PlyHeaderParser(path).parse(); }
 
 std::string describe_ply_truncation(const std::string& path, const PlyHeader& header) {
   std::size_t available = 0;  // body units present: non-blank lines (ASCII) or bytes (binary)
@@ -112,19 +243,20 @@ std::string describe_ply_truncation(const std::string& path, const PlyHeader& he
   } else {
     std::error_code ec;
     const auto size = std::filesystem::file_size(path, ec);
-    if (ec) return {};
+    if (ec) return "cannot determine the file's size";
     available = size > header.header_bytes ? std::size_t(size) - header.header_bytes : 0;
   }
-  // Walk the elements in file order; the first that does not fit is the one cut short.
+  // Walk the elements in file order; the first that does not fit is the one cut short. A
+  // binary record with lists is at least its fixed part, so this bounds every count too.
   for (const auto& e : header.elements) {
-    const std::size_t unit = header.ascii ? 1 : e.record_bytes;
-    if (unit == 0) return {};  // binary list properties: sizes unknown without parsing
+    const std::size_t unit = header.ascii ? 1 : e.min_bytes;
+    if (e.count == 0) continue;
     if (e.count <= available / unit) {  // not count * unit: that can overflow
       available -= e.count * unit;
       continue;
     }
     return "truncated file: header declares " + std::to_string(e.count) + element_noun(e.name) + ", file has " +
-           std::to_string(available / unit);
+           (e.has_lists && !header.ascii ? "at most " : "") + std::to_string(available / unit);
   }
   return {};
 }
