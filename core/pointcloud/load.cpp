@@ -27,6 +27,7 @@ void check_readable(const std::string& path) {
   const auto status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) throw PointCloudError(path + ": file not found");
   if (!std::filesystem::is_regular_file(status)) throw PointCloudError(path + ": not a regular file");
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) throw PointCloudError(path + ": empty file");
   std::ifstream probe(path, std::ios::binary);
   if (!probe) throw PointCloudError(path + ": cannot open file for reading");
 }
