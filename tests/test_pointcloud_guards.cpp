@@ -109,3 +109,13 @@ TEST_CASE("pointcloud guards: far-off, non-finite and too few points") {
   CHECK(message_of("identical.xyz") == ": needs at least 10 points for a surface fit, has 1 (after merging 19 duplicates)");
   CHECK(message_of("three.xyz") == ": needs at least 10 points for a surface fit, has 3");
 }
+
+TEST_CASE("pointcloud guards: PLY headers wide enough to stall PCL or exhaust memory") {
+  // PCL's header parser is quadratic in elements and properties
+  CHECK(message_of("ply_many_elements.ply") == ":259: more than 256 elements");
+  CHECK(message_of("ply_many_properties.ply") == ":1028: more than 1024 properties");
+  // 60 body bytes hold at most 31 values, not 10 x 1000 (PCL would allocate 10 x 1000 bytes per
+  // vertex up front: with more lines and wider types, gigabytes)
+  CHECK(message_of("ply_wide_short.ply") ==
+        ": truncated file: header declares 10 vertices of 1000 values, the file has room for 0");
+}

@@ -19,7 +19,8 @@ namespace pss {
 //   .gltf, .glb the POSITION (and NORMAL) accessors of every primitive of every mesh reachable
 //               from the default scene (scene 0 when none is set), with node transforms (matrix
 //               or TRS, composed down the hierarchy) applied; normals by the inverse transpose.
-//               Only float, non-sparse accessors are supported.
+//               Only float, non-sparse accessors are supported. External buffers must be
+//               regular files in the glTF file's folder; images are not decoded.
 //
 // Repairs, in this order, each reported as one line appended to `warnings`:
 //   - points with a NaN or infinite coordinate are dropped
@@ -34,7 +35,9 @@ namespace pss {
 //
 // Throws PointCloudError, with a message that starts with `path` (and a line number for text
 // formats), for: a missing or unreadable file, an unknown extension, a malformed or truncated
-// file, and fewer than 10 points after the repairs (an MLS surface fit needs neighbours):
+// file, an empty file, a header that is refused (ply_header.h, pcd_header.h, gltf_input.h; with
+// the header line where there is one), and fewer than 10 points after the repairs (an MLS
+// surface fit needs neighbours):
 //   "bunny.ply: file not found", "x.xyz:17: expected 3 or 6 numbers, found 2",
 //   "few.xyz: needs at least 10 points for a surface fit, has 4" (with "(after dropping 3
 //   unusable points)" and/or "(after merging 5 duplicates)" when the repairs took them).

@@ -8,12 +8,19 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 #include "core/pointcloud/point_cloud.h"
 
 namespace pss::detail {
 
 namespace {
+
+// PCL's PLY parser searches its elements and properties linearly for each new one (quadratic:
+// 10^5 empty elements take minutes). Real files have a handful of elements; 3D Gaussian splat
+// files, among the widest, have 62 vertex properties.
+constexpr std::size_t kMaxElements = 256;
+constexpr std::size_t kMaxProperties = 1024;  // in the whole header
 
 // The scalar types of the PLY format (both spellings); 0 for anything else.
 std::size_t type_bytes(const std::string& t) {
@@ -88,6 +95,9 @@ class PlyHeaderParser {
   bool have_format_ = false;
   std::optional<std::size_t> num_cols_, num_rows_;  // obj_info: PCL sizes the cloud by them
   std::size_t obj_info_line_ = 0;
+  std::size_t properties_ = 0;
+  // Sets: a hostile header may list 10^5 elements or properties.
+  std::unordered_set<std::string> element_names_, vertex_names_;
 
   static std::string trimmed(std::string s) {
     if (!s.empty() && s.back() == '\r') s.pop_back();
@@ -126,16 +136,17 @@ class PlyHeaderParser {
     e.count = count(n, element_noun(e.name));
     e.line = line_;
     if (e.name == "range_grid") fail("range_grid elements are not supported");
-    for (const auto& other : header_.elements)
-      if (other.name == e.name) fail("a second '" + e.name + "' element");
+    if (!element_names_.insert(e.name).second) fail("a second '" + e.name + "' element");
     if (e.name == "vertex" && e.count > UINT32_MAX)
       fail("declares " + n + " vertices, more than the 4294967295 a PLY reader supports");
+    if (header_.elements.size() == kMaxElements) fail("more than " + std::to_string(kMaxElements) + " elements");
     header_.elements.push_back(e);
   }
 
   void property(std::istringstream& words) {
     if (header_.elements.empty()) fail("property before any element");
     PlyElement& e = header_.elements.back();
+    if (++properties_ > kMaxProperties) fail("more than " + std::to_string(kMaxProperties) + " properties");
     PlyProperty p;
     std::string type;
     words >> type;
@@ -155,8 +166,7 @@ class PlyHeaderParser {
     if (!(words >> p.name)) fail("property without a name");
     if (e.name == "vertex") {
       if (p.list) fail("list property '" + p.name + "' in the vertex element is not supported");
-      for (const auto& q : e.properties)
-        if (q.name == p.name) fail("vertex property '" + p.name + "' listed twice");
+      if (!vertex_names_.insert(p.name).second) fail("vertex property '" + p.name + "' listed twice");
     }
     e.min_bytes += bytes;
     e.has_lists = e.has_lists || p.list;
@@ -234,29 +244,50 @@ const PlyElement* PlyHeader::vertex() const {
 
 PlyHeader read_ply_header(const std::string& path) { return PlyHeaderParser(path).parse(); }
 
-std::string describe_ply_truncation(const std::string& path, const PlyHeader& header) {
-  std::size_t available = 0;  // body units present: non-blank lines (ASCII) or bytes (binary)
-  if (header.ascii) {
-    std::size_t needed = 0;  // lines the header promises (saturating: counts may be absurd)
-    for (const auto& e : header.elements) needed = e.count > SIZE_MAX - needed ? SIZE_MAX : needed + e.count;
-    available = count_content_lines(path, header.header_bytes, needed);
-  } else {
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(path, ec);
-    if (ec) return "cannot determine the file's size";
-    available = size > header.header_bytes ? std::size_t(size) - header.header_bytes : 0;
+namespace {
+
+// ASCII records are lines, and each value takes at least two bytes (a digit and a separator or
+// the newline). The second bound matters because PCL allocates count x (bytes of all the
+// properties) up front: a header of 10^5 properties over 10^4 short lines would ask for GBs.
+std::string ascii_shortfall(const std::string& path, const PlyHeader& header, std::size_t body_bytes) {
+  std::size_t needed = 0;  // lines the header promises (saturating: counts may be absurd)
+  for (const auto& e : header.elements) needed = e.count > SIZE_MAX - needed ? SIZE_MAX : needed + e.count;
+  std::size_t lines = count_content_lines(path, header.header_bytes, needed);
+  std::size_t values = body_bytes / 2 + 1;  // at most this many values fit in the body
+  for (const auto& e : header.elements) {
+    if (e.count == 0) continue;  // may have no properties
+    if (e.count > lines)
+      return "truncated file: header declares " + std::to_string(e.count) + element_noun(e.name) + ", file has " +
+             std::to_string(lines);
+    lines -= e.count;
+    const std::size_t per_record = e.properties.size();
+    if (e.count > values / per_record)
+      return "truncated file: header declares " + std::to_string(e.count) + element_noun(e.name) + " of " +
+             std::to_string(per_record) + " values, the file has room for " + std::to_string(values / per_record);
+    values -= e.count * per_record;
   }
+  return {};
+}
+
+}  // namespace
+
+std::string describe_ply_truncation(const std::string& path, const PlyHeader& header) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) return "cannot determine the file's size";
+  const std::size_t body_bytes = size > header.header_bytes ? std::size_t(size) - header.header_bytes : 0;
+  if (header.ascii) return ascii_shortfall(path, header, body_bytes);
   // Walk the elements in file order; the first that does not fit is the one cut short. A
   // binary record with lists is at least its fixed part, so this bounds every count too.
+  std::size_t available = body_bytes;
   for (const auto& e : header.elements) {
-    const std::size_t unit = header.ascii ? 1 : e.min_bytes;
     if (e.count == 0) continue;
-    if (e.count <= available / unit) {  // not count * unit: that can overflow
-      available -= e.count * unit;
+    if (e.count <= available / e.min_bytes) {  // not count * min_bytes: that can overflow
+      available -= e.count * e.min_bytes;
       continue;
     }
     return "truncated file: header declares " + std::to_string(e.count) + element_noun(e.name) + ", file has " +
-           (e.has_lists && !header.ascii ? "at most " : "") + std::to_string(available / unit);
+           (e.has_lists ? "at most " : "") + std::to_string(available / e.min_bytes);
   }
   return {};
 }

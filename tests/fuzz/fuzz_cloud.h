@@ -27,7 +27,7 @@ inline std::string temporary_path(const char* extension) {
 }
 
 // Normal estimation is cheap for small clouds and runs on whatever the loader accepted.
-constexpr std::size_t kMaxPointsForNormals = 2000;
+constexpr std::size_t kMaxPointsForNormals = 300;
 
 inline int load_as(const std::uint8_t* data, std::size_t size, const char* extension) {
   const std::string path = temporary_path(extension);
