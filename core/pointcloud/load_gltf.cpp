@@ -103,9 +103,6 @@ struct Collector {
         cloud.normals.push_back(wn);
       }
       if (n.empty()) any_without_normals = true;
-      if (cloud.points.size() > kMaxGltfPoints)
-        throw PointCloudError(path + ": the scene's meshes give more than " + std::to_string(kMaxGltfPoints) +
-                              " points (instanced too often?)");
     }
   }
 
