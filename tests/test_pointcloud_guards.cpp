@@ -4,6 +4,9 @@
 #include <doctest/doctest.h>
 
 #include "core/pointcloud/load.h"
+#include "core/pointcloud/normals.h"
+#include "core/pss/point_set_shape.h"
+#include "core/shape_args.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -118,4 +121,20 @@ TEST_CASE("pointcloud guards: PLY headers wide enough to stall PCL or exhaust me
   // vertex up front: with more lines and wider types, gigabytes)
   CHECK(message_of("ply_wide_short.ply") ==
         ": truncated file: header declares 10 vertices of 1000 values, the file has room for 0");
+}
+
+TEST_CASE("pointcloud guards: a cloud too wide for single-precision balls") {
+  // a unit sphere and one point at z = 1e12 (within the 1e15 bound, so kept)
+  std::vector<std::string> warnings;
+  pss::PointCloud c = pss::load_point_cloud(guard("spread.xyz"), warnings);
+  pss::estimate_normals(c);
+  pss::PssParams p;
+  p.h = 0.05;
+  CHECK_THROWS_WITH_AS(pss::PointSetShape(c, p),
+                       "point_set: the cloud spans 1e+12, more than 1e6 x its feature size 0.05: Embree's "
+                       "single-precision balls cannot resolve that (is a point far from the others?)",
+                       pss::ShapeError);
+  c.points.pop_back();  // without the stray point the same feature size is fine
+  c.normals.pop_back();
+  CHECK_NOTHROW(pss::PointSetShape(c, p));
 }
