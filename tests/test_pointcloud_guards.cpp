@@ -138,3 +138,8 @@ TEST_CASE("pointcloud guards: a cloud too wide for single-precision balls") {
   c.normals.pop_back();
   CHECK_NOTHROW(pss::PointSetShape(c, p));
 }
+
+TEST_CASE("pointcloud guards: a text number beyond double range") {
+  // inf and nan are read (and the points dropped); 1e400 is neither, so it is an error
+  CHECK(message_of("out_of_range.xyz") == ":2: '1e400' is out of range for a double");
+}

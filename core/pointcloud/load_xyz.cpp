@@ -11,11 +11,14 @@ namespace {
 
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\f' || c == '\v'; }
 
-// Parses one number token; from_chars takes no leading '+', so skip it ourselves.
-bool parse_number(std::string_view token, double& value) {
+// Parses one number token; from_chars takes no leading '+', so skip it ourselves. Returns
+// what is wrong with it, or nullptr.
+const char* parse_number(std::string_view token, double& value) {
   if (token.size() > 1 && token.front() == '+' && token[1] != '-') token.remove_prefix(1);
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  return ec == std::errc() && end == token.data() + token.size();
+  if (end != token.data() + token.size()) return "is not a number";
+  if (ec == std::errc::result_out_of_range) return "is out of range for a double";
+  return ec == std::errc() ? nullptr : "is not a number";
 }
 
 }  // namespace
@@ -42,9 +45,9 @@ PointCloud read_xyz(const std::string& path) {
       const std::string_view token = rest.substr(0, e);
       rest.remove_prefix(e);
       double value = 0;
-      if (!parse_number(token, value))
-        throw PointCloudError(path + ":" + std::to_string(line_number) + ": '" + std::string(token) +
-                              "' is not a number");
+      if (const char* problem = parse_number(token, value))
+        throw PointCloudError(path + ":" + std::to_string(line_number) + ": '" + std::string(token) + "' " +
+                              problem);
       if (count < 6) v[count] = value;
       ++count;
     }
