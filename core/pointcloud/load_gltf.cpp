@@ -110,7 +110,8 @@ struct Collector {
     if (index < 0 || std::size_t(index) >= model.nodes.size()) throw PointCloudError(path + ": node index out of range");
     if (depth > 64) throw PointCloudError(path + ": node hierarchy deeper than 64 (a cycle?)");
     if (++visits > kMaxNodeVisits)
-      throw PointCloudError(path + ": more than " + std::to_string(kMaxNodeVisits) + " node instances (instanced too often?)");
+      throw PointCloudError(path + ": more than " + std::to_string(kMaxNodeVisits) +
+                            " node instances (instanced too often?)");
     const tinygltf::Node& node = model.nodes[std::size_t(index)];
     const Mat4 world = parent * local_transform(node);
     if (node.mesh >= 0) {

@@ -31,7 +31,9 @@ std::size_t type_bytes(const std::string& t) {
   return 0;
 }
 
-bool is_integer_type(const std::string& t) { return type_bytes(t) != 0 && t.find("float") == std::string::npos && t != "double"; }
+bool is_integer_type(const std::string& t) {
+  return type_bytes(t) != 0 && t.find("float") == std::string::npos && t != "double";
+}
 bool is_uchar(const PlyProperty& p) { return !p.list && (p.type == "uchar" || p.type == "uint8"); }
 
 std::string element_noun(const std::string& name) {
