@@ -143,3 +143,11 @@ TEST_CASE("pointcloud guards: a text number beyond double range") {
   // inf and nan are read (and the points dropped); 1e400 is neither, so it is an error
   CHECK(message_of("out_of_range.xyz") == ":2: '1e400' is out of range for a double");
 }
+
+TEST_CASE("pointcloud guards: file bytes in messages are made printable and short") {
+  // a NUL would end the message there; an escape sequence would reach the terminal
+  CHECK(message_of("ply_nul_keyword.ply") == ":3: unknown PLY header keyword 'el\\x00em\\x1b[2J'");
+  const std::string long_token = error_of("xyz_long_token.xyz");
+  CHECK(long_token.size() == pss::kMaxErrorMessage + 3);
+  CHECK(long_token.substr(long_token.size() - 8) == "77777...");
+}

@@ -58,6 +58,21 @@ std::string plural(std::size_t n, const char* word) { return std::to_string(n) +
 
 }  // namespace
 
+std::string printable_message(const std::string& message) {
+  std::string out;
+  for (const char ch : message) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (out.size() >= kMaxErrorMessage) return out + "...";
+    if (c < 0x20 || c == 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += {'\\', 'x', hex[c >> 4], hex[c & 15]};
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 void repair_point_cloud(PointCloud& cloud, const std::string& name, std::vector<std::string>& warnings) {
   const bool with_normals = cloud.has_normals();
   if (with_normals && cloud.normals.size() != cloud.points.size())
