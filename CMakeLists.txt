@@ -14,6 +14,17 @@ if(PSSRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# ThreadSanitizer, for the threaded cases .ci/run picks (the render loop, the ball cache). Not
+# combinable with ASan. Unset options fall back to TSan's defaults; .ci/run passes the
+# suppressions for the uninstrumented TBB runtime (tools/tsan.supp).
+option(PSSRAY_TSAN "Build with ThreadSanitizer" OFF)
+if(PSSRAY_TSAN)
+  if(PSSRAY_SANITIZE OR PSSRAY_FUZZ)
+    message(FATAL_ERROR "PSSRAY_TSAN cannot be combined with PSSRAY_SANITIZE or PSSRAY_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=thread)
+endif()
 # libFuzzer targets (tests/fuzz/fuzz_*.cpp); needs clang: CC=clang CXX=clang++. See docs/robustness.md.
 option(PSSRAY_FUZZ "Build the libFuzzer targets (clang) with ASan and UBSan" OFF)
 if(PSSRAY_FUZZ)

@@ -23,6 +23,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/crossing.h"
 #include "core/pointcloud/load.h"
 #include "core/pointcloud/normals.h"
 #include "core/pss/point_set_shape.h"
@@ -130,7 +131,9 @@ int main(int argc, char** argv) {
         hit[size_t(y) * size_t(width) + size_t(x)] = !out.empty();
         if (shadows && !out.empty()) {
           ++ctx.stats.shadow_rays;
-          if (shape.occluded({ray.at(out[0].t), light}, 1e-4 * p.h, kInfinity, ctx)) ++blocked[size_t(y)];
+          Crossing from;  // the shadow ray leaves the first crossing (see Ray::leaves)
+          from.local_normal = out[0].normal;
+          if (shape.occluded({ray.at(out[0].t), light, &from}, 1e-4 * p.h, kInfinity, ctx)) ++blocked[size_t(y)];
         }
       }
       rows[size_t(y)] = ctx.stats;

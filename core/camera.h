@@ -1,5 +1,6 @@
 // The camera after the scene language has resolved it: final location and basis vectors.
-// Ray generation follows POV-Ray 3.7 exactly (see docs/ and POVRAY.md section 2.2).
+// Ray generation follows POV-Ray 3.7 exactly (tests/test_render_reference.cpp compares
+// renders with POV-Ray's own).
 #pragma once
 
 #include "core/math.h"

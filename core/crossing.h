@@ -28,6 +28,9 @@ struct Crossing {
   // Equals `entering` for a primitive; differs for a union's internal surfaces, where the
   // ray enters a child while already inside the union.
   bool inside_after = false;
+  // The normal as the kernel returned it, in the primitive's object space (before the
+  // inverse flag), for a ray that leaves this crossing (Ray::leaves).
+  Vec3 local_normal = Vec3::Zero();
 };
 
 struct CrossingList {

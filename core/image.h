@@ -20,7 +20,7 @@ struct Image {
   size_t index(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
 };
 
-// How rendered values become 8-bit output values (POVRAY.md 2.1). POV-Ray 3.7 takes the
+// How rendered values become 8-bit output values, as in POV-Ray 3.7. POV-Ray takes the
 // rendered value v in its working space (assumed_gamma G), converts it to linear light v^G
 // and writes the sRGB encoding of that. A legacy scene without assumed_gamma writes v as is.
 struct OutputGamma {

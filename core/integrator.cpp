@@ -6,8 +6,8 @@ namespace pss {
 
 namespace {
 
-// POV-Ray's tolerances (POVRAY.md 2.6): nearest hit kept at t >= 1e-4, shadow rays ignore
-// t <= 1e-3.
+// POV-Ray 3.7's tolerances (its MIN_ISECT_DEPTH and SHADOW_TOLERANCE): nearest hit kept at
+// t >= 1e-4, shadow rays ignore t <= 1e-3.
 constexpr double kMinHitDistance = 1e-4;
 constexpr double kShadowTolerance = 1e-3;
 // Continued rays (through surfaces that do not change the ior) use up no trace level, so
@@ -74,7 +74,8 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, int level, double weight,
     RGB lc = light.color * light.attenuation(dist);
     if (!light.shadowless) {
       ++ctx.stats.shadow_rays;
-      lc *= light.is_area() ? area_light_visibility(p, light, ctx) : light_visibility(p, light.position, ctx);
+      lc *= light.is_area() ? area_light_visibility(hit.crossing, p, light, ctx)
+                            : light_visibility(hit.crossing, p, light.position, ctx);
     }
     if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
     if (f.diffuse > 0) {
@@ -104,21 +105,23 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, int level, double weight,
   const double refl_weight = weight * max_component(f.reflection);
   if (refl_weight >= g.adc_bailout && (f.reflection > 0).any()) {
     ++ctx.stats.reflected_rays;
-    const Ray r{p, reflected};
+    const Ray r{p, reflected, &hit.crossing};
     color += f.reflection * trace(r, level + 1, refl_weight, stack, ctx, nullptr);
   }
 
   // Transmission: the light passing through is multiplied by rgb*filter + transmit.
   const RGB pass = pc.transmitted();
-  if (grey(pass) > g.adc_bailout) color += transmit(p, d, n, prim, pass, level, weight * max_component(pass), stack, ctx);
+  if (grey(pass) > g.adc_bailout)
+    color += transmit(hit.crossing, p, d, n, pass, level, weight * max_component(pass), stack, ctx);
   return color;
 }
 
 // The ray continuing through a transparent surface: refracted when the ior changes, else
 // straight on without using up a trace level (POV-Ray's "continued" ray).
-RGB Integrator::transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Primitive& prim,
+RGB Integrator::transmit(const Crossing& from, const Vec3& p, const Vec3& d, const Vec3& n,
                          const RGB& pass, int level, double weight, InteriorStack& stack,
                          RenderContext& ctx) const {
+  const Primitive& prim = *from.prim;
   const void* key = prim.interior ? static_cast<const void*>(prim.interior.get()) : static_cast<const void*>(&prim);
   const double ior_here = prim.interior ? prim.interior->ior : 1.0;
   const auto it = std::find_if(stack.begin(), stack.end(), [&](const Medium& m) { return m.key == key; });
@@ -142,7 +145,7 @@ RGB Integrator::transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Prim
     if (ctx.continued_depth >= kMaxContinuedRays) return RGB::Zero();
     ++ctx.stats.refracted_rays;
     ++ctx.continued_depth;
-    const RGB c = trace({p, d}, level, weight, child, ctx, nullptr);  // continued: same level
+    const RGB c = trace({p, d, &from}, level, weight, child, ctx, nullptr);  // continued: same level
     --ctx.continued_depth;
     return pass * c;
   }
@@ -153,17 +156,18 @@ RGB Integrator::transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Prim
     // Total internal reflection: a mirror ray, added unfiltered; the ray stays inside.
     ++ctx.stats.reflected_rays;
     const Vec3 r = d + 2.0 * c1 * n;
-    return trace({p, r}, level + 1, weight, stack, ctx, nullptr);
+    return trace({p, r, &from}, level + 1, weight, stack, ctx, nullptr);
   }
   ++ctx.stats.refracted_rays;
   const Vec3 t = (eta * d + (eta * c1 - std::sqrt(k)) * n).normalized();
-  return pass * trace({p, t}, level + 1, weight, child, ctx, nullptr);
+  return pass * trace({p, t, &from}, level + 1, weight, child, ctx, nullptr);
 }
 
-RGB Integrator::light_visibility(const Vec3& p, const Vec3& light_pos, RenderContext& ctx) const {
+RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos,
+                                 RenderContext& ctx) const {
   const Vec3 delta = light_pos - p;
   const double length = delta.norm();
-  const Ray ray{p, delta / length};
+  const Ray ray{p, delta / length, &from};
   const double dist = length - kShadowTolerance;  // surfaces at the light itself do not shadow
   RGB filter = RGB::Ones();
   bool blocked = false;
@@ -190,38 +194,39 @@ RGB Integrator::light_visibility(const Vec3& p, const Vec3& light_pos, RenderCon
   return blocked ? RGB::Zero() : filter;
 }
 
-RGB Integrator::area_light_visibility(const Vec3& p, const Light& light, RenderContext& ctx) const {
-  thread_local std::vector<RGB> grid;
-  thread_local std::vector<char> done;
-  grid.assign(size_t(light.size1) * size_t(light.size2), RGB::Zero());
-  done.assign(grid.size(), 0);
-  return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, grid, done, ctx);
+RGB Integrator::area_light_visibility(const Crossing& from, const Vec3& p, const Light& light,
+                                      RenderContext& ctx) const {
+  AreaSamples& s = ctx.scratch.get<AreaSamples>();
+  s.from = &from;
+  s.grid.assign(size_t(light.size1) * size_t(light.size2), RGB::Zero());
+  s.done.assign(s.grid.size(), 0);
+  return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, s, ctx);
 }
 
 // POV-Ray's recursive 4-corner average over the light's sample grid: sub-rectangles share
 // their edge samples, so the result is not a plain mean of the samples.
 RGB Integrator::area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2,
-                            std::vector<RGB>& grid, std::vector<char>& done, RenderContext& ctx) const {
+                            AreaSamples& s, RenderContext& ctx) const {
   auto sample = [&](int u, int v) -> const RGB& {
     const size_t i = size_t(v) * size_t(light.size1) + size_t(u);
-    if (!done[i]) {
-      grid[i] = light_visibility(p, light.grid_point(u, v), ctx);
-      done[i] = 1;
+    if (!s.done[i]) {
+      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v), ctx);
+      s.done[i] = 1;
     }
-    return grid[i];
+    return s.grid[i];
   };
   if (u2 - u1 > 1 || v2 - v1 > 1) {
     const int um = (u1 + u2) / 2, vm = (v1 + v2) / 2;
     if (u2 - u1 > 1 && v2 - v1 > 1)
-      return 0.25 * (area_subset(p, light, u1, v1, um, vm, grid, done, ctx) +
-                     area_subset(p, light, um, v1, u2, vm, grid, done, ctx) +
-                     area_subset(p, light, u1, vm, um, v2, grid, done, ctx) +
-                     area_subset(p, light, um, vm, u2, v2, grid, done, ctx));
+      return 0.25 * (area_subset(p, light, u1, v1, um, vm, s, ctx) +
+                     area_subset(p, light, um, v1, u2, vm, s, ctx) +
+                     area_subset(p, light, u1, vm, um, v2, s, ctx) +
+                     area_subset(p, light, um, vm, u2, v2, s, ctx));
     if (u2 - u1 > 1)
-      return 0.5 * (area_subset(p, light, u1, v1, um, v2, grid, done, ctx) +
-                    area_subset(p, light, um, v1, u2, v2, grid, done, ctx));
-    return 0.5 * (area_subset(p, light, u1, v1, u2, vm, grid, done, ctx) +
-                  area_subset(p, light, u1, vm, u2, v2, grid, done, ctx));
+      return 0.5 * (area_subset(p, light, u1, v1, um, v2, s, ctx) +
+                    area_subset(p, light, um, v1, u2, v2, s, ctx));
+    return 0.5 * (area_subset(p, light, u1, v1, u2, vm, s, ctx) +
+                  area_subset(p, light, u1, vm, u2, v2, s, ctx));
   }
   return 0.25 * (sample(u1, v1) + sample(u2, v1) + sample(u1, v2) + sample(u2, v2));
 }

@@ -38,13 +38,23 @@ class Integrator {
             RenderContext& ctx) const;
   // Light arriving through the surface, already scaled by `pass` (rgb*filter + transmit)
   // except after total internal reflection, whose mirror ray POV-Ray adds unfiltered.
-  RGB transmit(const Vec3& p, const Vec3& d, const Vec3& n, const Primitive& prim, const RGB& pass,
+  // Every ray leaving the surface (here and below) carries the crossing `from` it leaves.
+  RGB transmit(const Crossing& from, const Vec3& p, const Vec3& d, const Vec3& n, const RGB& pass,
                int level, double weight, InteriorStack& stack, RenderContext& ctx) const;
-  // Light reaching `p` from the light sample at `light_pos`, filtered by what lies between.
-  RGB light_visibility(const Vec3& p, const Vec3& light_pos, RenderContext& ctx) const;
-  RGB area_light_visibility(const Vec3& p, const Light& light, RenderContext& ctx) const;
-  RGB area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2,
-                  std::vector<RGB>& grid, std::vector<char>& done, RenderContext& ctx) const;
+  // Light reaching `p` (on `from`) from the light sample at `light_pos`, filtered by what
+  // lies between.
+  RGB light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos,
+                       RenderContext& ctx) const;
+  // An area light's samples (each computed once) for one shading point: thread scratch.
+  struct AreaSamples {
+    const Crossing* from = nullptr;
+    std::vector<RGB> grid;
+    std::vector<char> done;
+  };
+  RGB area_light_visibility(const Crossing& from, const Vec3& p, const Light& light,
+                            RenderContext& ctx) const;
+  RGB area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2, AreaSamples& s,
+                  RenderContext& ctx) const;
 
   const Scene& scene_;
   const SceneBvh& bvh_;

@@ -21,7 +21,7 @@ void Primitive::update_bounds() { bounds_ = inverted_ ? AABB::infinite() : xf_.b
 void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                           RenderContext& ctx) const {
   ++ctx.stats.shape_tests;
-  const Ray local_ray = xf_.inv_ray(ray);
+  const Ray local_ray = local(ray);
   ctx.local.clear();
   const bool inside_start = shape_->intersect(local_ray, tmin, tmax, ctx.local, ctx);
   out.inside_at_start = inside_start != inverted_;
@@ -31,13 +31,19 @@ void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList
     Vec3 n = xf_.normal(c.normal);
     if (inverted_) n = -n;
     const bool entering = c.entering != inverted_;
-    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering});
+    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering, c.normal});
   }
 }
 
 bool Primitive::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {
   ++ctx.stats.shape_tests;
-  return shape_->occluded(xf_.inv_ray(ray), tmin, tmax, ctx);
+  return shape_->occluded(local(ray), tmin, tmax, ctx);
+}
+
+Ray Primitive::local(const Ray& ray) const {
+  Ray r = xf_.inv_ray(ray);
+  if (ray.leaves && ray.leaves->prim == this) r.leaves = ray.leaves;
+  return r;
 }
 
 bool Primitive::inside(const Vec3& p) const { return shape_->inside(xf_.inv_point(p)) != inverted_; }

@@ -3,7 +3,6 @@
 // ray with a CrossingList (core/crossing.h), so CSG nodes combine their children's lists.
 #pragma once
 
-#include <functional>
 #include <memory>
 #include <vector>
 
@@ -53,8 +52,6 @@ class Object {
   virtual bool blocks_all_light() const = 0;
   // Flip inside and outside (POV-Ray `inverse`), in place.
   virtual void invert() = 0;
-  // Visit the primitives of this subtree (for texture propagation and statistics).
-  virtual void for_each_primitive(const std::function<void(class Primitive&)>& fn) = 0;
 };
 
 // A shape placed in the world: object-to-world transform, inverse flag, appearance. Shapes
@@ -74,7 +71,6 @@ class Primitive final : public Object {
     inverted_ = !inverted_;
     update_bounds();
   }
-  void for_each_primitive(const std::function<void(Primitive&)>& fn) override { fn(*this); }
 
   // Appearance. texture may be null until the builder propagates a default.
   std::shared_ptr<const Texture> texture;
@@ -97,6 +93,8 @@ class Primitive final : public Object {
   AABB bounds_;  // cached world bounds
 
   void update_bounds();
+  // The ray in object space; it keeps the crossing it leaves only when that is this one's.
+  Ray local(const Ray& ray) const;
 };
 
 }  // namespace pss

@@ -68,6 +68,147 @@ class ProgressLine {
   std::atomic<double> last_print_{-1.0};
 };
 
+std::vector<Tile> make_tiles(int w, int h, int tile_size) {
+  std::vector<Tile> tiles;
+  const int ts = std::max(1, tile_size);
+  for (int y = 0; y < h; y += ts)
+    for (int x = 0; x < w; x += ts) tiles.push_back({x, y, std::min(x + ts, w), std::min(y + ts, h)});
+  return tiles;
+}
+
+// POV-Ray's method 1 decision. A pixel differing from its left or top neighbour by at least
+// the threshold (sum of |delta| over r, g, b on colours encoded with gamma 2.5; POV-Ray adds
+// the transmit channel, which is 0 without alpha output) is supersampled, and so is that
+// neighbour. Unlike POV-Ray, the comparison uses the whole image rather than 32x32 blocks,
+// so the result does not depend on the tile size or thread count.
+std::vector<char> pixels_to_supersample(const Image& img, double threshold) {
+  auto encoded = [&](size_t i, int c) { return std::pow(std::clamp(img.color[i][c], 0.0, 1.0), 1.0 / 2.5); };
+  auto differs = [&](size_t a, size_t b) {
+    double sum = 0;
+    for (int c = 0; c < 3; ++c) sum += std::abs(encoded(a, c) - encoded(b, c));
+    return sum >= threshold;
+  };
+  std::vector<char> marked(size_t(img.width) * size_t(img.height), 0);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const size_t i = img.index(x, y);
+      if (x > 0 && differs(i, img.index(x - 1, y))) marked[i] = marked[img.index(x - 1, y)] = 1;
+      if (y > 0 && differs(i, img.index(x, y - 1))) marked[i] = marked[img.index(x, y - 1)] = 1;
+    }
+  return marked;
+}
+
+// One render's passes over its tiles, on its own task arena, with one RenderContext per
+// thread. Every pass stops early when the render is cancelled.
+class TilePasses {
+ public:
+  TilePasses(const Scene& scene, const Integrator& integrator, const RenderOptions& opt, Image& img, int threads)
+      : scene_(scene),
+        integrator_(integrator),
+        opt_(opt),
+        img_(img),
+        tiles_(make_tiles(img.width, img.height, opt.tile_size)),
+        arena_(threads),
+        // Progress counts pixels of work: one pass without AA, plus the supersampling pass.
+        progress_(opt.progress, uint64_t(img.width) * uint64_t(img.height) * (opt.aa_threshold >= 0 ? 2 : 1)) {}
+
+  // Pass 1: one ray through each pixel centre. Returns the pixels rendered.
+  uint64_t centres() {
+    return for_each_row([&](int y, int x0, int x1, RenderContext& ctx) -> uint64_t {
+             for (int x = x0; x < x1; ++x) {
+               const TraceResult r = sample(x + 0.5, y + 0.5, ctx);
+               const size_t i = img_.index(x, y);
+               img_.color[i] = r.color;
+               if (opt_.want_depth) img_.depth[i] = float(r.depth);
+               if (opt_.want_normal) img_.normal[i] = r.normal;
+             }
+             return 0;
+           })
+        .pixels;
+  }
+
+  // Pass 3: an R x R grid of jittered samples in each marked pixel, averaged with the centre
+  // sample. Returns how many pixels it supersampled.
+  uint64_t supersample(const std::vector<char>& marked) {
+    const int r = std::max(1, opt_.aa_depth);
+    return for_each_row([&](int y, int x0, int x1, RenderContext& ctx) -> uint64_t {
+             uint64_t count = 0;
+             for (int x = x0; x < x1; ++x) {
+               const size_t i = img_.index(x, y);
+               if (!marked[i]) continue;
+               ++count;
+               RGB sum = img_.color[i];
+               for (int sy = 0; sy < r; ++sy)
+                 for (int sx = 0; sx < r; ++sx) {
+                   const uint32_t s = uint32_t(sy * r + sx);
+                   const double jx = hash_jitter(uint32_t(x), uint32_t(y), 2 * s) / r;
+                   const double jy = hash_jitter(uint32_t(x), uint32_t(y), 2 * s + 1) / r;
+                   sum += sample(x + (sx + 0.5) / r + jx, y + (sy + 0.5) / r + jy, ctx).color;
+                 }
+               img_.color[i] = sum / double(r * r + 1);
+             }
+             return count;
+           })
+        .counted;
+  }
+
+  bool stopped() const { return stopped_.load(); }
+
+  void finish(TraceStats& total) {
+    progress_.finish();
+    for (const RenderContext& ctx : contexts_) total.add(ctx.stats);
+  }
+
+ private:
+  TraceResult sample(double px, double py, RenderContext& ctx) const {
+    const double x0 = px / img_.width - 0.5, y0 = 0.5 - py / img_.height;
+    return integrator_.trace_camera_ray(scene_.camera.ray(x0, y0), ctx);
+  }
+
+  // Cancellation is polled once per tile row: a row is short enough to stop within a
+  // fraction of a second, and a relaxed load per row costs nothing.
+  bool cancelled() {
+    if (!opt_.cancel || !opt_.cancel->load(std::memory_order_relaxed)) return false;
+    stopped_.store(true, std::memory_order_relaxed);
+    return true;
+  }
+
+  struct Totals {
+    uint64_t pixels = 0;   // in the rows done
+    uint64_t counted = 0;  // the rows' results summed
+  };
+  // Runs row(y, x0, x1, this thread's context) -> count over the rows of every tile, in
+  // parallel, until cancelled, and reports progress.
+  template <class Row>
+  Totals for_each_row(Row&& row) {
+    std::atomic<uint64_t> pixels{0}, counted{0};
+    arena_.execute([&] {
+      tbb::parallel_for(size_t(0), tiles_.size(), [&](size_t ti) {
+        RenderContext& ctx = contexts_.local();
+        const Tile& t = tiles_[ti];
+        const uint64_t rays_before = ctx.stats.camera_rays;
+        uint64_t done = 0, count = 0;
+        for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
+          count += row(y, t.x0, t.x1, ctx);
+        pixels += done;
+        counted += count;
+        progress_.advance(done, ctx.stats.camera_rays - rays_before);
+      });
+    });
+    return {pixels.load(), counted.load()};
+  }
+
+  const Scene& scene_;
+  const Integrator& integrator_;
+  const RenderOptions& opt_;
+  Image& img_;
+  const std::vector<Tile> tiles_;
+  tbb::task_arena arena_;
+  tbb::enumerable_thread_specific<RenderContext> contexts_;
+  ProgressLine progress_;
+  std::atomic<bool> stopped_{false};
+};
+
 }  // namespace
 
 Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
@@ -80,115 +221,18 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
   Image img(w, h);
   if (opt.want_depth) img.depth.assign(size_t(w) * size_t(h), std::numeric_limits<float>::infinity());
   if (opt.want_normal) img.normal.assign(size_t(w) * size_t(h), Vec3::Zero());
-
   const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
   stats.threads = threads;
-  tbb::task_arena arena(threads);
-  tbb::enumerable_thread_specific<RenderContext> contexts;
 
-  std::vector<Tile> tiles;
-  const int ts = std::max(1, opt.tile_size);
-  for (int y = 0; y < h; y += ts)
-    for (int x = 0; x < w; x += ts) tiles.push_back({x, y, std::min(x + ts, w), std::min(y + ts, h)});
-
-  const bool aa = opt.aa_threshold >= 0;
   const auto t_render = Clock::now();
-  // Progress counts pixel rows of work: one pass without AA, plus the supersampling pass.
-  ProgressLine progress(opt.progress, uint64_t(w) * uint64_t(h) * (aa ? 2 : 1));
-
-  auto camera_sample = [&](double px, double py, RenderContext& ctx) {
-    const double x0 = px / w - 0.5, y0 = 0.5 - py / h;
-    return integrator.trace_camera_ray(scene.camera.ray(x0, y0), ctx);
-  };
-
-  // Cancellation is polled once per tile row: a row is short enough to stop within a
-  // fraction of a second, and a relaxed load per row costs nothing.
-  std::atomic<bool> stopped{false};
-  auto cancelled = [&] {
-    if (!opt.cancel || !opt.cancel->load(std::memory_order_relaxed)) return false;
-    stopped.store(true, std::memory_order_relaxed);
-    return true;
-  };
-  std::atomic<uint64_t> pixels_done{0};
-
-  // Pass 1: one ray through each pixel centre.
-  arena.execute([&] {
-    tbb::parallel_for(size_t(0), tiles.size(), [&](size_t ti) {
-      RenderContext& ctx = contexts.local();
-      const Tile& t = tiles[ti];
-      const uint64_t rays_before = ctx.stats.camera_rays;
-      uint64_t done = 0;
-      for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
-        for (int x = t.x0; x < t.x1; ++x) {
-          const TraceResult r = camera_sample(x + 0.5, y + 0.5, ctx);
-          const size_t i = img.index(x, y);
-          img.color[i] = r.color;
-          if (opt.want_depth) img.depth[i] = float(r.depth);
-          if (opt.want_normal) img.normal[i] = r.normal;
-        }
-      pixels_done += done;
-      progress.advance(done, ctx.stats.camera_rays - rays_before);
-    });
-  });
+  TilePasses passes(scene, integrator, opt, img, threads);
   stats.pixels = uint64_t(w) * uint64_t(h);
-  stats.pixels_done = pixels_done.load();
-
-  if (aa && !stopped.load()) {
-    // Pass 2: POV-Ray's method 1 decision. A pixel differing from its left or top neighbour
-    // by at least the threshold (sum of |delta| over r, g, b on colours encoded with gamma
-    // 2.5; POV-Ray adds the transmit channel, which is 0 without alpha output) is
-    // supersampled, and so is that neighbour. Unlike POV-Ray, the
-    // comparison uses the whole image rather than 32x32 blocks, so the result does not
-    // depend on the tile size or thread count.
-    auto encoded = [&](size_t i, int c) { return std::pow(std::clamp(img.color[i][c], 0.0, 1.0), 1.0 / 2.5); };
-    auto differs = [&](size_t a, size_t b) {
-      double sum = 0;
-      for (int c = 0; c < 3; ++c) sum += std::abs(encoded(a, c) - encoded(b, c));
-      return sum >= opt.aa_threshold;
-    };
-    std::vector<char> marked(size_t(w) * size_t(h), 0);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const size_t i = img.index(x, y);
-        if (x > 0 && differs(i, img.index(x - 1, y))) marked[i] = marked[img.index(x - 1, y)] = 1;
-        if (y > 0 && differs(i, img.index(x, y - 1))) marked[i] = marked[img.index(x, y - 1)] = 1;
-      }
-    // Pass 3: an R x R grid of jittered samples, averaged with the centre sample.
-    const int r = std::max(1, opt.aa_depth);
-    std::atomic<uint64_t> supersampled{0};
-    arena.execute([&] {
-      tbb::parallel_for(size_t(0), tiles.size(), [&](size_t ti) {
-        RenderContext& ctx = contexts.local();
-        const Tile& t = tiles[ti];
-        const uint64_t rays_before = ctx.stats.camera_rays;
-        uint64_t count = 0, done = 0;
-        for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
-          for (int x = t.x0; x < t.x1; ++x) {
-            const size_t i = img.index(x, y);
-            if (!marked[i]) continue;
-            ++count;
-            RGB sum = img.color[i];
-            for (int sy = 0; sy < r; ++sy)
-              for (int sx = 0; sx < r; ++sx) {
-                const uint32_t s = uint32_t(sy * r + sx);
-                const double jx = hash_jitter(uint32_t(x), uint32_t(y), 2 * s) / r;
-                const double jy = hash_jitter(uint32_t(x), uint32_t(y), 2 * s + 1) / r;
-                const double px = x + (sx + 0.5) / r + jx, py = y + (sy + 0.5) / r + jy;
-                const TraceResult tr = camera_sample(px, py, ctx);
-                sum += tr.color;
-              }
-            img.color[i] = sum / double(r * r + 1);
-          }
-        supersampled += count;
-        progress.advance(done, ctx.stats.camera_rays - rays_before);
-      });
-    });
-    stats.supersampled_pixels = supersampled.load();
-  }
-  stats.completed = !stopped.load();
-  progress.finish();
+  stats.pixels_done = passes.centres();
+  if (opt.aa_threshold >= 0 && !passes.stopped())
+    stats.supersampled_pixels = passes.supersample(pixels_to_supersample(img, opt.aa_threshold));
+  stats.completed = !passes.stopped();
+  passes.finish(stats.trace);
   stats.seconds_render = seconds_since(t_render);
-  for (const RenderContext& ctx : contexts) stats.trace.add(ctx.stats);
   return img;
 }
 

@@ -26,8 +26,6 @@ class SceneBvh {
   template <class Fn>
   void for_each_candidate(const Ray& ray, double tmin, double tmax, RenderContext& ctx, Fn&& fn) const;
 
-  size_t node_count() const { return nodes_.size(); }
-
  private:
   struct Node {
     AABB box;

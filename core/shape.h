@@ -7,11 +7,12 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/crossing.h"
 #include "core/math.h"
 #include "core/ray.h"
-#include "core/stats.h"
+#include "core/thread_context.h"
 
 namespace pss {
 
@@ -23,12 +24,6 @@ struct LocalCrossing {
   int surface_id = 0;
 };
 
-// Scratch space and counters owned by one render thread; passed down every intersect call.
-struct ThreadContext {
-  TraceStats stats;
-  int thread_index = 0;
-};
-
 class Shape {
  public:
   virtual ~Shape() = default;
@@ -36,6 +31,8 @@ class Shape {
   // Appends every boundary crossing of the object-space ray within (tmin, tmax) to `out`,
   // sorted by t, and returns whether ray.at(tmin) is inside. Crossings alternate
   // entering/exiting for closed solids. noexcept in spirit: kernels do not throw.
+  // ray.leaves, when set, is a crossing this shape returned, whose point is the ray's origin
+  // (a secondary ray); kernels whose crossings are exact may ignore it.
   virtual bool intersect(const Ray& ray, double tmin, double tmax,
                          std::vector<LocalCrossing>& out, ThreadContext& ctx) const = 0;
 
@@ -48,15 +45,18 @@ class Shape {
   // Shadow query: is there any crossing in (tmin, tmax)? Shapes with a faster any-hit path
   // (point sets) override this.
   virtual bool occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {
-    scratch_.clear();
-    intersect(ray, tmin, tmax, scratch_, ctx);
-    return !scratch_.empty();
+    std::vector<LocalCrossing>& found = ctx.scratch.get<OccludedScratch>().crossings;
+    found.clear();
+    intersect(ray, tmin, tmax, found, ctx);
+    return !found.empty();
   }
 
   virtual const char* name() const = 0;
 
  private:
-  static thread_local inline std::vector<LocalCrossing> scratch_;
+  struct OccludedScratch {
+    std::vector<LocalCrossing> crossings;
+  };
 };
 
 }  // namespace pss

@@ -21,7 +21,6 @@ class Transform {
 
   // this followed by next (apply this first, then next).
   Transform then(const Transform& next) const { return {next.m_ * m_, inv_ * next.inv_}; }
-  Transform inverse() const { return {inv_, m_}; }
   bool is_identity() const { return m_.isIdentity(0.0); }
 
   Vec3 point(const Vec3& p) const { return (m_ * p.homogeneous()).head<3>(); }

@@ -12,13 +12,13 @@ bool combined_state(CsgOp op, int inside_count, int n) {
 
 }  // namespace
 
-void combine_crossings(CsgOp op, std::span<const CrossingList* const> children, CrossingList& out) {
+void combine_crossings(CsgOp op, std::span<const CrossingList* const> children, CrossingList& out,
+                       CombineScratch& scratch) {
   const int n = static_cast<int>(children.size());
   out.crossings.clear();
-  // Per-child cursor and current inside state; small fixed buffers cover typical CSG fan-out.
-  thread_local std::vector<size_t> cursor;
-  thread_local std::vector<char> inside;
-  thread_local std::vector<char> at_this_t;
+  std::vector<size_t>& cursor = scratch.cursor;
+  std::vector<char>& inside = scratch.inside;
+  std::vector<char>& at_this_t = scratch.at_this_t;
   cursor.assign(static_cast<size_t>(n), 0);
   inside.assign(static_cast<size_t>(n), 0);
   at_this_t.assign(static_cast<size_t>(n), 0);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "core/crossing.h"
 
@@ -16,7 +17,16 @@ namespace pss {
 
 enum class CsgOp { Union, Merge, Intersection };
 
+// The sweep's per-child state (cursor, inside, crossing at this t), kept from call to call by
+// the caller (a thread's scratch) so the sweep allocates nothing once warm.
+struct CombineScratch {
+  std::vector<size_t> cursor;
+  std::vector<char> inside;
+  std::vector<char> at_this_t;
+};
+
 // Combines `children` (each sorted, each with its start state) into `out`.
-void combine_crossings(CsgOp op, std::span<const CrossingList* const> children, CrossingList& out);
+void combine_crossings(CsgOp op, std::span<const CrossingList* const> children, CrossingList& out,
+                       CombineScratch& scratch);
 
 }  // namespace pss

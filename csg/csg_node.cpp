@@ -19,10 +19,22 @@ void CsgNode::update_bounds() {
   }
 }
 
+namespace {
+
+// A thread's CSG scratch: the children's lists of every node being intersected (a stack:
+// nested nodes push above their parent's stretch) and the sweep's state.
+struct CsgScratch {
+  std::vector<const CrossingList*> lists;
+  CombineScratch combine;
+};
+
+}  // namespace
+
 void CsgNode::intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                         RenderContext& ctx) const {
   const size_t mark = ctx.lists.mark();
-  thread_local std::vector<const CrossingList*> lists;
+  CsgScratch& scratch = ctx.scratch.get<CsgScratch>();
+  std::vector<const CrossingList*>& lists = scratch.lists;
   // `lists` is reused by nested nodes, so gather into a local stretch of it.
   const size_t base = lists.size();
   const Vec3 inv_dir = ray.dir.cwiseInverse();
@@ -37,7 +49,8 @@ void CsgNode::intersect(const Ray& ray, double tmin, double tmax, CrossingList& 
       child->intersect(ray, tmin, tmax, l, ctx);
     lists.push_back(&l);
   }
-  combine_crossings(op_, std::span<const CrossingList* const>(lists.data() + base, children_.size()), out);
+  combine_crossings(op_, std::span<const CrossingList* const>(lists.data() + base, children_.size()), out,
+                    scratch.combine);
   lists.resize(base);
   ctx.lists.release(ctx.lists.mark() - mark);
 }
@@ -63,10 +76,6 @@ void CsgNode::invert() {
   for (auto& c : children_) c->invert();
   op_ = op_ == CsgOp::Intersection ? CsgOp::Merge : CsgOp::Intersection;
   update_bounds();
-}
-
-void CsgNode::for_each_primitive(const std::function<void(Primitive&)>& fn) {
-  for (auto& c : children_) c->for_each_primitive(fn);
 }
 
 std::unique_ptr<Object> make_difference(std::vector<std::unique_ptr<Object>> children) {

@@ -22,7 +22,6 @@ class CsgNode final : public Object {
   // De Morgan, as POV-Ray does: inverse(union/merge) = intersection of inverted children,
   // inverse(intersection) = merge of inverted children.
   void invert() override;
-  void for_each_primitive(const std::function<void(Primitive&)>& fn) override;
 
   CsgOp op() const { return op_; }
   const std::vector<std::unique_ptr<Object>>& children() const { return children_; }

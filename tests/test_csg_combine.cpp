@@ -30,7 +30,8 @@ CrossingList run(CsgOp op, std::vector<CrossingList> lists) {
   std::vector<const CrossingList*> ptrs;
   for (auto& l : lists) ptrs.push_back(&l);
   CrossingList out;
-  combine_crossings(op, ptrs, out);
+  CombineScratch scratch;
+  combine_crossings(op, ptrs, out, scratch);
   return out;
 }
 

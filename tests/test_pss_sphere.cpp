@@ -225,22 +225,19 @@ TEST_CASE("rays starting on the surface: their start crossing is not reported, t
   REQUIRE_FALSE(s.intersect(primary, 0, kInfinity, out, ctx));
   REQUIRE(out.size() == 2);
   const Vec3 p = primary.at(out[0].t), n = out[0].normal;
-  for (bool just_returned : {true, false}) {
-    CAPTURE(just_returned);
-    // A shadow ray leaving the sphere: nothing in the way. The second time around the start
-    // is no longer among the thread's recent crossings and is found by a probe instead.
-    if (!just_returned) {
-      std::vector<LocalCrossing> other;
-      s.intersect({Vec3(3, -0.5, 0.3), Vec3(-1, 0, 0)}, 0, kInfinity, other, ctx);
-      s.intersect({Vec3(0.1, 3, -0.2), Vec3(0, -1, 0)}, 0, kInfinity, other, ctx);
-      for (int i = 0; i < 16; ++i) s.intersect({Vec3(-3, 0.01 * i, 0.3), Vec3(1, 0, 0)}, 0, kInfinity, other, ctx);
-    }
+  Crossing entry;
+  entry.local_normal = n;
+  for (bool says_so : {true, false}) {
+    CAPTURE(says_so);
+    // A shadow ray leaving the sphere: nothing in the way. A ray that says it leaves the entry
+    // crossing costs no projection; one that does not is found on the surface by a probe.
+    const Crossing* leaves = says_so ? &entry : nullptr;
     const uint64_t before = ctx.stats.pss_projections;
-    CHECK_FALSE(s.occluded({p, n}, 1e-9, kInfinity, ctx));
-    CHECK(ctx.stats.pss_projections - before <= (just_returned ? 0u : 1u));
+    CHECK_FALSE(s.occluded({p, n, leaves}, 1e-9, kInfinity, ctx));
+    CHECK(ctx.stats.pss_projections - before == (says_so ? 0u : 1u));
     // A refracted ray into the sphere: it starts inside and meets only the far side.
     out.clear();
-    CHECK(s.intersect({p, (Vec3(1, 0.1, 0) - 0.3 * n).normalized()}, 1e-9, kInfinity, out, ctx));
+    CHECK(s.intersect({p, (Vec3(1, 0.1, 0) - 0.3 * n).normalized(), leaves}, 1e-9, kInfinity, out, ctx));
     REQUIRE(out.size() == 1);
     CHECK_FALSE(out[0].entering);
     CHECK(std::abs(Vec3(p + out[0].t * (Vec3(1, 0.1, 0) - 0.3 * n).normalized()).norm() - 1) < 1e-4);

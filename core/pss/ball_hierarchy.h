@@ -1,5 +1,6 @@
 // The balls of radius Br around the points, in an Embree BVH of sphere points. A query returns
-// every ball a ray segment touches (Embree's all-hits filter pattern, DEPENDENCIES.md section 6).
+// every ball a ray segment touches (Embree's all-hits pattern: an intersection filter that
+// records each hit and rejects it, so the traversal goes on).
 // Embree is float only, so the balls are stored relative to the cloud's centre and each query
 // starts at a point near the cloud; the caller recomputes exact segments in double.
 #pragma once

@@ -1,29 +1,33 @@
 #include "core/pss/intersector.h"
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cmath>
 
+#include "core/crossing.h"
+
 namespace pss {
+
+// A thread's buffers, shared by every point set it traces: no allocation per ray once warm.
+struct PssIntersector::Scratch {
+  // Sign of an overlapping ball's centre polynomial at a point of its segment (find_missing).
+  struct Probe {
+    double t;
+    bool outside;
+    size_t seg;
+  };
+  std::vector<uint32_t> ids;  // balls the hierarchy reports
+  std::vector<Segment> segs;  // the ray's segments in them
+  std::vector<LocalCrossing> found;
+  std::vector<Probe> probes;
+  Neighbourhood nb;
+  uint32_t nb_ball = UINT32_MAX;  // the ball whose neighbours nb holds
+  uint64_t nb_owner = 0;          // ... of which intersector (serial, never reused)
+  Neighbourhood start_nb;         // for the projection of a ray's origin (start_surface)
+};
 
 namespace {
 
-// Per-thread scratch: no allocation per ray once warm.
-struct Scratch {
-  std::vector<uint32_t> ids;
-  std::vector<LocalCrossing> found;
-  Neighbourhood nb;
-  uint32_t nb_ball = UINT32_MAX;  // the ball whose neighbours nb holds
-  uint64_t nb_owner = 0;           // ... of which intersector (serial, never reused)
-  // The crossings this thread's latest rays returned (object space), and of which
-  // intersector: the integrator starts its shadow, reflected and refracted rays at them.
-  static constexpr size_t kRecent = 16;
-  std::array<Vec3, kRecent> recent_at, recent_normal;
-  size_t recent_count = 0, recent_next = 0;
-  uint64_t recent_owner = 0;
-};
-thread_local Scratch tls;
 // Intersector serials: an address could be reused by a later point set, a serial is not.
 std::atomic<uint64_t> next_serial{1};
 
@@ -64,12 +68,13 @@ PssIntersector::PssIntersector(const std::vector<Vec3>& centres, const Projector
   }
 }
 
-void PssIntersector::segments(const Ray& ray, double t0, double t1, std::vector<Segment>& out) const {
+void PssIntersector::segments(const Ray& ray, double t0, double t1, Scratch& s) const {
+  std::vector<Segment>& out = s.segs;
   out.clear();
-  balls_.collect(ray, t0, t1, tls.ids);
+  balls_.collect(ray, t0, t1, s.ids);
   const double br = params_.ball();
   const double dd = ray.dir.squaredNorm();
-  for (uint32_t id : tls.ids) {
+  for (uint32_t id : s.ids) {
     // |o + t d - c|^2 = Br^2 around the point of the line nearest c (stable in double).
     const Vec3 oc = ray.origin - centres_[id];
     const double tc = -oc.dot(ray.dir) / dd;
@@ -82,12 +87,11 @@ void PssIntersector::segments(const Ray& ray, double t0, double t1, std::vector<
   }
 }
 
-void PssIntersector::ball_neighbours(uint32_t ball) const {
+void PssIntersector::ball_neighbours(uint32_t ball, Scratch& s) const {
   // One neighbour search per ball covers every projection inside it. The list must be a pure
   // function of the ball (same anchor, same radius, hence the same points in the same order):
   // then every fit is bitwise the same whichever thread or ray computes it. A fit that had to
   // re-gather elsewhere moved the anchor, so the check includes it.
-  Scratch& s = tls;
   const double radius = params_.support() + params_.ball() * 1.25;
   if (s.nb_ball == ball && s.nb_owner == serial_ && s.nb.anchor == centres_[ball] && s.nb.radius == radius) return;
   projector_.gather(centres_[ball], radius, s.nb);
@@ -95,23 +99,22 @@ void PssIntersector::ball_neighbours(uint32_t ball) const {
   s.nb_owner = serial_;
 }
 
-LocalSurface PssIntersector::centre_fit(uint32_t ball, TraceStats& stats) const {
+LocalSurface PssIntersector::centre_fit(uint32_t ball, Scratch& s, TraceStats& stats) const {
   bool hit = false;
   LocalSurface fit = cache_.get(
       ball, centres_[ball], 1.0 / params_.h,
       [&] {
-        ball_neighbours(ball);
-        return projector_.fit(centres_[ball], tls.nb);
+        ball_neighbours(ball, s);
+        return projector_.fit(centres_[ball], s.nb);
       },
       hit);
   ++(hit ? stats.pss_cache_hits : stats.pss_cache_misses);
   return fit;
 }
 
-bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit,
+bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit, Scratch& s,
                            TraceStats& stats) const {
-  Scratch& s = tls;
-  ball_neighbours(seg.ball);
+  ball_neighbours(seg.ball, s);
   const double eps = params_.eps();
   double t = t_start;
   // The latest iterates on either side of the surface (f = offset > 0 outside, < 0 inside):
@@ -199,12 +202,12 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, L
   return true;
 }
 
-void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg,
-                                  double& r, TraceStats& stats) const {
+void PssIntersector::refine_start(const Ray& ray, const Segment& seg, double& r, Scratch& s,
+                                  TraceStats& stats) const {
   const Vec3 x0 = ray.at(r);
   uint32_t best = seg.ball;
   double best_d2 = (centres_[seg.ball] - x0).squaredNorm();
-  for (const Segment& o : segs) {
+  for (const Segment& o : s.segs) {
     const double d2 = (centres_[o.ball] - x0).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;
@@ -212,7 +215,7 @@ void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& se
     }
   }
   if (best == seg.ball) return;
-  const LocalSurface near = centre_fit(best, stats);
+  const LocalSurface near = centre_fit(best, s, stats);
   if (!near.valid()) return;
   double a, b, c, roots[2];
   near.ray_quadratic(x0, ray.dir, a, b, c);
@@ -221,28 +224,25 @@ void PssIntersector::refine_start(const Ray& ray, const std::vector<Segment>& se
   r += (n == 2 && std::abs(roots[1]) < std::abs(roots[0])) ? roots[1] : roots[0];
 }
 
-bool PssIntersector::find_missing(const Ray& ray, const std::vector<Segment>& segs, double lo, double hi,
-                                  bool entering, LocalCrossing& hit, TraceStats& stats) const {
+bool PssIntersector::find_missing(const Ray& ray, double lo, double hi, bool entering, LocalCrossing& hit,
+                                  Scratch& s, TraceStats& stats) const {
   // Sign of each overlapping ball's centre polynomial at the middle of its segment (inside
   // (lo, hi)), in order along the ray.
-  struct Probe {
-    double t;
-    bool outside;
-    size_t seg;
-  };
-  thread_local std::vector<Probe> probes;
+  const std::vector<Segment>& segs = s.segs;
+  std::vector<Scratch::Probe>& probes = s.probes;
   probes.clear();
   for (size_t i = 0; i < segs.size(); ++i) {
     const Segment& g = segs[i];
     if (g.t1 <= lo || g.t0 >= hi) continue;
-    const LocalSurface f = centre_fit(g.ball, stats);
+    const LocalSurface f = centre_fit(g.ball, s, stats);
     if (!f.valid()) continue;
     const double tm = std::clamp(0.5 * (g.t0 + g.t1), lo, hi);
     double a, b, c;
     f.ray_quadratic(ray.at(tm), ray.dir, a, b, c);
     probes.push_back({tm, c > 0, i});
   }
-  std::sort(probes.begin(), probes.end(), [](const Probe& a, const Probe& b) { return a.t < b.t; });
+  std::sort(probes.begin(), probes.end(),
+            [](const Scratch::Probe& a, const Scratch::Probe& b) { return a.t < b.t; });
   // Not at the neighbouring crossings themselves.
   const double gap = 0.02 * params_.h / ray.dir.norm();
   for (size_t k = 0; k + 1 < probes.size(); ++k) {
@@ -254,65 +254,50 @@ bool PssIntersector::find_missing(const Ray& ray, const std::vector<Segment>& se
                  std::min(std::max(sa.t1, sb.t1), hi - gap), 0};
     if (!(span.t0 < span.t1)) continue;
     const double t_start = std::clamp(0.5 * (probes[k].t + probes[k + 1].t), span.t0, span.t1);
-    if (solve(ray, span, t_start, hit, stats) && hit.entering == entering && hit.t > lo && hit.t < hi)
+    if (solve(ray, span, t_start, hit, s, stats) && hit.entering == entering && hit.t > lo && hit.t < hi)
       return true;
   }
   return false;
 }
 
-int PssIntersector::centre_roots(const Ray& ray, const Segment& seg, LocalSurface& centre, double& a,
-                                 double& b, double roots[2], TraceStats& stats) const {
-  centre = centre_fit(seg.ball, stats);
+int PssIntersector::centre_roots(const Ray& ray, const Segment& seg, double& a, double& b, double roots[2],
+                                 Scratch& s, TraceStats& stats) const {
+  const LocalSurface centre = centre_fit(seg.ball, s, stats);
   if (!centre.valid()) return 0;
   double c;
   centre.ray_quadratic(ray.at(seg.t0), ray.dir, a, b, c);
   return quadratic_roots_in(a, b, c, 0, seg.t1 - seg.t0, roots);
 }
 
-PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, const std::vector<Segment>& segs,
-                                                          TraceStats& stats) const {
+PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, Scratch& s, TraceStats& stats) const {
   StartSurface start;
   const Vec3& o = ray.origin;
-  if (segs.size() < 2 || (o.array() < bounds_.lo.array()).any() || (o.array() > bounds_.hi.array()).any())
+  if (s.segs.size() < 2 || (o.array() < bounds_.lo.array()).any() || (o.array() > bounds_.hi.array()).any())
     return start;
-  // A crossing this thread just returned: its point is within epsilon of its projection, so the
-  // probe below would find the origin on the surface, with the same orientation unless the ray
-  // grazes it (then the probe decides): the same answer without the projection.
-  const Scratch& s = tls;
-  if (s.recent_owner == serial_) {
-    const double len = ray.dir.norm(), near = 0.5 * params_.eps();
-    for (size_t i = 0; i < s.recent_count; ++i) {
-      if ((s.recent_at[i] - o).squaredNorm() >= near * near) continue;
-      const double cosine = s.recent_normal[i].dot(ray.dir) / len;
-      if (std::abs(cosine) < 0.05) break;
+  const double len = ray.dir.norm();
+  if (ray.leaves) {
+    // The ray leaves one of this surface's crossings: a point within epsilon of its own
+    // projection, so the probe below would find the origin on the surface, with that
+    // crossing's orientation unless the ray grazes it (then the probe decides).
+    const double cosine = ray.leaves->local_normal.dot(ray.dir) / len;
+    if (std::abs(cosine) >= 0.05) {
       start.skip_to = 0.1 * params_.h / len;
       start.exiting = cosine > 0;
       return start;
     }
   }
-  const LocalSurface at = projector_.fit(o);
+  s.start_nb.radius = -1;  // gathered afresh around the origin, as every projection of a point
+  const LocalSurface at = projector_.fit(o, s.start_nb);
   ++stats.pss_projections;
   if (at.valid() && std::abs(at.offset) < kStartSurface * params_.eps()) {
-    start.skip_to = 0.1 * params_.h / ray.dir.norm();
+    start.skip_to = 0.1 * params_.h / len;
     start.exiting = at.normal.dot(ray.dir) > 0;
   }
   return start;
 }
 
-void PssIntersector::remember(const Vec3& at, const Vec3& normal) const {
-  Scratch& s = tls;
-  if (s.recent_owner != serial_) {
-    s.recent_owner = serial_;
-    s.recent_count = s.recent_next = 0;
-  }
-  s.recent_at[s.recent_next] = at;
-  s.recent_normal[s.recent_next] = normal;
-  s.recent_next = (s.recent_next + 1) % Scratch::kRecent;
-  s.recent_count = std::min(s.recent_count + 1, Scratch::kRecent);
-}
-
-bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only,
-                           std::vector<LocalCrossing>* out, TraceStats& stats) const {
+bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only, std::vector<LocalCrossing>* out,
+                           Scratch& s, TraceStats& stats) const {
   double tb0, tb1;
   if (!(ray.dir.squaredNorm() > 0) || bounds_.empty() || !clip_box(bounds_, ray, tmin, kInfinity, tb0, tb1))
     return false;
@@ -320,24 +305,35 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
   if (!start_in_box && tb0 > tmax) return false;  // nothing in range, and the start is outside
   ++stats.pss_rays;
 
-  thread_local std::vector<Segment> segs;
-  segments(ray, tb0, tb1, segs);
-  std::sort(segs.begin(), segs.end(), [](const Segment& a, const Segment& b) { return a.t0 < b.t0; });
-  stats.pss_balls_crossed += segs.size();
+  segments(ray, tb0, tb1, s);
+  std::sort(s.segs.begin(), s.segs.end(), [](const Segment& a, const Segment& b) { return a.t0 < b.t0; });
+  stats.pss_balls_crossed += s.segs.size();
+  const StartSurface start = first_only ? StartSurface{} : start_surface(ray, s, stats);
+  ball_crossings(ray, first_only ? tmin : tmax, start, s, stats);
+  // The state is known where the ray enters the box (outside) and leaves it (outside).
+  if (!first_only && !start_in_box && !params_.open_surface) repair_alternation(ray, tb0, tb1, s, stats);
 
-  std::vector<LocalCrossing>& found = tls.found;
+  // The start state: outside when the start is outside the balls' box, else from the first
+  // crossing (an exit first means the ray started inside). An open scan has no outside to
+  // speak of: its "inside" is the half-space behind the sheet (like POV-Ray's disc), which
+  // reaches beyond the box, so a ray from behind meets an exit first and must keep it, or
+  // the sheet is invisible from its back.
+  const bool inside = (start_in_box || params_.open_surface) && !s.found.empty() && !s.found.front().entering;
+  if (out) keep_alternating(s.found, inside, tmin, tmax, tb1 < tmax, *out);
+  return inside;
+}
+
+void PssIntersector::ball_crossings(const Ray& ray, double need_to, const StartSurface& start, Scratch& s,
+                                    TraceStats& stats) const {
+  std::vector<LocalCrossing>& found = s.found;
   found.clear();
-  const double len = ray.dir.norm();
-  const double match = 0.25 * params_.h / len;  // same crossing seen from another ball
+  const double match = 0.25 * params_.h / ray.dir.norm();  // same crossing seen from another ball
   double first_t = kInfinity;
-  const double need_to = first_only ? tmin : tmax;
-  const StartSurface start = first_only ? StartSurface{} : start_surface(ray, segs, stats);
-  for (const Segment& seg : segs) {
+  for (const Segment& seg : s.segs) {
     // Past the range and past the first crossing: nothing left that can change the answer.
     if (seg.t0 > need_to && seg.t0 > first_t) break;
-    LocalSurface centre;
     double a, b, roots[2];
-    const int n = centre_roots(ray, seg, centre, a, b, roots, stats);
+    const int n = centre_roots(ray, seg, a, b, roots, s, stats);
     bool tried = false;
     for (int i = 0; i < n; ++i) {
       const double r = seg.t0 + roots[i];
@@ -350,8 +346,8 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
       tried = true;
       LocalCrossing hit;
       double r0 = r;
-      refine_start(ray, segs, seg, r0, stats);
-      if (solve(ray, seg, r0, hit, stats)) {
+      refine_start(ray, seg, r0, s, stats);
+      if (solve(ray, seg, r0, hit, s, stats)) {
         found.push_back(hit);
         first_t = std::min(first_t, hit.t);
       }
@@ -359,109 +355,102 @@ bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_
     if (tried) ++stats.pss_balls_tried;
   }
   std::sort(found.begin(), found.end(), [](const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; });
+}
 
-  // Repair the alternation where the state is known: outside before the box, and outside
-  // after it. A crossing that repeats the state means one of the other kind was missed before
-  // it; a ray that would end inside missed its last exit.
-  if (!first_only && !start_in_box && !params_.open_surface) {
-    bool state = false;
-    double prev_t = tb0;
-    for (size_t i = 0; i <= found.size(); ++i) {
-      const bool at_end = i == found.size();
-      if (at_end && !state) break;
-      if (!at_end && found[i].entering != state) {
-        state = found[i].entering;
-        prev_t = found[i].t;
-        continue;
-      }
-      // found[i] repeats the state (or the ray ends inside): look for the missing one.
-      const double hi = at_end ? tb1 : found[i].t;
-      LocalCrossing hit;
-      if (find_missing(ray, segs, prev_t, hi, !state, hit, stats)) {
-        found.insert(found.begin() + static_cast<std::ptrdiff_t>(i), hit);
-        state = hit.entering;
-        prev_t = hit.t;
-        continue;  // found[i] is now the repeated crossing again: re-examined next round
-      }
-      if (at_end) break;
-      state = found[i].entering;  // give up on this gap; the sweep below drops the repeat
+// Outside before tb0 and after tb1: a crossing that repeats the state means one of the other
+// kind was missed before it; a ray that would end inside missed its last exit.
+void PssIntersector::repair_alternation(const Ray& ray, double tb0, double tb1, Scratch& s,
+                                        TraceStats& stats) const {
+  std::vector<LocalCrossing>& found = s.found;
+  bool state = false;
+  double prev_t = tb0;
+  for (size_t i = 0; i <= found.size(); ++i) {
+    const bool at_end = i == found.size();
+    if (at_end && !state) break;
+    if (!at_end && found[i].entering != state) {
+      state = found[i].entering;
       prev_t = found[i].t;
+      continue;
     }
+    // found[i] repeats the state (or the ray ends inside): look for the missing one.
+    const double hi = at_end ? tb1 : found[i].t;
+    LocalCrossing hit;
+    if (find_missing(ray, prev_t, hi, !state, hit, s, stats)) {
+      found.insert(found.begin() + static_cast<std::ptrdiff_t>(i), hit);
+      state = hit.entering;
+      prev_t = hit.t;
+      continue;  // found[i] is now the repeated crossing again: re-examined next round
+    }
+    if (at_end) break;
+    state = found[i].entering;  // give up on this gap; keep_alternating drops the repeat
+    prev_t = found[i].t;
   }
+}
 
-  // The start state: outside when the start is outside the balls' box, else from the first
-  // crossing (an exit first means the ray started inside). An open scan has no outside to
-  // speak of: its "inside" is the half-space behind the sheet (like POV-Ray's disc), which
-  // reaches beyond the box, so a ray from behind meets an exit first and must keep it, or
-  // the sheet is invisible from its back.
-  bool inside = (start_in_box || params_.open_surface) && !found.empty() && !found.front().entering;
-  const bool start_state = inside;
-  if (out) {
-    // Keep the crossings that change the state: duplicates of one crossing from overlapping
-    // balls, and isolated spurious ones, drop out, so the list alternates.
-    size_t first_out = out->size();
-    for (const LocalCrossing& f : found) {
-      if (f.entering == inside) continue;
-      inside = f.entering;
-      if (f.t > tmin && f.t < tmax) {
-        out->push_back(f);
-        remember(ray.at(f.t), f.normal);
-      }
-    }
-    // The ray leaves the box within range, so around a solid it must end outside: a lone
-    // last entry is spurious. An open scan keeps it: that is where the ray meets the sheet.
-    if (!params_.open_surface && inside && tb1 < tmax && out->size() > first_out && out->back().entering) out->pop_back();
+// Keeps the crossings that change the state: duplicates of one crossing from overlapping
+// balls, and isolated spurious ones, drop out, so the list alternates.
+void PssIntersector::keep_alternating(const std::vector<LocalCrossing>& found, bool inside, double tmin,
+                                      double tmax, bool ends_in_range, std::vector<LocalCrossing>& out) const {
+  const size_t first_out = out.size();
+  for (const LocalCrossing& f : found) {
+    if (f.entering == inside) continue;
+    inside = f.entering;
+    if (f.t > tmin && f.t < tmax) out.push_back(f);
   }
-  return start_state;
+  // The ray leaves the box within range, so around a solid it must end outside: a lone last
+  // entry is spurious. An open scan keeps it: that is where the ray meets the sheet.
+  if (!params_.open_surface && inside && ends_in_range && out.size() > first_out && out.back().entering)
+    out.pop_back();
 }
 
 bool PssIntersector::intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
-                               TraceStats& stats) const {
-  return trace(ray, tmin, tmax, false, &out, stats);
+                               ThreadContext& ctx) const {
+  return trace(ray, tmin, tmax, false, &out, ctx.scratch.get<Scratch>(), ctx.stats);
 }
 
-bool PssIntersector::inside(const Vec3& p, TraceStats& stats) const {
+bool PssIntersector::inside(const Vec3& p, ThreadContext& ctx) const {
   if ((p.array() < bounds_.lo.array()).any() || (p.array() > bounds_.hi.array()).any()) return false;
+  Scratch& s = ctx.scratch.get<Scratch>();
   // Three fixed directions away from the axes (axis-aligned scans hit lattice-like clouds
   // along their rows); a majority vote rides over a single ray slipping through a pinhole.
   static const Vec3 dirs[3] = {Vec3(0.5773, 0.5774, 0.5775).normalized(),
                                Vec3(-0.7071, 0.1, 0.7).normalized(), Vec3(0.2, -0.95, 0.25).normalized()};
   int votes = 0;
   for (int i = 0; i < 3; ++i) {
-    if (trace({p, dirs[i]}, 0, 0, true, nullptr, stats)) ++votes;
+    if (trace({p, dirs[i]}, 0, 0, true, nullptr, s, ctx.stats)) ++votes;
     if (votes == 2 || votes + (2 - i) < 2) break;
   }
   return votes >= 2;
 }
 
-bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, TraceStats& stats) const {
+bool PssIntersector::occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {
   double tb0, tb1;
   if (!(ray.dir.squaredNorm() > 0) || bounds_.empty() || !clip_box(bounds_, ray, tmin, tmax, tb0, tb1))
     return false;
   if (!std::isfinite(tb1)) return false;
+  Scratch& s = ctx.scratch.get<Scratch>();
+  TraceStats& stats = ctx.stats;
   ++stats.pss_rays;
-  thread_local std::vector<Segment> segs;
-  segments(ray, tb0, tb1, segs);
-  stats.pss_balls_crossed += segs.size();
+  segments(ray, tb0, tb1, s);
+  stats.pss_balls_crossed += s.segs.size();
   // (Br - d)/Br is largest for the balls whose centre is nearest the ray: those most likely
   // to hold a surface crossing inside their segment.
   const double br = params_.ball();
-  for (Segment& s : segs) s.key = (br - s.key) / br;
-  std::sort(segs.begin(), segs.end(), [](const Segment& a, const Segment& b) {
+  for (Segment& g : s.segs) g.key = (br - g.key) / br;
+  std::sort(s.segs.begin(), s.segs.end(), [](const Segment& a, const Segment& b) {
     return a.key != b.key ? a.key > b.key : a.ball < b.ball;
   });
-  const StartSurface start = start_surface(ray, segs, stats);
-  for (const Segment& seg : segs) {
-    LocalSurface centre;
+  const StartSurface start = start_surface(ray, s, stats);
+  for (const Segment& seg : s.segs) {
     double a, b, roots[2];
-    const int n = centre_roots(ray, seg, centre, a, b, roots, stats);
+    const int n = centre_roots(ray, seg, a, b, roots, s, stats);
     if (n > 0) ++stats.pss_balls_tried;
     for (int i = 0; i < n; ++i) {
       if (start.skips(seg.t0 + roots[i], 2 * a * roots[i] + b > 0)) continue;
       LocalCrossing hit;
       double r0 = seg.t0 + roots[i];
-      refine_start(ray, segs, seg, r0, stats);
-      if (solve(ray, seg, r0, hit, stats) && hit.t > tmin && hit.t < tmax) return true;
+      refine_start(ray, seg, r0, s, stats);
+      if (solve(ray, seg, r0, hit, s, stats) && hit.t > tmin && hit.t < tmax) return true;
     }
   }
   return false;

@@ -23,7 +23,7 @@
 //
 // Counting (TraceStats): pss_projections counts every MLS/APSS projection the intersector
 // evaluates, for hits and for balls that gave none (iterations that left their ball,
-// stalled balls, find_missing's attempts, occluded()'s start-surface probe), so
+// stalled balls, find_missing's attempts, the start-surface probe), so
 // pss_projections / pss_hits is the honest cost per hit. The histogram
 // pss_projections_per_hit counts, per converged crossing, the projections of the ball that
 // produced it. The cached ball-centre fits are not projections of a ray: they are counted
@@ -48,19 +48,21 @@ class PssIntersector {
                  const BallHierarchy& balls, BallCache& cache);
 
   // Crossings in (tmin, tmax), sorted, alternating entry/exit; returns whether ray.at(tmin)
-  // is inside. Object space; ray.dir need not be unit length.
+  // is inside. Object space; ray.dir need not be unit length. ray.leaves, when set, is one of
+  // this surface's crossings, at the ray's origin (see start_surface). Counts go to
+  // ctx.stats; the buffers are ctx's scratch.
   bool intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
-                 TraceStats& stats) const;
+                 ThreadContext& ctx) const;
 
   // Any crossing in (tmin, tmax)? Balls are tried nearest-to-the-ray first, ordered by
   // (Br - d)/Br with d the distance of the ball's centre from the ray; stops at the first hit.
-  // When ray.at(tmin) lies on the surface (a shadow ray), centre roots within h/10 of it with
+  // When the ray starts on the surface (a shadow ray), centre roots within h/10 of it with
   // that crossing's orientation are skipped: they are the start surface itself.
-  bool occluded(const Ray& ray, double tmin, double tmax, TraceStats& stats) const;
+  bool occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const;
 
   // Inside test by the same machinery as the spans: the state at the start of rays from p
   // (majority of three fixed directions), i.e. whether the first crossing is an exit.
-  bool inside(const Vec3& p, TraceStats& stats) const;
+  bool inside(const Vec3& p, ThreadContext& ctx) const;
 
   // Balls grown by Br: nothing of the surface lies outside.
   const AABB& bounds() const { return bounds_; }
@@ -71,51 +73,62 @@ class PssIntersector {
     double t0, t1;  // the ray's parameter range inside the ball
     double key;     // sort key
   };
+  // A thread's buffers (defined in intersector.cpp), kept in its ThreadContext's scratch.
+  struct Scratch;
 
-  // Balls met by the ray within [t0, t1], with exact segments clipped to it.
-  void segments(const Ray& ray, double t0, double t1, std::vector<Segment>& out) const;
-  LocalSurface centre_fit(uint32_t ball, TraceStats& stats) const;
+  // Balls met by the ray within [t0, t1], with exact segments clipped to it, into s.segs.
+  void segments(const Ray& ray, double t0, double t1, Scratch& s) const;
+  LocalSurface centre_fit(uint32_t ball, Scratch& s, TraceStats& stats) const;
   // Roots (offsets from seg.t0, within the segment) of the ray with the ball's cached centre
   // polynomial, whose ray quadratic is a t^2 + b t + c; 0 when the centre fit is invalid.
-  int centre_roots(const Ray& ray, const Segment& seg, LocalSurface& centre, double& a, double& b,
-                   double roots[2], TraceStats& stats) const;
-  // Makes the per-thread neighbourhood hold exactly the ball's neighbours.
-  void ball_neighbours(uint32_t ball) const;
+  int centre_roots(const Ray& ray, const Segment& seg, double& a, double& b, double roots[2], Scratch& s,
+                   TraceStats& stats) const;
+  // Makes the thread's neighbourhood hold exactly the ball's neighbours.
+  void ball_neighbours(uint32_t ball, Scratch& s) const;
   // Iterates from t_start inside seg; on convergence fills `hit` and returns true.
-  bool solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit, TraceStats& stats) const;
+  bool solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit, Scratch& s,
+             TraceStats& stats) const;
   // A better first guess than the root r of seg's centre fit: the root of the fit of the
   // crossed ball whose centre is nearest ray.at(r) (a centre polynomial has the surface's
   // value and slope at its centre's projection and errs like distance^2 away from it; the
   // better start saves 0.2 projections per hit on the bunny). Costs cache lookups, no
   // projection.
-  void refine_start(const Ray& ray, const std::vector<Segment>& segs, const Segment& seg, double& r,
-                    TraceStats& stats) const;
+  void refine_start(const Ray& ray, const Segment& seg, double& r, Scratch& s, TraceStats& stats) const;
   // A crossing of the given orientation in (lo, hi) that the ball-by-ball search missed (it
   // broke the entry/exit alternation): where the cached centre polynomials of consecutive
   // crossed balls change sign along the ray, the iteration is started between them, over the
   // union of their segments. Costs projections only on such rays (rare: grazing crossings of
   // steep, sparsely sampled parts, where no ball's own centre root falls inside its segment).
-  bool find_missing(const Ray& ray, const std::vector<Segment>& segs, double lo, double hi, bool entering,
-                    LocalCrossing& hit, TraceStats& stats) const;
+  bool find_missing(const Ray& ray, double lo, double hi, bool entering, LocalCrossing& hit, Scratch& s,
+                    TraceStats& stats) const;
   // A secondary or shadow ray usually starts on this very surface (its origin is a hit, and
   // tmin a hair past it). Every ball around its start then has a centre root just after tmin
-  // that iterates back to the start, leaves the ball and fails. One projection of the origin
-  // tells whether it lies on the surface (within kStartSurface epsilon); centre roots within
-  // h/10 of it with the orientation of that crossing are that crossing (another one of the
+  // that iterates back to the start, leaves the ball and fails. Centre roots within h/10 of
+  // the start with the orientation of that crossing are that crossing (another one of the
   // same orientation would need an opposite one in between, a sheet thinner than h/10), and
-  // are not iterated. Not for inside(), whose rays start anywhere.
+  // are not iterated. The ray says when it leaves one of this surface's crossings
+  // (Ray::leaves): its normal gives the orientation, unless the ray grazes it. Otherwise (or
+  // grazing) one projection of the origin tells whether it lies on the surface (within
+  // kStartSurface epsilon), and its normal the orientation. Not for inside(), whose rays
+  // start anywhere.
   static constexpr double kStartSurface = 10;
   struct StartSurface {
     double skip_to = -kInfinity;
     bool exiting = false;
     bool skips(double t, bool root_exiting) const { return t < skip_to && root_exiting == exiting; }
   };
-  StartSurface start_surface(const Ray& ray, const std::vector<Segment>& segs, TraceStats& stats) const;
-  // Keeps a returned crossing in the thread's short list of recent ones (see start_surface).
-  void remember(const Vec3& at, const Vec3& normal) const;
+  StartSurface start_surface(const Ray& ray, Scratch& s, TraceStats& stats) const;
   // Shared by intersect() and inside(): with first_only, stops at the first crossing.
-  bool trace(const Ray& ray, double tmin, double tmax, bool first_only,
-             std::vector<LocalCrossing>* out, TraceStats& stats) const;
+  bool trace(const Ray& ray, double tmin, double tmax, bool first_only, std::vector<LocalCrossing>* out,
+             Scratch& s, TraceStats& stats) const;
+  // trace()'s sections: the crossings of each crossed ball into s.found, sorted (up to the
+  // first crossing past need_to); the repair of the entry/exit alternation between the box's
+  // ends tb0 and tb1; and the sweep that keeps the crossings that change the state.
+  void ball_crossings(const Ray& ray, double need_to, const StartSurface& start, Scratch& s,
+                      TraceStats& stats) const;
+  void repair_alternation(const Ray& ray, double tb0, double tb1, Scratch& s, TraceStats& stats) const;
+  void keep_alternating(const std::vector<LocalCrossing>& found, bool inside, double tmin, double tmax,
+                        bool ends_in_range, std::vector<LocalCrossing>& out) const;
 
   const std::vector<Vec3>& centres_;
   const Projector& projector_;
@@ -123,7 +136,7 @@ class PssIntersector {
   BallCache& cache_;
   PssParams params_;
   AABB bounds_;
-  uint64_t serial_;  // identifies this intersector's neighbours in the per-thread scratch
+  uint64_t serial_;  // identifies this intersector's neighbours in a thread's scratch
 };
 
 }  // namespace pss

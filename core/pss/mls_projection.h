@@ -13,6 +13,16 @@ class MlsProjector final : public Projector {
   using Projector::Projector;
   using Projector::fit;
   LocalSurface fit(const Vec3& x, Neighbourhood& nb) const override;
+
+ private:
+  struct PlaneSums;  // one plane pass's weighted moments (mls_projection.cpp)
+  // The reference plane: its fixed point q and normal n, iterated from q = x; q and xr (x)
+  // are relative to nb.anchor, which a re-gather may move. Leaves the last pass's weights in
+  // nb for the polynomial. False where x has too few neighbours (outside the support).
+  bool fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q, Vec3& n) const;
+  // The neighbours' weights around q, with the normal-agreement factor against n when
+  // `agree`, into nb, and the moments they give.
+  PlaneSums plane_sums(Neighbourhood& nb, const Vec3& q, const Vec3& n, bool agree) const;
 };
 
 // An orthonormal tangent frame (u, v) for unit n, a fixed function of n.

@@ -49,16 +49,17 @@ PointSetShape::PointSetShape(PointCloud cloud, const PssParams& params)
 
 bool PointSetShape::intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
                               ThreadContext& ctx) const {
-  return intersector_->intersect(ray, tmin, tmax, out, ctx.stats);
+  return intersector_->intersect(ray, tmin, tmax, out, ctx);
 }
 
 bool PointSetShape::occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {
-  return intersector_->occluded(ray, tmin, tmax, ctx.stats);
+  return intersector_->occluded(ray, tmin, tmax, ctx);
 }
 
 bool PointSetShape::inside(const Vec3& p) const {
-  TraceStats unused;  // inside() has no context to report to
-  return intersector_->inside(p, unused);
+  // inside() has no context (it is not on a render path): a fresh one, counts unused.
+  ThreadContext ctx;
+  return intersector_->inside(p, ctx);
 }
 
 }  // namespace pss

@@ -34,8 +34,7 @@ void Projector::gather(const Vec3& centre, double radius, Neighbourhood& nb) con
 }
 
 LocalSurface Projector::fit(const Vec3& x) const {
-  static thread_local Neighbourhood nb;
-  nb.radius = -1;
+  Neighbourhood nb;
   return fit(x, nb);
 }
 

@@ -24,6 +24,9 @@ struct Neighbourhood {
   std::vector<Vec3> points;       // p_i - anchor
   std::vector<Vec3> normals;      // unit, outward
   std::vector<uint32_t> indices;  // scratch of the kd-tree search
+  // Scratch of a fit, one per gathered point: MLS keeps its last plane pass's weights and
+  // their derivatives for the polynomial pass.
+  std::vector<double> weights, weight_slopes;
 
   bool covers(const Vec3& centre, double support) const {
     return radius >= 0 && (centre - anchor).norm() + support <= radius;
@@ -45,7 +48,8 @@ class Projector {
   // where x has too few neighbours (outside the surface's support).
   virtual LocalSurface fit(const Vec3& x, Neighbourhood& nb) const = 0;
 
-  // Convenience forms that gather their own neighbours.
+  // Convenience forms that gather their own neighbours (allocating: for tests and tools; the
+  // intersector passes its thread's neighbourhood).
   LocalSurface fit(const Vec3& x) const;
   Vec3 project(const Vec3& x) const { return fit(x).projected; }
 
