@@ -112,19 +112,69 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, Scratch& s, TraceStats& s
   return fit;
 }
 
+namespace {
+
+// The latest iterates on either side of the surface (f = offset > 0 outside, < 0 inside):
+// once both exist they bracket a root of the continuous f(t), and every later iterate is
+// kept inside the bracket, so the iteration cannot cycle.
+struct Bracket {
+  double t_out = 0, f_out = 0, t_in = 0, f_in = 0;
+  bool have_out = false, have_in = false;
+  int kept_out = 0, kept_in = 0;  // iterations an end of the bracket survived (Illinois)
+
+  void add(double t, double f) {
+    if (f > 0) {
+      t_out = t, f_out = f, have_out = true, kept_out = 0, ++kept_in;
+    } else {
+      t_in = t, f_in = f, have_in = true, kept_in = 0, ++kept_out;
+    }
+  }
+  bool closed() const { return have_out && have_in; }
+  // tn when it lies inside the bracket; else regula falsi on the bracket, with Illinois'
+  // halving of an end that stays put, so the bracket shrinks superlinearly from both sides.
+  double keep_inside(double tn, bool& replaced) const {
+    const double lo = std::min(t_out, t_in), hi = std::max(t_out, t_in);
+    replaced = !(tn > lo && tn < hi);
+    if (!replaced) return tn;
+    const double fo = kept_out >= 2 ? 0.5 * f_out : f_out;
+    const double fi = kept_in >= 2 ? 0.5 * f_in : f_in;
+    tn = t_out - fo * (t_in - t_out) / (fi - fo);
+    if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
+    return tn;
+  }
+};
+
+// The map t -> (root of the fit at ray(t)) converges linearly; a secant step on
+// F(t) = root(t) - t through the last two iterates (Aitken's delta-squared on the first
+// three, Steffensen-like afterwards) makes it superlinear and turns 2-cycles into their
+// midpoint.
+struct Secant {
+  double tp = 0, Fp = 0;  // the previous iterate and its step
+  bool have_prev = false;
+
+  // The next iterate from t, whose fit's root is tn, kept within [t0, t1].
+  double step(double t, double tn, double t0, double t1) {
+    const double F = tn - t;
+    if (have_prev && F != Fp) {
+      const double ts = t - F * (t - tp) / (F - Fp);
+      if (std::isfinite(ts) && ts >= t0 && ts <= t1) tn = ts;
+    }
+    have_prev = true;
+    tp = t;
+    Fp = F;
+    return tn;
+  }
+};
+
+}  // namespace
+
 bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, LocalCrossing& hit, Scratch& s,
                            TraceStats& stats) const {
   ball_neighbours(seg.ball, s);
   const double eps = params_.eps();
   double t = t_start;
-  // The latest iterates on either side of the surface (f = offset > 0 outside, < 0 inside):
-  // once both exist they bracket a root of the continuous f(t), and every later iterate is
-  // kept inside the bracket, so the iteration cannot cycle.
-  double t_out = 0, f_out = 0, t_in = 0, f_in = 0;
-  bool have_out = false, have_in = false;
-  int kept_out = 0, kept_in = 0;  // iterations an end of the bracket survived (Illinois)
-  double tp = 0, Fp = 0;          // the previous iterate and its step
-  bool have_prev = false;
+  Bracket bracket;
+  Secant secant;
   int proj = 0;
   bool converged = false;
   LocalSurface last;
@@ -136,19 +186,13 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, L
     ++proj;
     ++stats.pss_projections;
     if (!fit.valid()) break;
-    const double f = fit.offset;
-    if (std::abs(f) < eps) {
+    if (std::abs(fit.offset) < eps) {
       converged = true;
       last = fit;
       break;
     }
-    if (f > 0) {
-      t_out = t, f_out = f, have_out = true, kept_out = 0, ++kept_in;
-    } else {
-      t_in = t, f_in = f, have_in = true, kept_in = 0, ++kept_out;
-    }
-    const bool bracketed = have_out && have_in;
-    if (bracketed) limit = 2 * params_.max_iterations;
+    bracket.add(t, fit.offset);
+    if (bracket.closed()) limit = 2 * params_.max_iterations;
     // Cut the ray with this fit, parametrised around the current point for precision, and
     // keep the root nearest the current point inside the ball.
     double a, b, c, roots[2];
@@ -156,33 +200,15 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, L
     const int n = quadratic_roots_in(a, b, c, seg.t0 - t, seg.t1 - t, roots);
     double tn = kInfinity;
     if (n > 0) {
-      tn = t + (n == 2 && std::abs(roots[1]) < std::abs(roots[0]) ? roots[1] : roots[0]);
-      // The map t -> (root of the fit at ray(t)) converges linearly; a secant step on
-      // F(t) = root(t) - t through the last two iterates (Aitken's delta-squared on the first
-      // three, Steffensen-like afterwards) makes it superlinear and turns 2-cycles into their
-      // midpoint.
-      const double F = tn - t;
-      if (have_prev && F != Fp) {
-        const double ts = t - F * (t - tp) / (F - Fp);
-        if (std::isfinite(ts) && ts >= seg.t0 && ts <= seg.t1) tn = ts;
-      }
-      have_prev = true;
-      tp = t;
-      Fp = F;
-    } else if (!bracketed) {
+      tn = secant.step(t, t + (n == 2 && std::abs(roots[1]) < std::abs(roots[0]) ? roots[1] : roots[0]), seg.t0,
+                       seg.t1);
+    } else if (!bracket.closed()) {
       break;  // the iterate leaves the ball: it holds no crossing of its own
     }
-    if (bracketed) {
-      const double lo = std::min(t_out, t_in), hi = std::max(t_out, t_in);
-      if (!(tn > lo && tn < hi)) {
-        // Regula falsi on the bracket, with Illinois' halving of an end that stays put, so
-        // the bracket shrinks superlinearly from both sides.
-        const double fo = kept_out >= 2 ? 0.5 * f_out : f_out;
-        const double fi = kept_in >= 2 ? 0.5 * f_in : f_in;
-        tn = t_out - fo * (t_in - t_out) / (fi - fo);
-        if (!(tn > lo && tn < hi)) tn = 0.5 * (lo + hi);
-        have_prev = false;  // the secant history no longer describes the iterates
-      }
+    if (bracket.closed()) {
+      bool replaced;
+      tn = bracket.keep_inside(tn, replaced);
+      if (replaced) secant.have_prev = false;  // the secant history no longer describes the iterates
     }
     t = tn;
   }
