@@ -14,9 +14,10 @@ if(PSSRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# ThreadSanitizer, for the threaded cases .ci/run picks (the render loop, the ball cache). Not
-# combinable with ASan. Unset options fall back to TSan's defaults; .ci/run passes the
-# suppressions for the uninstrumented TBB runtime (tools/tsan.supp).
+# ThreadSanitizer (not combinable with ASan). Meaningful only with an instrumented oneTBB:
+# Debian's libtbb is not, so TSan does not see parallel_for hand its work to the workers and
+# reports every read of data the main thread wrote before (about 1,500 reports on the
+# threaded cases, e.g. kd-tree searches). Not in .ci/run until TBB is built with it.
 option(PSSRAY_TSAN "Build with ThreadSanitizer" OFF)
 if(PSSRAY_TSAN)
   if(PSSRAY_SANITIZE OR PSSRAY_FUZZ)

@@ -1,6 +1,6 @@
 // The render loop on several threads: per-thread contexts and their scratch (point sets, CSG,
-// area lights), and the point-set ball cache filled by both threads at once. .ci/run runs
-// these cases under ThreadSanitizer too (PSSRAY_TSAN), where a data race fails them.
+// area lights), and the point-set ball cache filled by both threads at once: the image, the
+// cache and the work counts must not depend on which thread did what.
 #include <doctest/doctest.h>
 
 #include "core/render.h"
