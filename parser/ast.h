@@ -28,6 +28,13 @@ enum class ExprKind {
 };
 
 struct Expr {
+  Expr() = default;
+  Expr(Expr&&) = default;
+  Expr& operator=(Expr&&) = default;
+  // Iterative: a flat sum of many terms is a left-leaning tree as deep as it is long, which
+  // the default (recursive) destruction would follow down the stack.
+  ~Expr();
+
   ExprKind kind = ExprKind::Number;
   FileLoc loc;
   double number = 0;

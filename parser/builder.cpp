@@ -148,7 +148,12 @@ Scene build_scene(SceneDesc desc, const FileFinder& find_file) {
   scene.globals = desc.globals;
   scene.warnings = std::move(desc.warnings);
   Builder b(scene, find_file);
-  for (const auto& d : desc.objects) b.build(*d, Transform{}, Inherited{}, scene.objects);
+  try {
+    for (const auto& d : desc.objects) b.build(*d, Transform{}, Inherited{}, scene.objects);
+  } catch (const SceneError& e) {
+    if (scene.warnings.empty()) throw;
+    throw SceneError(std::move(scene.warnings), e);
+  }
   return scene;
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <optional>
 
 #include "parser/evaluator.h"
 #include "parser/grammar.h"
@@ -131,30 +133,8 @@ Value Evaluator::eval(const Expr& e) {
       for (double& c : v.v) c = e.text == "-" ? -c : e.text == "!" ? (c == 0 ? 1.0 : 0.0) : c;
       return v;
     }
-    case ExprKind::Binary: {
-      Value a = eval(*e.args[0]);
-      Value b = eval(*e.args[1]);
-      require_numeric(a, e.args[0]->loc, e.text);
-      require_numeric(b, e.args[1]->loc, e.text);
-      if (e.text == "/")
-        for (double c : b.v)
-          if (c == 0) {
-            warn(e.loc, "divide by zero");
-            break;
-          }
-      if (a.kind == ValueKind::Float && b.kind == ValueKind::Float)
-        return Value::number(apply_op(e.text, a.v[0], b.v[0]));
-      // Promote: a float becomes a vector of the other's size; vectors pad with zeros.
-      Value r = a.kind == ValueKind::Float ? b : a;
-      if (a.kind == ValueKind::Color || b.kind == ValueKind::Color) r.kind = ValueKind::Color;
-      const size_t n = std::max(a.v.size(), b.v.size());
-      auto comp = [n](const Value& v, size_t i) {
-        return v.kind == ValueKind::Float ? v.v[0] : (i < v.v.size() ? v.v[i] : 0.0);
-      };
-      r.v.assign(r.kind == ValueKind::Color ? 5 : n, 0.0);
-      for (size_t i = 0; i < r.v.size(); ++i) r.v[i] = apply_op(e.text, comp(a, i), comp(b, i));
-      return r;
-    }
+    case ExprKind::Binary:
+      return eval_binary(e);
     case ExprKind::Ternary:
       return eval_float(*e.args[0]) != 0 ? eval(*e.args[1]) : eval(*e.args[2]);
     case ExprKind::Call:
@@ -177,6 +157,44 @@ Value Evaluator::eval(const Expr& e) {
       return eval_color_expr(e);
   }
   throw_error(e.loc, "cannot evaluate this expression");
+}
+
+// A chain a + b - c ... is a tree leaning left as deep as the chain is long (a flat sum of
+// 250 000 terms is legitimate): it is evaluated along its left spine in a loop, so only the
+// right operands (whose depth the parser bounds) recurse.
+Value Evaluator::eval_binary(const Expr& e) {
+  std::vector<const Expr*> spine;
+  const Expr* leftmost = &e;
+  while (leftmost->kind == ExprKind::Binary) {
+    spine.push_back(leftmost);
+    leftmost = leftmost->args[0].get();
+  }
+  Value acc = eval(*leftmost);
+  for (auto op = spine.rbegin(); op != spine.rend(); ++op) acc = binary_op(**op, acc, eval(*(*op)->args[1]));
+  return acc;
+}
+
+Value Evaluator::binary_op(const Expr& e, const Value& a, const Value& b) {
+  require_numeric(a, e.args[0]->loc, e.text);
+  require_numeric(b, e.args[1]->loc, e.text);
+  if (e.text == "/")
+    for (double c : b.v)
+      if (c == 0) {
+        warn(e.loc, "divide by zero");
+        break;
+      }
+  if (a.kind == ValueKind::Float && b.kind == ValueKind::Float)
+    return Value::number(apply_op(e.text, a.v[0], b.v[0]));
+  // Promote: a float becomes a vector of the other's size; vectors pad with zeros.
+  Value r = a.kind == ValueKind::Float ? b : a;
+  if (a.kind == ValueKind::Color || b.kind == ValueKind::Color) r.kind = ValueKind::Color;
+  const size_t n = std::max(a.v.size(), b.v.size());
+  auto comp = [](const Value& v, size_t i) {
+    return v.kind == ValueKind::Float ? v.v[0] : (i < v.v.size() ? v.v[i] : 0.0);
+  };
+  r.v.assign(r.kind == ValueKind::Color ? 5 : n, 0.0);
+  for (size_t i = 0; i < r.v.size(); ++i) r.v[i] = apply_op(e.text, comp(a, i), comp(b, i));
+  return r;
 }
 
 // colour -> [base] { modifier value }; components a modifier does not name keep their value.
@@ -241,19 +259,50 @@ Value Evaluator::eval_builtin(const Expr& e, bool& found) {
   return {};
 }
 
+namespace {
+
+// "'name' takes lo to hi arguments, found n" unless lo <= n <= hi.
+void want_args(const Expr& e, size_t lo, size_t hi) {
+  const size_t argc = e.args.size();
+  if (argc >= lo && argc <= hi) return;
+  const std::string count = lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi);
+  throw_error(e.loc, "'" + e.text + "' takes " + count + " argument" + (hi == 1 ? "" : "s") + ", found " +
+                         std::to_string(argc));
+}
+
+Value vec3_value(const Vec3& v) { return Value::vec({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+// name(args...): a built-in function, else a macro giving a value.
 Value Evaluator::eval_call(const Expr& e) {
   const std::string& n = e.text;
-  const size_t argc = e.args.size();
-  auto want = [&](size_t lo, size_t hi) {
-    if (argc < lo || argc > hi) {
-      const std::string count = lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi);
-      throw_error(e.loc, "'" + n + "' takes " + count + " argument" + (hi == 1 ? "" : "s") + ", found " +
-                             std::to_string(argc));
-    }
-  };
+  if (std::optional<Value> v = math_call(e)) return *v;
+  if (std::optional<Value> v = vector_call(e)) return *v;
+  if (std::optional<Value> v = string_call(e)) return *v;
+  if (n == "select") {
+    want_args(e, 3, 4);
+    const double s = eval_float(*e.args[0]);
+    if (e.args.size() == 3) return s < 0 ? eval(*e.args[1]) : eval(*e.args[2]);
+    return s < 0 ? eval(*e.args[1]) : s == 0 ? eval(*e.args[2]) : eval(*e.args[3]);
+  }
+  if (n == "defined") {
+    want_args(e, 1, 1);
+    if (e.args[0]->kind != ExprKind::Ident) throw_error(e.args[0]->loc, "defined() needs an identifier");
+    return Value::number(lookup(e.args[0]->text) ? 1 : 0);
+  }
+  if (is_reserved(n)) throw_error(e.loc, "unsupported function '" + n + "'");
+  if (const Value* m = lookup(n)) {
+    if (m->kind == ValueKind::Macro) return macro_value(e, *m->macro);
+    throw_error(e.loc, "'" + n + "' is " + kind_name(m->kind) + ", not a macro");
+  }
+  throw_error(e.loc, "unknown function or macro '" + n + "'");
+}
+
+// Float functions: sin .. degrees, atan, atan2, pow, mod, div, min, max.
+std::optional<Value> Evaluator::math_call(const Expr& e) {
+  const std::string& n = e.text;
   auto f = [&](size_t i) { return eval_float(*e.args[i]); };
-  auto vec = [&](size_t i) { return eval_vec3(*e.args[i]); };
-  auto v3 = [](const Vec3& v) { return Value::vec({v.x(), v.y(), v.z()}); };
   static const std::map<std::string, double (*)(double)> unary = {
       {"sin", [](double a) { return std::sin(a); }},   {"cos", [](double a) { return std::cos(a); }},
       {"tan", [](double a) { return std::tan(a); }},   {"asin", [](double a) { return std::asin(a); }},
@@ -266,70 +315,71 @@ Value Evaluator::eval_call(const Expr& e) {
       {"sqr", [](double a) { return a * a; }},
       {"radians", [](double a) { return a * kPi / 180.0; }},
       {"degrees", [](double a) { return a * 180.0 / kPi; }}};
+  static const std::map<std::string, double (*)(double, double)> binary = {
+      {"atan2", [](double a, double b) { return std::atan2(a, b); }},
+      {"pow", [](double a, double b) { return std::pow(a, b); }},
+      {"mod", [](double a, double b) { return std::fmod(a, b); }},
+      {"div", [](double a, double b) { return std::trunc(a / b); }}};
   if (auto it = unary.find(n); it != unary.end()) {
-    want(1, 1);
+    want_args(e, 1, 1);
     return Value::number(it->second(f(0)));
   }
+  if (auto it = binary.find(n); it != binary.end()) {
+    want_args(e, 2, 2);
+    return Value::number(it->second(f(0), f(1)));
+  }
   if (n == "atan") {
-    want(1, 2);
-    return Value::number(argc == 1 ? std::atan(f(0)) : std::atan2(f(0), f(1)));
-  }
-  if (n == "atan2") {
-    want(2, 2);
-    return Value::number(std::atan2(f(0), f(1)));
-  }
-  if (n == "pow") {
-    want(2, 2);
-    return Value::number(std::pow(f(0), f(1)));
-  }
-  if (n == "mod") {
-    want(2, 2);
-    return Value::number(std::fmod(f(0), f(1)));
-  }
-  if (n == "div") {
-    want(2, 2);
-    return Value::number(std::trunc(f(0) / f(1)));
+    want_args(e, 1, 2);
+    return Value::number(e.args.size() == 1 ? std::atan(f(0)) : std::atan2(f(0), f(1)));
   }
   if (n == "min" || n == "max") {
-    want(1, 1000);
+    want_args(e, 1, 1000);
     double r = f(0);
-    for (size_t i = 1; i < argc; ++i) r = n == "min" ? std::min(r, f(i)) : std::max(r, f(i));
+    for (size_t i = 1; i < e.args.size(); ++i) r = n == "min" ? std::min(r, f(i)) : std::max(r, f(i));
     return Value::number(r);
   }
-  if (n == "select") {
-    want(3, 4);
-    const double s = f(0);
-    if (argc == 3) return s < 0 ? eval(*e.args[1]) : eval(*e.args[2]);
-    return s < 0 ? eval(*e.args[1]) : s == 0 ? eval(*e.args[2]) : eval(*e.args[3]);
-  }
+  return std::nullopt;
+}
+
+// Vector functions: vlength, vnormalize, vcross, vdot, vrotate.
+std::optional<Value> Evaluator::vector_call(const Expr& e) {
+  const std::string& n = e.text;
+  auto vec = [&](size_t i) { return eval_vec3(*e.args[i]); };
   if (n == "vlength") {
-    want(1, 1);
+    want_args(e, 1, 1);
     return Value::number(vec(0).norm());
   }
   if (n == "vnormalize") {
-    want(1, 1);
+    want_args(e, 1, 1);
     const Vec3 a = vec(0);
     if (a.norm() == 0) throw_error(e.loc, "vnormalize of a zero vector");
-    return v3(a.normalized());
+    return vec3_value(a.normalized());
   }
   if (n == "vcross") {
-    want(2, 2);
-    return v3(vec(0).cross(vec(1)));
+    want_args(e, 2, 2);
+    return vec3_value(vec(0).cross(vec(1)));
   }
   if (n == "vdot") {
-    want(2, 2);
+    want_args(e, 2, 2);
     return Value::number(vec(0).dot(vec(1)));
   }
   if (n == "vrotate") {
-    want(2, 2);
-    return v3(Transform::rotate(vec(1)).point(vec(0)));
+    want_args(e, 2, 2);
+    return vec3_value(Transform::rotate(vec(1)).point(vec(0)));
   }
+  return std::nullopt;
+}
+
+// String functions: strlen, concat, chr, val, str.
+std::optional<Value> Evaluator::string_call(const Expr& e) {
+  const std::string& n = e.text;
+  auto f = [&](size_t i) { return eval_float(*e.args[i]); };
   if (n == "strlen") {
-    want(1, 1);
+    want_args(e, 1, 1);
     return Value::number(static_cast<double>(eval_string(*e.args[0]).size()));
   }
   if (n == "concat") {
-    want(1, 1000);
+    want_args(e, 1, 1000);
     std::string s;
     for (const auto& a : e.args) {
       s += eval_string(*a);
@@ -339,16 +389,16 @@ Value Evaluator::eval_call(const Expr& e) {
     return Value::string(s);
   }
   if (n == "chr") {
-    want(1, 1);
+    want_args(e, 1, 1);
     const int code = int_arg(f(0), 0, 255, e.args[0]->loc, "chr() character code");
     return Value::string(std::string(1, static_cast<char>(code)));
   }
   if (n == "val") {
-    want(1, 1);
+    want_args(e, 1, 1);
     return Value::number(std::atof(eval_string(*e.args[0]).c_str()));
   }
   if (n == "str") {
-    want(3, 3);
+    want_args(e, 3, 3);
     const double value = f(0);
     // POV-Ray-like bounds; the longest result is then about 310 digits + 100 decimals.
     const int width = int_arg(f(1), -100, 100, e.args[1]->loc, "str() width");
@@ -360,17 +410,7 @@ Value Evaluator::eval_call(const Expr& e) {
       std::snprintf(buf, sizeof buf, width < 0 ? "%0*.*f" : "%*.*f", std::abs(width), prec, value);
     return Value::string(buf);
   }
-  if (n == "defined") {
-    want(1, 1);
-    if (e.args[0]->kind != ExprKind::Ident) throw_error(e.args[0]->loc, "defined() needs an identifier");
-    return Value::number(lookup(e.args[0]->text) ? 1 : 0);
-  }
-  if (is_reserved(n)) throw_error(e.loc, "unsupported function '" + n + "'");
-  if (const Value* m = lookup(n)) {
-    if (m->kind == ValueKind::Macro) return macro_value(e, *m->macro);
-    throw_error(e.loc, "'" + n + "' is " + kind_name(m->kind) + ", not a macro");
-  }
-  throw_error(e.loc, "unknown function or macro '" + n + "'");
+  return std::nullopt;
 }
 
 }  // namespace pss

@@ -1,6 +1,7 @@
 // Appearance: texture { }, pigment { } (solid colours and checker), finish { }, interior { }.
 // Each body starts from a given value (an identifier or the object's current one) and edits it.
 #include "parser/evaluator.h"
+#include "parser/grammar.h"
 
 namespace pss {
 
@@ -10,10 +11,6 @@ std::shared_ptr<const Pigment> solid(const Color& c) {
   auto p = std::make_shared<Pigment>();
   p->color = c;
   return p;
-}
-
-bool is_transform(const std::string& w) {
-  return w == "translate" || w == "rotate" || w == "scale" || w == "matrix";
 }
 
 }  // namespace
@@ -34,7 +31,7 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
     }
     if (it.word == "pigment") edit->pigment = eval_pigment(*it.block, edit->pigment);
     else if (it.word == "finish") edit->finish = *eval_finish(*it.block, edit->finish);
-    else if (is_transform(it.word)) {
+    else if (is_transform_keyword(it.word)) {
       out = transformed(out, eval_transform(it));
       return;
     } else not_allowed(it, "texture");
@@ -67,7 +64,7 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
         }
       }
       out = p;
-    } else if (is_transform(it.word)) {
+    } else if (is_transform_keyword(it.word)) {
       out = transformed(out, eval_transform(it));
     } else {
       not_allowed(it, "pigment");

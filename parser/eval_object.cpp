@@ -1,5 +1,6 @@
 // Objects: primitives (arguments per the shape registry), CSG, object { Name }, light_source,
 // and the modifiers they share (transforms, texture, interior, flags).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -8,6 +9,10 @@
 #include "parser/grammar.h"
 
 namespace pss {
+
+namespace {
+constexpr int kMaxCsgDepth = 1000;
+}  // namespace
 
 Transform Evaluator::eval_transform(const Item& it) {
   const Expr& arg = *it.args[0];
@@ -44,7 +49,7 @@ void Evaluator::apply_transform(ObjectDesc& d, const Transform& t) {
 // modifier -> transform | texture | pigment | finish | interior | no_shadow | hollow | inverse
 void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string& owner) {
   const std::string& w = it.word;
-  if (w == "translate" || w == "rotate" || w == "scale" || w == "matrix") {
+  if (is_transform_keyword(w)) {
     apply_transform(d, eval_transform(it));
   } else if (w == "texture") {
     d.texture = eval_texture(*it.block, nullptr);
@@ -76,78 +81,99 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
   d->loc = b.loc;
   d->keyword = b.word;
   if (const ShapeEntry* entry = find_shape(b.word)) {
-    d->kind = ObjectDesc::Kind::Shape;
-    d->shape = entry;
-    auto args = std::make_shared<ShapeValues>();
-    for (size_t i = 0; i < b.positional.size(); ++i) {
-      const PositionalArg& a = entry->positional[i];
-      const Expr& e = *b.positional[i];
-      if (a.optional_keyword[0] != '\0') {
-        args->numbers[a.optional_keyword] = eval_float(e);
-        continue;
-      }
-      switch (a.type) {
-        case ArgType::Float:
-          args->positional.push_back(Value::number(eval_float(e)));
-          break;
-        case ArgType::Vector: {
-          const Vec3 v = eval_vec3(e);
-          args->positional.push_back(Value::vec({v.x(), v.y(), v.z()}));
-          break;
-        }
-        case ArgType::String:
-          args->positional.push_back(Value::string(eval_string(e)));
-          break;
-      }
-      args->positional_locs.push_back(e.loc);
-    }
-    walk(b.items, [&](const Item& it) {
-      if (it.kind == ItemKind::Keyword)
-        if (const KeywordArg* k = entry->find_keyword(it.word)) {
-          if (k->type == KeywordType::Flag) args->flags.insert(it.word);
-          else if (k->type == KeywordType::Word) args->words[it.word] = it.args[0]->text;
-          else args->numbers[it.word] = eval_float(*it.args[0]);
-          return;
-        }
-      object_modifier(*d, it, b.word);
-    });
-    d->args = args;
-    return d;
-  }
-  if (b.word == "object") {
-    bool have = false;
-    if (!b.positional.empty()) {
-      const Value v = eval(*b.positional[0]);
-      if (v.kind != ValueKind::Object)
-        throw_error(b.positional[0]->loc, std::string("expected an object identifier, found ") + kind_name(v.kind));
-      *d = *v.object;
-      have = true;
-    }
+    eval_shape(b, *entry, *d);
+  } else if (b.word == "object") {
+    eval_object_ref(b, *d);
+  } else {  // union | merge | intersection | difference
+    d->kind = ObjectDesc::Kind::Csg;
+    d->op = b.word == "merge" ? CsgOp::Merge : b.word == "union" ? CsgOp::Union : CsgOp::Intersection;
+    d->difference = b.word == "difference";
     walk(b.items, [&](const Item& it) {
       if (it.kind == ItemKind::Block && is_object_keyword(it.word)) {
-        if (have) throw_error(it.loc, "'object' holds only one object");
-        *d = *eval_object(*it.block);
-        have = true;
+        add_child(*d, eval_object(*it.block), it.loc);
         return;
       }
-      if (!have) throw_error(it.loc, "expected an object identifier or an object first in 'object'");
-      object_modifier(*d, it, "object");
+      object_modifier(*d, it, b.word);
     });
-    if (!have) throw_error(b.loc, "'object' needs an object identifier or an object");
-    return d;
   }
-  // union | merge | intersection | difference
-  d->kind = ObjectDesc::Kind::Csg;
-  d->op = b.word == "merge" ? CsgOp::Merge : b.word == "union" ? CsgOp::Union : CsgOp::Intersection;
-  d->difference = b.word == "difference";
+  return d;
+}
+
+// A primitive: positional arguments and keywords in the types its registry entry declares.
+void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& d) {
+  d.kind = ObjectDesc::Kind::Shape;
+  d.shape = &entry;
+  auto args = std::make_shared<ShapeValues>();
+  for (size_t i = 0; i < b.positional.size(); ++i) {
+    const PositionalArg& a = entry.positional[i];
+    const Expr& e = *b.positional[i];
+    if (a.optional_keyword[0] != '\0') {
+      args->numbers[a.optional_keyword] = eval_float(e);
+      continue;
+    }
+    switch (a.type) {
+      case ArgType::Float:
+        args->positional.push_back(Value::number(eval_float(e)));
+        break;
+      case ArgType::Vector: {
+        const Vec3 v = eval_vec3(e);
+        args->positional.push_back(Value::vec({v.x(), v.y(), v.z()}));
+        break;
+      }
+      case ArgType::String:
+        args->positional.push_back(Value::string(eval_string(e)));
+        break;
+    }
+    args->positional_locs.push_back(e.loc);
+  }
+  walk(b.items, [&](const Item& it) {
+    if (it.kind == ItemKind::Keyword)
+      if (const KeywordArg* k = entry.find_keyword(it.word)) {
+        if (k->type == KeywordType::Flag) args->flags.insert(it.word);
+        else if (k->type == KeywordType::Word) args->words[it.word] = it.args[0]->text;
+        else args->numbers[it.word] = eval_float(*it.args[0]);
+        return;
+      }
+    object_modifier(d, it, b.word);
+  });
+  d.args = args;
+}
+
+// object { Identifier | object-statement  modifiers }: a copy, then modified.
+void Evaluator::eval_object_ref(const Block& b, ObjectDesc& d) {
+  bool have = false;
+  if (!b.positional.empty()) {
+    const Value v = eval(*b.positional[0]);
+    if (v.kind != ValueKind::Object)
+      throw_error(b.positional[0]->loc, std::string("expected an object identifier, found ") + kind_name(v.kind));
+    d = *v.object;
+    have = true;
+  }
   walk(b.items, [&](const Item& it) {
     if (it.kind == ItemKind::Block && is_object_keyword(it.word)) {
-      d->children.push_back(eval_object(*it.block));
+      if (have) throw_error(it.loc, "'object' holds only one object");
+      d = *eval_object(*it.block);
+      have = true;
       return;
     }
-    object_modifier(*d, it, b.word);
+    if (!have) throw_error(it.loc, "expected an object identifier or an object first in 'object'");
+    object_modifier(d, it, "object");
   });
-  return d;
+  if (!have) throw_error(b.loc, "'object' needs an object identifier or an object");
+}
+
+// CSG nests through the builder, the render objects and every ray's traversal, each level a
+// stack frame, so its depth is bounded; copies multiply, so the objects they make are counted.
+void Evaluator::add_child(ObjectDesc& parent, std::shared_ptr<const ObjectDesc> child, const FileLoc& loc) {
+  if (child->depth >= kMaxCsgDepth)
+    throw_error(parent.loc, "CSG nested deeper than " + std::to_string(kMaxCsgDepth) +
+                                " levels (to collect objects in a loop, put the loop inside one union)");
+  parent.depth = std::max(parent.depth, child->depth + 1);
+  parent.parts += child->parts;
+  if (parent.parts > options_.max_objects)
+    throw_error(loc, "'" + parent.keyword + "' would hold more than " + std::to_string(options_.max_objects) +
+                         " objects (primitives, CSG and lights, each copy counted)");
+  parent.children.push_back(std::move(child));
 }
 
 // light_source { <position> [,] colour  modifiers }
@@ -191,7 +217,7 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_light(const Block& b) {
       eval_float(*it.args[0]);  // the full grid is always sampled, which adaptive 100 means
     } else if (w == "jitter" || w == "circular" || w == "orient") {
       warn(it.loc, "'" + w + "' is ignored (area lights sample a regular grid)");
-    } else if (w == "translate" || w == "rotate" || w == "scale" || w == "matrix") {
+    } else if (is_transform_keyword(w)) {
       d->xf = d->xf.then(eval_transform(it));
     } else {
       not_allowed(it, "light_source");

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "parser/evaluator.h"
+#include "parser/grammar.h"
 
 namespace pss {
 
@@ -34,7 +35,7 @@ Camera Evaluator::eval_camera(const Block& b) {
     else if (w == "up") up = fin(it, "camera up");
     else if (w == "sky") sky = fin(it, "camera sky");
     else if (w == "direction") direction = fin(it, "camera direction");
-    else if (w == "translate" || w == "rotate" || w == "scale" || w == "matrix") xfs.push_back(eval_transform(it));
+    else if (is_transform_keyword(w)) xfs.push_back(eval_transform(it));
     else not_allowed(it, "camera");
   });
   if (right) c.right = *right;

@@ -60,11 +60,16 @@ void Evaluator::warn(const FileLoc& loc, const std::string& message) {
 SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) {
   sources_.push_back(std::make_unique<SourceFile>(SourceFile{file_name, text}));
   const SourceFile& main = *sources_.back();
-  const std::vector<Item> tree = parse_file(tokenize(main));
-  scopes_.assign(1, {});
-  dirs_.assign(1, folder_of(file_name));
-  access_ = FileAccess(options_, dirs_.front());
-  walk(tree, [this](const Item& it) { top_item(it); });
+  try {
+    const std::vector<Item> tree = parse_file(tokenize(main));
+    scopes_.assign(1, {});
+    dirs_.assign(1, folder_of(file_name));
+    access_ = FileAccess(options_, dirs_.front());
+    walk(tree, [this](const Item& it) { top_item(it); });
+  } catch (const SceneError& e) {
+    if (desc_.warnings.empty()) throw;
+    throw SceneError(std::move(desc_.warnings), e);
+  }
   finish_versions({&main, 1, 1});
   return std::move(desc_);
 }
@@ -113,45 +118,15 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       walk(cond ? it.body : it.else_body, fn);
       break;
     }
-    case ItemKind::While: {
-      int n = 0;
-      while (eval_float(*it.args[0]) != 0) {
-        if (++n > kMaxLoopIterations)
-          throw_error(it.loc, "#while loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
-        count_work(it.loc);
-        walk(it.body, fn);
-      }
+    case ItemKind::While:
+      while_loop(it, fn);
       break;
-    }
-    case ItemKind::For: {
-      const double start = eval_float(*it.args[0]), end = eval_float(*it.args[1]);
-      const double step = it.args.size() > 2 ? eval_float(*it.args[2]) : 1.0;
-      if (step == 0) throw_error(it.args[2]->loc, "#for step must not be zero");
-      int n = 0;
-      for (double i = start; step > 0 ? i <= end : i >= end;) {
-        if (++n > kMaxLoopIterations)
-          throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
-        count_work(it.loc);
-        scopes_.back()[it.word] = Value::number(i);
-        walk(it.body, fn);
-        const Value* cur = lookup(it.word);
-        i = (cur && cur->kind == ValueKind::Float ? cur->v[0] : i) + step;
-        scopes_.back()[it.word] = Value::number(i);
-      }
+    case ItemKind::For:
+      for_loop(it, fn);
       break;
-    }
-    case ItemKind::Version: {
-      const double v = eval_float(*it.args[0]);
-      if (!version_set_) {
-        version_loc_ = it.loc;
-        if (items_before_version_)
-          warn(it.loc, "this scene had other declarations before the first #version directive; "
-                       "#version is expected as the first declaration of a scene");
-      }
-      version_ = v;
-      version_set_ = true;
+    case ItemKind::Version:
+      version(it);
       break;
-    }
     case ItemKind::Include:
       include(it, fn);
       break;
@@ -176,23 +151,66 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       call_macro(*m->macro, it.loc, it.args, static_cast<Ctx>(it.call_ctx), it.call_shape, fn);
       break;
     }
-    case ItemKind::Switch: {
-      const double v = eval_float(*it.args[0]);
-      bool running = false;  // a matched clause without #break runs on into the next
-      for (const Item& c : it.body) {
-        if (!running) {
-          if (c.word == "case") running = eval_float(*c.args[0]) == v;
-          else if (c.word == "range") running = eval_float(*c.args[0]) <= v && v <= eval_float(*c.args[1]);
-          else running = true;  // #else
-        }
-        if (!running) continue;
-        walk(c.body, fn);
-        if (c.has_break) break;
-      }
+    case ItemKind::Switch:
+      switch_cases(it, fn);
       break;
-    }
     default:
       break;
+  }
+}
+
+void Evaluator::while_loop(const Item& it, const ItemFn& fn) {
+  int n = 0;
+  while (eval_float(*it.args[0]) != 0) {
+    if (++n > kMaxLoopIterations)
+      throw_error(it.loc, "#while loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
+    count_work(it.loc);
+    walk(it.body, fn);
+  }
+}
+
+// The body may change the loop variable; the next value is what it holds plus the step.
+void Evaluator::for_loop(const Item& it, const ItemFn& fn) {
+  const double start = eval_float(*it.args[0]), end = eval_float(*it.args[1]);
+  const double step = it.args.size() > 2 ? eval_float(*it.args[2]) : 1.0;
+  if (step == 0) throw_error(it.args[2]->loc, "#for step must not be zero");
+  int n = 0;
+  for (double i = start; step > 0 ? i <= end : i >= end;) {
+    if (++n > kMaxLoopIterations)
+      throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
+    count_work(it.loc);
+    scopes_.back()[it.word] = Value::number(i);
+    walk(it.body, fn);
+    const Value* cur = lookup(it.word);
+    i = (cur && cur->kind == ValueKind::Float ? cur->v[0] : i) + step;
+    scopes_.back()[it.word] = Value::number(i);
+  }
+}
+
+void Evaluator::version(const Item& it) {
+  const double v = eval_float(*it.args[0]);
+  if (!version_set_) {
+    version_loc_ = it.loc;
+    if (items_before_version_)
+      warn(it.loc, "this scene had other declarations before the first #version directive; "
+                   "#version is expected as the first declaration of a scene");
+  }
+  version_ = v;
+  version_set_ = true;
+}
+
+void Evaluator::switch_cases(const Item& it, const ItemFn& fn) {
+  const double v = eval_float(*it.args[0]);
+  bool running = false;  // a matched clause without #break runs on into the next
+  for (const Item& c : it.body) {
+    if (!running) {
+      if (c.word == "case") running = eval_float(*c.args[0]) == v;
+      else if (c.word == "range") running = eval_float(*c.args[0]) <= v && v <= eval_float(*c.args[1]);
+      else running = true;  // #else
+    }
+    if (!running) continue;
+    walk(c.body, fn);
+    if (c.has_break) break;
   }
 }
 
@@ -258,22 +276,28 @@ void Evaluator::include(const Item& it, const ItemFn& fn) {
 
 Value Evaluator::eval_declared_block(const Block& b) {
   Value v;
-  const std::string& w = b.word;
-  if (w == "texture") {
-    v.kind = ValueKind::Texture;
-    v.texture = eval_texture(b, nullptr);
-  } else if (w == "pigment") {
-    v.kind = ValueKind::Pigment;
-    v.pigment = eval_pigment(b, nullptr);
-  } else if (w == "finish") {
-    v.kind = ValueKind::Finish;
-    v.finish = eval_finish(b, Finish{});
-  } else if (w == "interior") {
-    v.kind = ValueKind::Interior;
-    v.interior = eval_interior(b, Interior{});
-  } else {
-    v.kind = ValueKind::Object;
-    v.object = eval_object(b);
+  Ctx ctx = Ctx::Top;
+  appearance_block_context(b.word, ctx);
+  switch (ctx) {
+    case Ctx::Texture:
+      v.kind = ValueKind::Texture;
+      v.texture = eval_texture(b, nullptr);
+      break;
+    case Ctx::Pigment:
+      v.kind = ValueKind::Pigment;
+      v.pigment = eval_pigment(b, nullptr);
+      break;
+    case Ctx::Finish:
+      v.kind = ValueKind::Finish;
+      v.finish = eval_finish(b, Finish{});
+      break;
+    case Ctx::Interior:
+      v.kind = ValueKind::Interior;
+      v.interior = eval_interior(b, Interior{});
+      break;
+    default:  // the parser lets only objects through otherwise
+      v.kind = ValueKind::Object;
+      v.object = eval_object(b);
   }
   return v;
 }
@@ -294,7 +318,12 @@ void Evaluator::top_item(const Item& it) {
   } else if (b.word == "global_settings") {
     eval_globals(b);
   } else if (is_object_keyword(b.word)) {
-    desc_.objects.push_back(eval_object(b));
+    std::shared_ptr<const ObjectDesc> d = eval_object(b);
+    objects_ += d->parts;
+    if (objects_ > options_.max_objects)
+      throw_error(b.loc, "the scene would hold more than " + std::to_string(options_.max_objects) +
+                             " objects (primitives, CSG and lights, each copy counted)");
+    desc_.objects.push_back(std::move(d));
   } else {
     not_allowed(it, "the scene");
   }

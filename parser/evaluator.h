@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,7 @@ class Evaluator {
   // Loop iterations and macro calls of the whole scene: nested loops would otherwise multiply
   // their per-loop limits.
   long long work_ = 0;
+  long long objects_ = 0;  // render objects of the top-level statements so far (max_objects)
   void count_work(const FileLoc& loc);
   struct EvalDepthGuard {
     Evaluator& ev;
@@ -88,6 +90,10 @@ class Evaluator {
   // ---- items (evaluator.cpp)
   void walk(const std::vector<Item>& items, const ItemFn& fn);
   void directive(const Item& it, const ItemFn& fn);
+  void while_loop(const Item& it, const ItemFn& fn);
+  void for_loop(const Item& it, const ItemFn& fn);
+  void version(const Item& it);
+  void switch_cases(const Item& it, const ItemFn& fn);
   void include(const Item& it, const ItemFn& fn);
   // Runs a macro's body in a new scope binding its parameters, in context ctx.
   void call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args, Ctx ctx,
@@ -97,12 +103,20 @@ class Evaluator {
   void finish_versions(const FileLoc& main_start);
   const Value* lookup(const std::string& name) const;
   Value eval_call(const Expr& e);
+  std::optional<Value> math_call(const Expr& e);  // nullopt: not one of these functions
+  std::optional<Value> vector_call(const Expr& e);
+  std::optional<Value> string_call(const Expr& e);
+  Value eval_binary(const Expr& e);
+  Value binary_op(const Expr& e, const Value& a, const Value& b);
   Value eval_builtin(const Expr& e, bool& found);
   Value eval_color_expr(const Expr& e);
   Value eval_declared_block(const Block& b);
 
   // ---- objects (eval_object.cpp)
   std::shared_ptr<ObjectDesc> eval_object(const Block& b);
+  void eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& d);
+  void eval_object_ref(const Block& b, ObjectDesc& d);
+  void add_child(ObjectDesc& parent, std::shared_ptr<const ObjectDesc> child, const FileLoc& loc);
   void object_modifier(ObjectDesc& d, const Item& it, const std::string& owner);
   void apply_transform(ObjectDesc& d, const Transform& t);
   Transform eval_transform(const Item& it);

@@ -1,5 +1,6 @@
 #include "parser/grammar.h"
 
+#include <algorithm>
 #include <set>
 
 #include "parser/shape_registry.h"
@@ -13,6 +14,15 @@ struct Entry {
   Arg arg;
   Ctx sub = Ctx::Top;
 };
+
+// The statements that open a body, with the body's context. Primitives come from the shape
+// registry.
+const Entry kObjects[] = {{"union", Arg::Block, Ctx::Csg},          {"merge", Arg::Block, Ctx::Csg},
+                          {"intersection", Arg::Block, Ctx::Csg},   {"difference", Arg::Block, Ctx::Csg},
+                          {"object", Arg::Block, Ctx::ObjectRef},   {"light_source", Arg::Block, Ctx::Light}};
+const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
+                            {"background", Arg::Block, Ctx::Background},
+                            {"global_settings", Arg::Block, Ctx::Globals}};
 
 const Entry kTransforms[] = {
     {"translate", Arg::Expr}, {"rotate", Arg::Expr}, {"scale", Arg::Expr}, {"matrix", Arg::Expr}};
@@ -103,18 +113,39 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
 }
 
 bool is_object_keyword(const std::string& w) {
-  return find_shape(w) || w == "union" || w == "merge" || w == "intersection" ||
-         w == "difference" || w == "object" || w == "light_source";
+  Rule r;
+  return find_shape(w) || look(kObjects, w, r);
 }
 
 Ctx object_context(const std::string& w) {
-  if (w == "object") return Ctx::ObjectRef;
-  if (w == "light_source") return Ctx::Light;
+  Rule r;
   if (find_shape(w)) return Ctx::Shape;
-  return Ctx::Csg;
+  return look(kObjects, w, r) ? r.sub : Ctx::Top;
 }
 
-bool is_reserved(const std::string& word) {
+bool top_block_context(const std::string& w, Ctx& out) {
+  Rule r;
+  if (!look(kTopBlocks, w, r)) return false;
+  out = r.sub;
+  return true;
+}
+
+bool appearance_block_context(const std::string& w, Ctx& out) {
+  Rule r;
+  if (!look(kModifiers, w, r) || r.arg != Arg::Block) return false;
+  out = r.sub;
+  return true;
+}
+
+bool is_transform_keyword(const std::string& w) {
+  Rule r;
+  return look(kTransforms, w, r);
+}
+
+namespace {
+
+// POV-Ray 3.7's reserved words; ours (the point-set keywords, ...) come from the tables.
+bool is_povray_reserved(const std::string& word) {
   static const std::set<std::string> words = {
       "aa_level", "aa_threshold", "abs", "absorption", "accuracy", "acos", "acosh", "adaptive",
       "adc_bailout", "agate", "agate_turb", "all", "all_intersections", "alpha", "altitude",
@@ -183,10 +214,13 @@ bool is_reserved(const std::string& word) {
       "vaxis_rotate", "vcross", "vdot", "version", "vertex_vectors", "vlength", "vnormalize",
       "vrotate", "vstr", "vturbulence", "warp", "water_level", "waves", "width", "wood",
       "wrinkles", "yes",
-      "red", "green", "blue", "filter", "transmit", "x", "y", "z", "t", "u", "v", "point_set",
-      "feature_size", "sphere_radius", "normals", "projection", "hole_radius"};
+      "red", "green", "blue", "filter", "transmit", "x", "y", "z", "t", "u", "v"};
   return words.count(word) > 0;
 }
+
+}  // namespace
+
+bool is_reserved(const std::string& word) { return is_povray_reserved(word) || is_supported_keyword(word); }
 
 bool is_color_modifier(const std::string& w) {
   return w == "rgb" || w == "rgbf" || w == "rgbt" || w == "rgbft" || w == "red" || w == "green" ||
@@ -205,20 +239,23 @@ bool is_expression_keyword(const std::string& w) {
   return words.count(w) > 0 || is_color_keyword(w);
 }
 
-}  // namespace pss
 
-namespace pss {
-
+// Every word some table above (or the shape registry) defines, gathered once.
 bool is_supported_keyword(const std::string& word) {
-  static const Ctx all[] = {Ctx::Csg,     Ctx::Camera,  Ctx::Light,  Ctx::Globals,
-                            Ctx::Texture, Ctx::Pigment, Ctx::Finish, Ctx::Interior};
-  Rule r;
-  for (Ctx c : all)
-    if (find_rule(c, "", word, r)) return true;
-  for (const ShapeEntry& s : all_shapes())
-    if (s.find_keyword(word)) return true;
-  return is_object_keyword(word) || word == "camera" || word == "background" ||
-         word == "global_settings" || is_expression_keyword(word);
+  static const std::set<std::string> words = [] {
+    std::set<std::string> w;
+    auto add = [&w](const auto& table) {
+      for (const Entry& e : table) w.insert(e.word);
+    };
+    add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
+    add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
+    for (const ShapeEntry& s : all_shapes()) {
+      w.insert(s.keyword);
+      for (const KeywordArg& k : s.keywords) w.insert(k.word);
+    }
+    return w;
+  }();
+  return words.count(word) > 0 || is_expression_keyword(word);
 }
 
 }  // namespace pss

@@ -33,19 +33,21 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
 // Object statements: primitives, CSG, object { }, light_source.
 bool is_object_keyword(const std::string& word);
 Ctx object_context(const std::string& word);
+// camera, background, global_settings: their body's context.
+bool top_block_context(const std::string& word, Ctx& out);
+// texture, pigment, finish, interior (which may also stand alone in #declare and macro values).
+bool appearance_block_context(const std::string& word, Ctx& out);
+bool is_transform_keyword(const std::string& word);  // translate rotate scale matrix
 
-// Any POV-Ray 3.7 reserved word (supported or not), so an unsupported feature is reported as
-// such instead of as an unknown identifier.
+// Any POV-Ray 3.7 reserved word (supported or not) or word of our grammar's tables, so an
+// unsupported feature is reported as such instead of as an unknown identifier.
 bool is_reserved(const std::string& word);
 // Words that begin an expression: functions, constants, colour keywords.
 bool is_expression_keyword(const std::string& word);
 bool is_color_keyword(const std::string& word);
 bool is_color_modifier(const std::string& word);  // rgb.. red.. filter transmit
-
-}  // namespace pss
-
-namespace pss {
 // A keyword this implementation supports somewhere (used to tell "not allowed here" from
-// "not supported at all").
+// "not supported at all"): the words of the grammar's tables and the shape registry.
 bool is_supported_keyword(const std::string& word);
+
 }  // namespace pss

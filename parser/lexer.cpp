@@ -10,7 +10,7 @@ std::string Token::describe() const {
     case TokenKind::End:
       return "end of file";
     case TokenKind::String:
-      return "string \"" + text + "\"";
+      return "string \"" + printable(text, 60) + "\"";
     case TokenKind::Directive:
       return "'#" + text + "'";
     default:

@@ -228,10 +228,7 @@ void Parser::declare_value(Item& it) {
     const std::string& w = t.text;
     Ctx c = Ctx::Top;
     if (is_object_keyword(w)) c = object_context(w);
-    else if (w == "texture") c = Ctx::Texture;
-    else if (w == "pigment") c = Ctx::Pigment;
-    else if (w == "finish") c = Ctx::Finish;
-    else if (w == "interior") c = Ctx::Interior;
+    else appearance_block_context(w, c);
     if (c != Ctx::Top) {
       const FileLoc loc = t.loc;
       advance();

@@ -37,13 +37,8 @@ bool allows_expressions(Ctx c) {
 }
 
 bool is_top_block(const std::string& w) {
-  return w == "camera" || w == "background" || w == "global_settings";
-}
-
-Ctx top_block_context(const std::string& w) {
-  if (w == "camera") return Ctx::Camera;
-  if (w == "background") return Ctx::Background;
-  return Ctx::Globals;
+  Ctx c;
+  return top_block_context(w, c);
 }
 
 }  // namespace
@@ -94,28 +89,20 @@ void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
   if (t.kind == TokenKind::Word) {
     Rule rule;
     if (find_rule(bc.ctx, bc.shape, t.text, rule)) return keyword_item(bc, rule, out);
-    if (bc.ctx == Ctx::MacroExpr && next_tok().is_punct("{") &&
-        (t.text == "texture" || t.text == "pigment" || t.text == "finish" || t.text == "interior")) {
-      Item it;
-      it.kind = ItemKind::Block;
-      it.loc = t.loc;
-      it.word = t.text;
-      advance();
-      const Ctx c = it.word == "texture" ? Ctx::Texture : it.word == "pigment" ? Ctx::Pigment
-                    : it.word == "finish" ? Ctx::Finish : Ctx::Interior;
-      it.block = block(it.word, it.loc, {c, "", it.word, it.loc});
-      out.push_back(std::move(it));
-      return;
-    }
+    // The blocks that stand as items of their own: objects where objects may be, camera and
+    // the like at top level, an appearance block as a macro's value.
+    Ctx c = Ctx::Top;
     const bool object = is_object_keyword(t.text) && allows_objects(bc.ctx);
-    const bool top_block = bc.ctx == Ctx::Top && is_top_block(t.text);
-    if (object || top_block) {
+    if (object) c = object_context(t.text);
+    const bool top_block = bc.ctx == Ctx::Top && top_block_context(t.text, c);
+    const bool value_block =
+        bc.ctx == Ctx::MacroExpr && next_tok().is_punct("{") && appearance_block_context(t.text, c);
+    if (object || top_block || value_block) {
       Item it;
       it.kind = ItemKind::Block;
       it.loc = t.loc;
       it.word = t.text;
       advance();
-      const Ctx c = object ? object_context(it.word) : top_block_context(it.word);
       it.block = block(it.word, it.loc, {c, c == Ctx::Shape ? it.word : "", it.word, it.loc});
       out.push_back(std::move(it));
       return;

@@ -22,6 +22,10 @@ struct FileLoc {
   std::string file_name() const { return file ? file->name : std::string("<unknown>"); }
 };
 
+// Text fit to echo in a message: control characters (a NUL would end what() early, others
+// upset the terminal) become \xNN, and past max_bytes it is cut short with "...".
+std::string printable(const std::string& text, size_t max_bytes);
+
 // "file:line:col: <kind>: message" then, when the source is known, the line and a caret.
 std::string format_diagnostic(const FileLoc& loc, const std::string& kind, const std::string& message,
                               bool with_source);

@@ -78,6 +78,12 @@ struct ObjectDesc {
   bool no_shadow = false;
   bool hollow = false;
   bool inverse = false;
+
+  // What the evaluator's limits count: how deep CSG nests in it (1 for a primitive or a light),
+  // and how many render objects the builder will make of it (itself and everything it holds,
+  // a copy counted each time it is used).
+  int depth = 1;
+  long long parts = 1;
 };
 
 // Pigments and textures moved by a transform (checker entries move with their parent).

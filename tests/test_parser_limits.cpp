@@ -28,13 +28,12 @@ TEST_CASE("parser limits: nesting too deep is an error, not a stack overflow") {
         "#if (1)\n"
         "     ^");
   const std::string parens = "#declare X = " + repeat("(", 300) + "1" + repeat(")", 300) + ";";
-  CHECK(error_of(parens) ==
-        "scene.pss:1:269: error: nesting too deep (limit 256)\n" + parens + "\n" +
-            std::string(268, ' ') + "^");
+  // A long line is shown as the 160 bytes around the column.
+  CHECK(error_of(parens) == "scene.pss:1:269: error: nesting too deep (limit 256)\n..." +
+                                parens.substr(188, 160) + "...\n" + std::string(83, ' ') + "^");
   const std::string minus = "#declare X = " + repeat("-", 300) + "1;";
-  CHECK(error_of(minus) ==
-        "scene.pss:1:269: error: nesting too deep (limit 256)\n" + minus + "\n" +
-            std::string(268, ' ') + "^");
+  CHECK(error_of(minus) == "scene.pss:1:269: error: nesting too deep (limit 256)\n..." +
+                               minus.substr(188) + "\n" + std::string(83, ' ') + "^");
   // Just under the limit still loads.
   CHECK(error_of(scene37("#declare X = " + repeat("(", 200) + "1" + repeat(")", 200) + ";")).empty());
   // Macro bodies are parsed on their own; the evaluator bounds the stacked depth.

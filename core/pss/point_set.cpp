@@ -78,22 +78,8 @@ std::string surface_key(const std::string& path, const PssParams& p, const std::
   return k.str();
 }
 
-}  // namespace
-
-// point_set { "file" feature_size h sphere_radius f precision e normals file|estimate
-//             projection mls|apss [weight gaussian|wendland] }
-//  feature_size  h in the file's units; default 2.5 x the mean nearest-neighbour spacing
-//  sphere_radius Br / h, in (0.5, 1], default 0.75: smaller balls leave gaps a ray slips
-//                through; larger ones trust the polynomial farther than it is good
-//  precision     epsilon / h, in (0, 0.1], default 1e-6
-//  normals       file: the file's normals (an error if it has none); estimate: PCA normals
-//                oriented outward; default: file when present, else estimate
-//  projection    mls (Adamson & Alexa) or apss (Guennebaud & Gross), default mls
-//  weight        gaussian (tapered to 0 at 3h, default) or wendland (compact, support 2.5h)
-std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
-  const std::string file = args.string(0);
-  const std::string path = args.resolve_path(file);
-
+// The point_set keywords' values, checked (see make_point_set).
+PssParams read_params(const ShapeArgs& args) {
   PssParams p;
   if (auto v = args.keyword_number("feature_size")) {
     if (!(*v > 0) || !std::isfinite(*v)) throw ShapeError("feature_size must be positive, got " + num(*v));
@@ -117,6 +103,60 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
     else if (*w == "wendland") p.weight = WeightKind::wendland;
     else throw ShapeError("weight must be gaussian or wendland, got " + *w);
   }
+  return p;
+}
+
+// Outward normals of a closed surface cancel out (the bunny's mean normal has length 0.04);
+// those of one range scan all face the scanner (bun000: about 0.8). True: an open surface.
+template <class Warn>
+bool orient_normals(PointCloud& cloud, const std::string& file, const Warn& warn) {
+  Vec3 normal_sum = Vec3::Zero();
+  for (const Vec3& n : cloud.normals) normal_sum += n;
+  const double mean_normal = normal_sum.norm() / double(cloud.normals.size());
+  if (mean_normal > kOpenSurfaceMeanNormal) {
+    warn(file + ": its normals do not enclose a volume (mean normal length " + num(mean_normal) +
+         "): rendered as an open surface, not a solid");
+    return true;
+  }
+  if (normals_point_inward(cloud)) {
+    // A closed surface seen with inward normals is the complement of the solid: from outside,
+    // every ray would start "inside" it and nothing would show.
+    for (Vec3& n : cloud.normals) n = -n;
+    warn(file + ": its normals point inward; flipped them");
+  }
+  return false;
+}
+
+// A feature size beyond the cloud makes every ball hold every point: N^2 work that looks like
+// a hang (1e9 on a 40k-point scan), and a surface blurred beyond its shape. The cloud's own
+// size is a bound that needs no spacing estimate and no legitimate value comes near.
+void check_feature_size(const PointCloud& cloud, double h, const std::string& file) {
+  Vec3 lo = cloud.points.front(), hi = lo;
+  for (const Vec3& q : cloud.points) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  const double diagonal = (hi - lo).norm();
+  if (h > diagonal)
+    throw ShapeError("feature_size " + num(h) + " is larger than the point cloud itself (diagonal " +
+                     num(diagonal) + "): every point would be in every neighbourhood; give it in " + file +
+                     "'s units, about 2.5 x the point spacing, or leave it out for that default");
+}
+
+}  // namespace
+
+// point_set { "file" feature_size h sphere_radius f precision e normals file|estimate
+//             projection mls|apss [weight gaussian|wendland] }
+//  feature_size  h in the file's units; default 2.5 x the mean nearest-neighbour spacing
+//  sphere_radius Br / h, in (0.5, 1], default 0.75: smaller balls leave gaps a ray slips
+//                through; larger ones trust the polynomial farther than it is good
+//  precision     epsilon / h, in (0, 0.1], default 1e-6
+//  normals       file: the file's normals (an error if it has none); estimate: PCA normals
+//                oriented outward; default: file when present, else estimate
+//  projection    mls (Adamson & Alexa) or apss (Guennebaud & Gross), default mls
+//  weight        gaussian (tapered to 0 at 3h, default) or wendland (compact, support 2.5h)
+std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
+  const std::string file = args.string(0);
+  const std::string path = args.resolve_path(file);
+
+  PssParams p = read_params(args);
   const auto normals = args.keyword_word("normals");
   if (normals && *normals != "file" && *normals != "estimate")
     throw ShapeError("normals must be file or estimate, got " + *normals);
@@ -158,34 +198,8 @@ std::unique_ptr<Shape> make_point_set(const ShapeArgs& args) {
     }
   }
 
-  // Outward normals of a closed surface cancel out (the bunny's mean normal has length 0.04);
-  // those of one range scan all face the scanner (bun000: about 0.8).
-  Vec3 normal_sum = Vec3::Zero();
-  for (const Vec3& n : cloud.normals) normal_sum += n;
-  const double mean_normal = normal_sum.norm() / double(cloud.normals.size());
-  if (mean_normal > kOpenSurfaceMeanNormal) {
-    p.open_surface = true;
-    warn(file + ": its normals do not enclose a volume (mean normal length " + num(mean_normal) +
-         "): rendered as an open surface, not a solid");
-  } else if (normals_point_inward(cloud)) {
-    // A closed surface seen with inward normals is the complement of the solid: from outside,
-    // every ray would start "inside" it and nothing would show.
-    for (Vec3& n : cloud.normals) n = -n;
-    warn(file + ": its normals point inward; flipped them");
-  }
-
-  if (p.h > 0) {
-    // Every ball would hold every point: N^2 work that looks like a hang (1e9 on a 40k-point
-    // scan), and a surface blurred beyond its shape. The cloud's own size is a bound that
-    // needs no spacing estimate and no legitimate value comes near.
-    Vec3 lo = cloud.points.front(), hi = lo;
-    for (const Vec3& q : cloud.points) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
-    const double diagonal = (hi - lo).norm();
-    if (p.h > diagonal)
-      throw ShapeError("feature_size " + num(p.h) + " is larger than the point cloud itself (diagonal " +
-                       num(diagonal) + "): every point would be in every neighbourhood; give it in " + file +
-                       "'s units, about 2.5 x the point spacing, or leave it out for that default");
-  }
+  p.open_surface = orient_normals(cloud, file, warn);
+  if (p.h > 0) check_feature_size(cloud, p.h, file);
 
   auto shape = std::make_shared<const PointSetShape>(std::move(cloud), p);
   if (p.h > 0) {

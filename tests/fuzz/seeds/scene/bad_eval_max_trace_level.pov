@@ -1,0 +1,2 @@
+#version 3.7;
+global_settings { assumed_gamma 1 max_trace_level 1e6 }

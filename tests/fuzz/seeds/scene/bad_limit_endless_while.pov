@@ -1,0 +1,3 @@
+#version 3.7;
+#while (1)
+#end

@@ -1,0 +1,1 @@
+#declare NestedRadius = 2;
