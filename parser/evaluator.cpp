@@ -257,21 +257,28 @@ void Evaluator::include(const Item& it, const ItemFn& fn) {
   const FileLookup found = find_file(name, dirs_.back(), "include file");
   if (found.path.empty()) throw_error(it.args[0]->loc, found.error);
   const std::string& path = found.path;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (!in) throw_error(it.args[0]->loc, "cannot read include file \"" + path + "\"");
-  // A binary file (a .ply, an image) would fail in the lexer, whose message quotes the line.
-  if (ss.view().find('\0') != std::string_view::npos)
-    throw_error(it.args[0]->loc, "include file \"" + path + "\" is not a scene file (it contains NUL bytes)");
-  sources_.push_back(std::make_unique<SourceFile>(SourceFile{path, ss.str()}));
-  include_trees_.push_back(std::make_unique<const std::vector<Item>>(parse_file(tokenize(*sources_.back()))));
-  const std::vector<Item>& tree = *include_trees_.back();
+  const std::vector<Item>& tree = included_tree(path, it.args[0]->loc);
   scopes_.emplace_back();
   dirs_.push_back(folder_of(path));
   walk(tree, fn);
   dirs_.pop_back();
   scopes_.pop_back();
+}
+
+// An include file is read and parsed once: its tree stays alive (macros point into it), and
+// an #include in a loop would otherwise keep one more copy per iteration.
+const std::vector<Item>& Evaluator::included_tree(const std::string& path, const FileLoc& loc) {
+  if (auto cached = include_trees_.find(path); cached != include_trees_.end()) return *cached->second;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (!in) throw_error(loc, "cannot read include file \"" + path + "\"");
+  // A binary file (a .ply, an image) would fail in the lexer, whose message quotes the line.
+  if (ss.view().find('\0') != std::string_view::npos)
+    throw_error(loc, "include file \"" + path + "\" is not a scene file (it contains NUL bytes)");
+  sources_.push_back(std::make_unique<SourceFile>(SourceFile{path, ss.str()}));
+  auto tree = std::make_unique<const std::vector<Item>>(parse_file(tokenize(*sources_.back())));
+  return *include_trees_.emplace(path, std::move(tree)).first->second;
 }
 
 Value Evaluator::eval_declared_block(const Block& b) {

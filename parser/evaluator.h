@@ -59,7 +59,8 @@ class Evaluator {
   const ParseOptions& options_;
   FileAccess access_;  // set by run(), from the main file's folder
   std::vector<std::unique_ptr<SourceFile>> sources_;
-  std::vector<std::unique_ptr<const std::vector<Item>>> include_trees_;  // keeps included trees alive
+  // Parsed include files by path, kept alive (macros point into them) and parsed once.
+  std::map<std::string, std::unique_ptr<const std::vector<Item>>> include_trees_;
   std::vector<std::map<std::string, Value>> scopes_;  // [0] global; one more per include
   std::vector<std::string> dirs_;                     // folder of each open file
   SceneDesc desc_;
@@ -95,6 +96,7 @@ class Evaluator {
   void version(const Item& it);
   void switch_cases(const Item& it, const ItemFn& fn);
   void include(const Item& it, const ItemFn& fn);
+  const std::vector<Item>& included_tree(const std::string& path, const FileLoc& loc);
   // Runs a macro's body in a new scope binding its parameters, in context ctx.
   void call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args, Ctx ctx,
                   const std::string& shape, const ItemFn& fn);

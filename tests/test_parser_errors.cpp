@@ -139,7 +139,9 @@ TEST_CASE("parser errors: include files") {
 
 TEST_CASE("parser errors: bad arguments to a shape name the object") {
   const std::string e = error_of("#version 3.7;\n\n  sphere { <0, 0, 0>, -1 }\n");
-  CHECK(e.rfind("scene.pss:3:3: error: sphere: radius must be positive", 0) == 0);
+  // After the assumed_gamma warning the 3.7 scene without it was given before the build.
+  CHECK(e.rfind("scene.pss:1:1: warning: assumed_gamma not specified", 0) == 0);
+  CHECK(e.find("\nscene.pss:3:3: error: sphere: radius must be positive") != std::string::npos);
   CHECK(e.find("\n  sphere { <0, 0, 0>, -1 }\n  ^") != std::string::npos);
   CHECK(error_of("camera { angle 200 }") ==
         "scene.pss:1:16: error: camera angle must be between 0 and 180 degrees\n"

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tests/parser_test_util.h"
+#include "tests/test_support.h"
 
 using namespace pss;
 using namespace pss::test;
@@ -78,9 +79,9 @@ TEST_CASE("hostile: control characters and NUL are escaped in messages") {
   CHECK(std::strlen(err.c_str()) == err.size());  // what() is not cut short
   // A control character before the column widens the caret line by its escape.
   CHECK(error_of("#declare S = \"a\x01\";\x02") ==
-        "scene.pss:1:20: error: unexpected character '\\x02'\n"
+        "scene.pss:1:19: error: unexpected character '\\x02'\n"
         "#declare S = \"a\\x01\";\\x02\n"
-        "                        ^");
+        "                     ^");
   // Quoted names from strings are escaped too.
   CHECK(error_of("#include concat(\"x\", chr(0), chr(10))") ==
         "scene.pss:1:10: error: cannot find include file \"x\\x00\\x0a\"\n"
@@ -89,7 +90,7 @@ TEST_CASE("hostile: control characters and NUL are escaped in messages") {
 }
 
 TEST_CASE("hostile: long source lines and names are echoed in part") {
-  const std::string line = "#declare X = " + repeat("1 + ", 5000) + "@;";
+  const std::string line = "#declare X = " + repeat("1 + ", 5000) + "@" + repeat(" + 1", 100) + ";";
   const std::string err = error_of(line);
   // The 160 bytes around the column, marked as cut on both sides.
   CHECK(err == "scene.pss:1:20014: error: unexpected character '@'\n..." + line.substr(20013 - 80, 160) +
@@ -98,9 +99,9 @@ TEST_CASE("hostile: long source lines and names are echoed in part") {
   const std::string missing = error_of("#include \"" + name + "\"");
   CHECK(missing.find("error: cannot find include file \"" + std::string(900, 'n')) != std::string::npos);
   CHECK(missing.size() < 1500);
-  CHECK(error_of("#declare S = \"" + name + "\" \"x\";").find(
-            "error: expected '#declare S = ...;' to end with ';', found string \"" + std::string(60, 'n') + "...\"") !=
-        std::string::npos);
+  CHECK(error_of("#declare S = 1;\n\"" + name + "\"") ==
+        "scene.pss:2:1: error: expected a statement, found string \"" + std::string(60, 'n') + "...\"\n\"" +
+            std::string(159, 'n') + "...\n^");
 }
 
 TEST_CASE("hostile: warnings issued before an error are part of it") {
@@ -112,7 +113,7 @@ TEST_CASE("hostile: warnings issued before an error are part of it") {
     REQUIRE(e.warnings.size() == 1);
     CHECK(e.warnings[0] == "scene.pss:3:15: warning: divide by zero");
     CHECK(std::string(e.what()) == e.warnings[0] + "\n" + e.error);
-    CHECK(e.error.find("scene.pss:4:13: error: ") == 0);
+    CHECK(e.error.find("scene.pss:4:1: error: sphere: radius must be positive, got inf\n") == 0);
   }
   // Without earlier warnings what() is the error alone.
   try {
@@ -128,9 +129,19 @@ TEST_CASE("hostile: keyword tables define the reserved words") {
   // Every point_set keyword is reserved alike (weight used to be accepted as a name).
   for (const char* w : {"feature_size", "sphere_radius", "precision", "normals", "projection", "weight"})
     CHECK(error_of(std::string("#declare ") + w + " = 2;").find("error: ") != std::string::npos);
-  CHECK(error_of("#declare weight = 2;") == error_of("#declare feature_size = 2;").replace(
-                                               error_of("#declare feature_size = 2;").find("feature_size"),
-                                               12, "weight"));
+  CHECK(error_of("#declare weight = 2;") ==
+        "scene.pss:1:10: error: 'weight' is a reserved word and cannot be declared\n"
+        "#declare weight = 2;\n"
+        "         ^");
   // hole_radius is disc's fourth value, not a keyword: a name like any other.
   CHECK(error_of(scene37("#declare hole_radius = 2;")).empty());
+}
+
+TEST_CASE("hostile: an include file in a loop is parsed once and run every time") {
+  const std::string scene = "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n#declare Count = 0;\n"
+                            "#for (I, 1, 5000) #include \"counter.inc\" #end\n"
+                            "light_source { <Count, 0, 0>, rgb 1 }\n";
+  Scene s = load_scene_string(scene, source_path("tests/data/parser/loop.pss"));
+  REQUIRE(s.lights.size() == 1);
+  CHECK(s.lights[0].position.x() == 5000);
 }

@@ -100,19 +100,24 @@ TEST_CASE("parser limits: non-finite values where finite numbers are needed") {
         "scene.pss:1:33: error: assumed_gamma must be positive and finite\n"
         "global_settings { assumed_gamma sqrt(-1) }\n"
         "                                ^");
+  // Each with the divide-by-zero warning that explains it first.
   CHECK(error_of("sphere { 0, 1 translate <1/0, 0, 0> }") ==
+        "scene.pss:1:27: warning: divide by zero\n"
         "scene.pss:1:25: error: 'translate' value must be finite\n"
         "sphere { 0, 1 translate <1/0, 0, 0> }\n"
         "                        ^");
   CHECK(error_of("camera { location <0, 0, -1/0> }") ==
+        "scene.pss:1:28: warning: divide by zero\n"
         "scene.pss:1:19: error: camera location must be finite\n"
         "camera { location <0, 0, -1/0> }\n"
         "                  ^");
   CHECK(error_of("light_source { <0, 1/0, 0>, rgb 1 }") ==
+        "scene.pss:1:21: warning: divide by zero\n"
         "scene.pss:1:16: error: light_source position must be finite\n"
         "light_source { <0, 1/0, 0>, rgb 1 }\n"
         "               ^");
   CHECK(error_of("sphere { 0, 1 interior { ior 1/0 } }") ==
+        "scene.pss:1:31: warning: divide by zero\n"
         "scene.pss:1:31: error: ior must be finite\n"  // a binary expression is located at its operator
         "sphere { 0, 1 interior { ior 1/0 } }\n"
         "                              ^");

@@ -1,31 +1,20 @@
 // libFuzzer target for the scene loader: lexer, parser, evaluator and builder on the input as a
-// .pov scene (pss::load_scene_string), without rendering. Bad input must end in a SceneError (or
+// .pov scene (load_scene_string's steps), without rendering. Bad input must end in a SceneError (or
 // another std::exception), never in a crash, a sanitizer report, a hang or unbounded memory.
 //   bash tools/fuzz.sh scene 1800 -rss_limit_mb=4096
 #include <cstdint>
-#include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <string>
 
+#include "parser/builder.h"
+#include "parser/evaluator.h"
 #include "parser/load_scene.h"
 
 namespace {
 
-// The scene is evaluated in an empty folder of its own, so include files and point clouds it
-// names by relative path are not found (a quick error instead of reading whatever is there).
-const std::string& empty_scene_folder() {
-  static const std::string folder = [] {
-    std::string pattern = (std::filesystem::temp_directory_path() / "pssray_fuzz_scene_XXXXXX").string();
-    if (!mkdtemp(pattern.data())) std::abort();
-    std::filesystem::current_path(pattern);
-    return pattern;
-  }();
-  return folder;
-}
-
-// Paths that could leave the empty folder: an absolute path or a step up. A scene would need
-// these to read a file outside it; such inputs are not run.
+// Paths that could leave the working directory: an absolute path or a step up; chr() could
+// spell either. Such inputs are not run, so an include reads at most a file under the
+// working directory (and that only as scene text).
 bool names_outside_files(const std::string& text) {
   return text.find("..") != std::string::npos || text.find("\"/") != std::string::npos ||
          text.find("chr") != std::string::npos;
@@ -43,7 +32,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.max_loop_work = 2000;
   options.max_objects = 20000;
   try {
-    (void)pss::load_scene_string(text, empty_scene_folder() + "/fuzz.pov", options);
+    // load_scene_string's two steps, with a file finder that finds nothing: a point_set is
+    // never loaded (no file read, no surface set-up that could take long).
+    pss::Evaluator ev(options);
+    (void)pss::build_scene(ev.run(text, "fuzz.pov"), [](const std::string&, const std::string&) {
+      return std::string();
+    });
   } catch (const std::exception&) {
     // SceneError and friends: the expected outcome for most inputs.
   }
