@@ -28,11 +28,12 @@ enum class ExprKind {
 };
 
 struct Expr {
+  // Held by ExprPtr only. The destructor is iterative: a flat sum of many terms is a
+  // left-leaning tree as deep as it is long, which the default (recursive) destruction would
+  // follow down the stack.
   Expr() = default;
-  Expr(Expr&&) = default;
-  Expr& operator=(Expr&&) = default;
-  // Iterative: a flat sum of many terms is a left-leaning tree as deep as it is long, which
-  // the default (recursive) destruction would follow down the stack.
+  Expr(const Expr&) = delete;
+  Expr& operator=(const Expr&) = delete;
   ~Expr();
 
   ExprKind kind = ExprKind::Number;

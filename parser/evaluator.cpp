@@ -19,6 +19,7 @@ namespace {
 constexpr int kMaxLoopIterations = 100000;
 constexpr size_t kMaxIncludeDepth = 64;
 constexpr int kMaxEvalDepth = 1024;
+constexpr size_t kMaxWarnings = 1000;
 
 std::string folder_of(const std::string& path) {
   const std::string f = std::filesystem::path(path).parent_path().string();
@@ -54,7 +55,16 @@ RGB Evaluator::require_finite(const RGB& v, const FileLoc& loc, const std::strin
 }
 
 void Evaluator::warn(const FileLoc& loc, const std::string& message) {
-  desc_.warnings.push_back(format_warning(loc, message));
+  // A warning in a loop would repeat once per iteration (millions of lines, and memory): each
+  // text is given once, and after kMaxWarnings the rest are counted only.
+  std::string w = format_warning(loc, message);
+  if (!warned_.insert(w).second) return;
+  if (desc_.warnings.size() < kMaxWarnings) {
+    desc_.warnings.push_back(std::move(w));
+  } else if (desc_.warnings.size() == kMaxWarnings) {
+    desc_.warnings.push_back(format_warning(loc, "more than " + std::to_string(kMaxWarnings) +
+                                                     " warnings; the rest are not shown"));
+  }
 }
 
 SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) {

@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 #include <memory>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,7 @@ class Evaluator {
   std::vector<std::map<std::string, Value>> scopes_;  // [0] global; one more per include
   std::vector<std::string> dirs_;                     // folder of each open file
   SceneDesc desc_;
+  std::set<std::string> warned_;  // every warning text given so far
   double version_ = 3.7;  // what `version` reads before any #version
   bool version_set_ = false;
   FileLoc version_loc_;

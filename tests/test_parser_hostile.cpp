@@ -19,7 +19,11 @@ std::string repeat(const std::string& s, int n) {
 }
 
 // "1 op 1 op ... 1" with n terms.
-std::string chain(const std::string& op, int n) { return "1" + repeat(op + "1", n - 1); }
+std::string chain(const std::string& op, int n) {
+  std::string r = "1";
+  r += repeat(op + "1", n - 1);
+  return r;
+}
 
 }  // namespace
 
@@ -28,9 +32,10 @@ TEST_CASE("hostile: a flat chain of 250000 terms is evaluated, not a stack overf
   CHECK(eval_num(chain("-", 250000)) == 1 - 249999);  // left associative
   CHECK(eval_num(chain("*", 250000)) == 1);
   CHECK(eval_num(chain("+2*", 100000)) == 1 + 2 * 99999);  // higher priority on the right
-  CHECK(eval_num("(" + chain("+", 100000) + ") + " + chain("+", 100000)) == 200000);
+  const std::string sum = chain("+", 100000);
+  CHECK(eval_num("(" + sum + ") + " + sum) == 200000);
   // A chain inside a vector, and an unused one in a macro body that is only parsed.
-  CHECK(eval_vec("<" + chain("+", 100000) + ", 0, 0>") == Vec3(100000, 0, 0));
+  CHECK(eval_vec("<" + sum + ", 0, 0>") == Vec3(100000, 0, 0));
   CHECK(error_of(scene37("#macro Unused() " + chain("+", 250000) + " #end")).empty());
 }
 
@@ -144,4 +149,17 @@ TEST_CASE("hostile: an include file in a loop is parsed once and run every time"
   Scene s = load_scene_string(scene, source_path("tests/data/parser/loop.pss"));
   REQUIRE(s.lights.size() == 1);
   CHECK(s.lights[0].position.x() == 5000);
+}
+
+TEST_CASE("hostile: a warning in a loop is given once, and warnings are bounded") {
+  Scene s = load37("#for (I, 1, 10000) #declare V = 1/0; #end");
+  REQUIRE(s.warnings.size() == 1);
+  CHECK(s.warnings[0] == "t.pss:3:34: warning: divide by zero");
+  // 2000 distinct places: the first 1000, then one line saying the rest are not shown.
+  std::string many;
+  for (int i = 0; i < 2000; ++i) many += "#declare V = 1/0;\n";
+  s = load37(many);
+  REQUIRE(s.warnings.size() == 1001);
+  CHECK(s.warnings[999] == "t.pss:1002:15: warning: divide by zero");
+  CHECK(s.warnings[1000] == "t.pss:1003:15: warning: more than 1000 warnings; the rest are not shown");
 }
