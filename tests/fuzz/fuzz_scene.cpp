@@ -12,10 +12,11 @@
 
 namespace {
 
-// Paths that could leave the working directory: an absolute path or a step up; chr() could
-// spell either. Such inputs are not run, so an include reads at most a file under the
-// working directory (and that only as scene text).
-bool names_outside_files(const std::string& text) {
+// Only #include reads a file here (the builder's finder below finds none). An include that
+// could leave the working directory (an absolute path, a step up, or chr() to spell either)
+// is not run, so an include reads at most a file under it, and that only as scene text.
+bool may_read_outside(const std::string& text) {
+  if (text.find("include") == std::string::npos) return false;
   return text.find("..") != std::string::npos || text.find("\"/") != std::string::npos ||
          text.find("chr") != std::string::npos;
 }
@@ -24,7 +25,7 @@ bool names_outside_files(const std::string& text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (names_outside_files(text)) return 0;
+  if (may_read_outside(text)) return 0;
   pss::ParseOptions options;
   options.image_width = 16;
   options.image_height = 12;
