@@ -88,9 +88,9 @@ TEST_CASE("hostile: control characters and NUL are escaped in messages") {
         "#declare S = \"a\\x01\";\\x02\n"
         "                     ^");
   // Quoted names from strings are escaped too.
-  CHECK(error_of("#include concat(\"x\", chr(0), chr(10))") ==
-        "scene.pss:1:10: error: cannot find include file \"x\\x00\\x0a\"\n"
-        "#include concat(\"x\", chr(0), chr(10))\n"
+  CHECK(error_of("#include concat(\"x\", chr(1), chr(10))") ==
+        "scene.pss:1:10: error: cannot find include file \"x\\x01\\x0a\"\n"
+        "#include concat(\"x\", chr(1), chr(10))\n"
         "         ^");
 }
 

@@ -8,36 +8,28 @@
 
 #include "parser/builder.h"
 #include "parser/evaluator.h"
+#include "parser/file_access.h"
 #include "parser/load_scene.h"
-
-namespace {
-
-// Only #include reads a file here (the builder's finder below finds none). An include that
-// could leave the working directory (an absolute path, a step up, or chr() to spell either)
-// is not run, so an include reads at most a file under it, and that only as scene text.
-bool may_read_outside(const std::string& text) {
-  if (text.find("include") == std::string::npos) return false;
-  return text.find("..") != std::string::npos || text.find("\"/") != std::string::npos ||
-         text.find("chr") != std::string::npos;
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (may_read_outside(text)) return 0;
+  // Includes are confined by the scene language's file access rules (parser/file_access.h:
+  // the scene's folder, +L folders and the working directory); POV-Ray's include folder is
+  // left out so each input costs only its own text.
   pss::ParseOptions options;
+  options.default_include_path.clear();
   options.image_width = 16;
   options.image_height = 12;
   // Loops, macro calls and the objects built: keeps one input well under a second.
   options.max_loop_work = 2000;
   options.max_objects = 20000;
   try {
-    // load_scene_string's two steps, with a file finder that finds nothing: a point_set is
-    // never loaded (no file read, no surface set-up that could take long).
+    // load_scene_string's two steps, with a data-file finder that finds nothing: a point_set
+    // is never loaded (no cloud read, no surface set-up that could take long).
     pss::Evaluator ev(options);
-    (void)pss::build_scene(ev.run(text, "fuzz.pov"), [](const std::string&, const std::string&) {
-      return std::string();
+    (void)pss::build_scene(ev.run(text, "fuzz.pov"), [](const std::string& name, const std::string&,
+                                                         const std::string& what) {
+      return pss::FileLookup{"", "fuzz_scene reads no " + what + " (\"" + name + "\")"};
     });
   } catch (const std::exception&) {
     // SceneError and friends: the expected outcome for most inputs.
