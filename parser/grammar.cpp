@@ -1,6 +1,5 @@
 #include "parser/grammar.h"
 
-#include <algorithm>
 #include <set>
 
 #include "parser/shape_registry.h"
@@ -238,7 +237,6 @@ bool is_expression_keyword(const std::string& w) {
       "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height"};
   return words.count(w) > 0 || is_color_keyword(w);
 }
-
 
 // Every word some table above (or the shape registry) defines, gathered once.
 bool is_supported_keyword(const std::string& word) {
