@@ -6,6 +6,8 @@
 #include <map>
 #include <tuple>
 #include <memory>
+#include <set>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,10 +60,12 @@ class Evaluator {
   const ParseOptions& options_;
   FileAccess access_;  // set by run(), from the main file's folder
   std::vector<std::unique_ptr<SourceFile>> sources_;
-  std::vector<std::unique_ptr<const std::vector<Item>>> include_trees_;  // keeps included trees alive
+  // Parsed include files by path, kept alive (macros point into them) and parsed once.
+  std::map<std::string, std::unique_ptr<const std::vector<Item>>> include_trees_;
   std::vector<std::map<std::string, Value>> scopes_;  // [0] global; one more per include
   std::vector<std::string> dirs_;                     // folder of each open file
   SceneDesc desc_;
+  std::set<std::string> warned_;  // every warning text given so far
   double version_ = 3.7;  // what `version` reads before any #version
   bool version_set_ = false;
   FileLoc version_loc_;
@@ -76,6 +80,7 @@ class Evaluator {
   // Loop iterations and macro calls of the whole scene: nested loops would otherwise multiply
   // their per-loop limits.
   long long work_ = 0;
+  long long objects_ = 0;  // render objects of the top-level statements so far (max_objects)
   void count_work(const FileLoc& loc);
   struct EvalDepthGuard {
     Evaluator& ev;
@@ -88,7 +93,12 @@ class Evaluator {
   // ---- items (evaluator.cpp)
   void walk(const std::vector<Item>& items, const ItemFn& fn);
   void directive(const Item& it, const ItemFn& fn);
+  void while_loop(const Item& it, const ItemFn& fn);
+  void for_loop(const Item& it, const ItemFn& fn);
+  void version(const Item& it);
+  void switch_cases(const Item& it, const ItemFn& fn);
   void include(const Item& it, const ItemFn& fn);
+  const std::vector<Item>& included_tree(const std::string& path, const FileLoc& loc);
   // Runs a macro's body in a new scope binding its parameters, in context ctx.
   void call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args, Ctx ctx,
                   const std::string& shape, const ItemFn& fn);
@@ -97,12 +107,20 @@ class Evaluator {
   void finish_versions(const FileLoc& main_start);
   const Value* lookup(const std::string& name) const;
   Value eval_call(const Expr& e);
+  std::optional<Value> math_call(const Expr& e);  // nullopt: not one of these functions
+  std::optional<Value> vector_call(const Expr& e);
+  std::optional<Value> string_call(const Expr& e);
+  Value eval_binary(const Expr& e);
+  Value binary_op(const Expr& e, const Value& a, const Value& b);
   Value eval_builtin(const Expr& e, bool& found);
   Value eval_color_expr(const Expr& e);
   Value eval_declared_block(const Block& b);
 
   // ---- objects (eval_object.cpp)
   std::shared_ptr<ObjectDesc> eval_object(const Block& b);
+  void eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& d);
+  void eval_object_ref(const Block& b, ObjectDesc& d);
+  void add_child(ObjectDesc& parent, std::shared_ptr<const ObjectDesc> child, const FileLoc& loc);
   void object_modifier(ObjectDesc& d, const Item& it, const std::string& owner);
   void apply_transform(ObjectDesc& d, const Transform& t);
   Transform eval_transform(const Item& it);

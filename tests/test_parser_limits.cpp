@@ -28,13 +28,12 @@ TEST_CASE("parser limits: nesting too deep is an error, not a stack overflow") {
         "#if (1)\n"
         "     ^");
   const std::string parens = "#declare X = " + repeat("(", 300) + "1" + repeat(")", 300) + ";";
-  CHECK(error_of(parens) ==
-        "scene.pss:1:269: error: nesting too deep (limit 256)\n" + parens + "\n" +
-            std::string(268, ' ') + "^");
+  // A long line is shown as the 160 bytes around the column.
+  CHECK(error_of(parens) == "scene.pss:1:269: error: nesting too deep (limit 256)\n..." +
+                                parens.substr(188, 160) + "...\n" + std::string(83, ' ') + "^");
   const std::string minus = "#declare X = " + repeat("-", 300) + "1;";
-  CHECK(error_of(minus) ==
-        "scene.pss:1:269: error: nesting too deep (limit 256)\n" + minus + "\n" +
-            std::string(268, ' ') + "^");
+  CHECK(error_of(minus) == "scene.pss:1:269: error: nesting too deep (limit 256)\n..." +
+                               minus.substr(188) + "\n" + std::string(83, ' ') + "^");
   // Just under the limit still loads.
   CHECK(error_of(scene37("#declare X = " + repeat("(", 200) + "1" + repeat(")", 200) + ";")).empty());
   // Macro bodies are parsed on their own; the evaluator bounds the stacked depth.
@@ -101,19 +100,24 @@ TEST_CASE("parser limits: non-finite values where finite numbers are needed") {
         "scene.pss:1:33: error: assumed_gamma must be positive and finite\n"
         "global_settings { assumed_gamma sqrt(-1) }\n"
         "                                ^");
+  // Each with the divide-by-zero warning that explains it first.
   CHECK(error_of("sphere { 0, 1 translate <1/0, 0, 0> }") ==
+        "scene.pss:1:27: warning: divide by zero\n"
         "scene.pss:1:25: error: 'translate' value must be finite\n"
         "sphere { 0, 1 translate <1/0, 0, 0> }\n"
         "                        ^");
   CHECK(error_of("camera { location <0, 0, -1/0> }") ==
+        "scene.pss:1:28: warning: divide by zero\n"
         "scene.pss:1:19: error: camera location must be finite\n"
         "camera { location <0, 0, -1/0> }\n"
         "                  ^");
   CHECK(error_of("light_source { <0, 1/0, 0>, rgb 1 }") ==
+        "scene.pss:1:21: warning: divide by zero\n"
         "scene.pss:1:16: error: light_source position must be finite\n"
         "light_source { <0, 1/0, 0>, rgb 1 }\n"
         "               ^");
   CHECK(error_of("sphere { 0, 1 interior { ior 1/0 } }") ==
+        "scene.pss:1:31: warning: divide by zero\n"
         "scene.pss:1:31: error: ior must be finite\n"  // a binary expression is located at its operator
         "sphere { 0, 1 interior { ior 1/0 } }\n"
         "                              ^");
