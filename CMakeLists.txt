@@ -113,7 +113,20 @@ endfunction()
 pssray_test_binary(pssray_tests "tests/test_*_*.cpp" pssray_parser)
 target_compile_definitions(pssray_tests PRIVATE PSSRAY_BINARY="$<TARGET_FILE:pssray>")
 add_dependencies(pssray_tests pssray)
-add_test(NAME pssray_tests COMMAND pssray_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# One ctest per doctest case (named as the case), so a failure names its case and ctest -R
+# picks cases; the list is read from the binary after each build.
+doctest_discover_tests(pssray_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# The bad-input corpus: one ctest per tests/bad_input/*.pov, named bad_input/<stem>, run by
+# tests/bad_input/run_case.sh with this build's pssray from the repo root (the case's header
+# says what stderr, exit code and time bound it expects; see the script).
+file(GLOB PSSRAY_BAD_INPUT_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad_input/*.pov)
+foreach(case_file ${PSSRAY_BAD_INPUT_CASES})
+  get_filename_component(stem ${case_file} NAME_WLE)
+  get_filename_component(case_name ${case_file} NAME)
+  add_test(NAME bad_input/${stem}
+           COMMAND bash tests/bad_input/run_case.sh $<TARGET_FILE:pssray> tests/bad_input/${case_name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
 set(PSSRAY_DEV_MODULE "" CACHE STRING "module whose tests alone go into dev_tests")
 if(PSSRAY_DEV_MODULE)
   pssray_test_binary(dev_tests "tests/test_${PSSRAY_DEV_MODULE}_*.cpp" pssray_${PSSRAY_DEV_MODULE})
