@@ -1,9 +1,14 @@
 // Image tests against POV-Ray itself: each scene in tests/reference/scenes was rendered by
-// Debian's POV-Ray 3.7 without anti-aliasing (tests/reference/make_references.sh); pssray's
-// render of the same file must match the reference at PSNR >= 35 dB over 8-bit RGB.
+// Debian's POV-Ray 3.7 without anti-aliasing (tests/reference/make_references.sh). pssray's
+// render of the same file, encoded to 8-bit RGB, is compared pixel by pixel and gated on what
+// it achieved when the gate was set: the largest difference in levels of any channel, and the
+// number of pixels where some channel differs at all (kGates below; the rule is in
+// tests/reference/README.md). A PSNR threshold cannot tell a lost highlight from noise: with
+// metallic highlights removed 06_finish still scores 40 dB.
 // The render size is the reference's size, so a scene can be re-rendered larger without
-// touching this file. On failure the pssray render and an amplified difference image are
-// written next to the test binary (reference_out/) for inspection.
+// touching the comparison (but its figures in kGates must be measured again). On failure the
+// pssray render and an amplified difference image are written next to the test binary
+// (reference_out/) for inspection.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -63,9 +68,9 @@ Rgb8Image to_rgb8(const pss::Image& img, const pss::OutputGamma& g) {
 }
 
 struct Comparison {
-  double psnr = 0;            // dB; infinity when identical
-  size_t pixels_off_by_8 = 0; // pixels where some channel differs by more than 8 levels
-  int max_diff = 0;
+  int max_diff = 0;           // levels, the largest over all pixels and channels
+  size_t pixels_differ = 0;   // pixels where some channel differs by at least one level
+  double psnr = 0;            // dB, infinity when identical; reported, not gated
 };
 
 Comparison compare(const Rgb8Image& a, const Rgb8Image& b) {
@@ -79,12 +84,45 @@ Comparison compare(const Rgb8Image& a, const Rgb8Image& b) {
       sum_sq += double(d) * double(d);
       worst = std::max(worst, d);
     }
-    if (worst > 8) ++c.pixels_off_by_8;
+    if (worst > 0) ++c.pixels_differ;
     c.max_diff = std::max(c.max_diff, worst);
   }
   const double mse = sum_sq / double(a.rgb.size());
   c.psnr = mse == 0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
   return c;
+}
+
+// What each scene achieved against POV-Ray when its gate was set (pssray at the commit that
+// introduced this table, Release build, this machine; the ASan build gives the same figures):
+// the largest difference in levels and the number of differing pixels. A change that makes a
+// scene worse than its figures plus the margin of gate_of() fails; one that makes it better
+// should lower its figures here.
+struct Gate {
+  const char* scene;
+  int max_diff;          // levels
+  size_t pixels_differ;  // of the reference's width x height
+};
+constexpr Gate kGates[] = {
+    {"01_basics", 0, 0},       {"02_primitives", 1, 1},        {"03_transforms", 0, 0},
+    {"04_csg", 0, 0},          {"05_merge_transparent", 5, 1}, {"06_finish", 1, 2},
+    {"07_reflection", 0, 0},   {"08_refraction", 0, 0},        {"09_shadows", 0, 0},
+    {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
+    {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
+};
+
+// The margin over a scene's figures: one level more, and 10% more differing pixels (at least
+// 4), so that rounding on another libm or compiler does not fail the gate while a lost
+// feature (a highlight, merge's hidden internal surfaces) still does.
+struct Limit {
+  int max_diff;
+  size_t pixels_differ;
+};
+Limit limit_of(const Gate& g) { return {g.max_diff + 1, g.pixels_differ + std::max<size_t>(4, g.pixels_differ / 10)}; }
+
+const Gate* gate_for(const std::string& name) {
+  for (const Gate& g : kGates)
+    if (name == g.scene) return &g;
+  return nullptr;
 }
 
 std::filesystem::path output_dir() {
@@ -137,10 +175,15 @@ void check_scene(const std::string& name) {
   const pss::OutputGamma gamma = pss::output_gamma_for(scene.globals);
   const Rgb8Image ours = to_rgb8(img, gamma);
   const Comparison c = compare(ours, ref);
-  MESSAGE(name << ": PSNR " << (std::isinf(c.psnr) ? 999.0 : c.psnr) << " dB, " << c.pixels_off_by_8
-               << " of " << ref.width * ref.height << " pixels off by more than 8 levels, max diff " << c.max_diff);
-  CHECK(c.psnr >= 35.0);
-  if (c.psnr < 35.0) write_failure_images(name, img, gamma, ours, ref);
+  const Gate* gate = gate_for(name);
+  REQUIRE_MESSAGE(gate != nullptr, name << " has no figures in kGates");
+  const Limit lim = limit_of(*gate);
+  MESSAGE(name << ": max diff " << c.max_diff << " levels (allowed " << lim.max_diff << "), " << c.pixels_differ
+               << " of " << ref.width * ref.height << " pixels differ (allowed " << lim.pixels_differ << "), PSNR "
+               << (std::isinf(c.psnr) ? 999.0 : c.psnr) << " dB");
+  CHECK(c.max_diff <= lim.max_diff);
+  CHECK(c.pixels_differ <= lim.pixels_differ);
+  if (c.max_diff > lim.max_diff || c.pixels_differ > lim.pixels_differ) write_failure_images(name, img, gamma, ours, ref);
 }
 
 }  // namespace
@@ -161,18 +204,17 @@ TEST_CASE("render reference: 13_language") { check_scene("13_language"); }
 TEST_CASE("render reference: 14_legacy_gamma") { check_scene("14_legacy_gamma"); }
 TEST_CASE("render reference: 15_negative_light") { check_scene("15_negative_light"); }
 
-// Every scene in the folder has a test case above and a committed reference image.
-TEST_CASE("render reference: every scene is listed and has a reference") {
-  const std::vector<std::string> listed = {
-      "01_basics",     "02_primitives",  "03_transforms",   "04_csg",          "05_merge_transparent",
-      "06_finish",     "07_reflection",  "08_refraction",   "09_shadows",      "10_area_light",
-      "11_orthographic", "12_camera_sky_angle", "13_language", "14_legacy_gamma", "15_negative_light"};
+// Every scene in the folder has figures in kGates (and a test case above) and a committed
+// reference image.
+TEST_CASE("render reference: every scene is gated and has a reference") {
+  std::vector<std::string> gated;
+  for (const Gate& g : kGates) gated.push_back(g.scene);
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::directory_iterator(pss::test::source_path("tests/reference/scenes")))
     if (e.path().extension() == ".pov") found.push_back(e.path().stem().string());
   std::sort(found.begin(), found.end());
-  CHECK(found == listed);
-  for (const auto& name : listed)
+  CHECK(found == gated);
+  for (const auto& name : gated)
     CHECK_MESSAGE(std::filesystem::exists(pss::test::source_path("tests/reference/images/" + name + ".png")),
                   name << " has no reference image");
 }
