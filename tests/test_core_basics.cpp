@@ -8,6 +8,7 @@
 #include <half.h>
 #include <stb_image.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/camera.h"
@@ -27,10 +28,48 @@ TEST_CASE("POV-Ray rotations are left-handed: rotate y 90 maps +x to -z... and +
   CHECK((rz.point(Vec3(1, 0, 0)) - Vec3(0, 1, 0)).norm() < 1e-12);
 }
 
-TEST_CASE("rotate <a,b,c> applies x, then y, then z") {
-  const Transform r = Transform::rotate(Vec3(90, 90, 0));
-  const Transform seq = Transform::rotate(Vec3(90, 0, 0)).then(Transform::rotate(Vec3(0, 90, 0)));
-  CHECK((r.point(Vec3(1, 2, 3)) - seq.point(Vec3(1, 2, 3))).norm() < 1e-12);
+namespace {
+
+// POV-Ray's rotations as matrices on column vectors, written out (not built by Transform).
+Mat4 rotation_x(double deg) {
+  const double c = std::cos(deg * kPi / 180), s = std::sin(deg * kPi / 180);
+  Mat4 m;
+  m << 1, 0, 0, 0,  0, c, -s, 0,  0, s, c, 0,  0, 0, 0, 1;
+  return m;
+}
+Mat4 rotation_y(double deg) {
+  const double c = std::cos(deg * kPi / 180), s = std::sin(deg * kPi / 180);
+  Mat4 m;
+  m << c, 0, s, 0,  0, 1, 0, 0,  -s, 0, c, 0,  0, 0, 0, 1;
+  return m;
+}
+Mat4 rotation_z(double deg) {
+  const double c = std::cos(deg * kPi / 180), s = std::sin(deg * kPi / 180);
+  Mat4 m;
+  m << c, -s, 0, 0,  s, c, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("rotate <a,b,c> applies x, then y, then z: against hand-written matrices") {
+  // rotate <90, 90, 0>: about x, (1, 2, 3) -> (1, -3, 2); then about y, -> (2, -3, -1).
+  CHECK((Transform::rotate(Vec3(90, 90, 0)).point(Vec3(1, 2, 3)) - Vec3(2, -3, -1)).norm() < 1e-12);
+  const Vec3 angles(30, -50, 70);
+  const Mat4 expected = rotation_z(70) * rotation_y(-50) * rotation_x(30);
+  const Transform r = Transform::rotate(angles);
+  CHECK((r.matrix() - expected).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK((r.inverse_matrix() - expected.inverse()).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("translate, scale and their composition against hand-written matrices") {
+  Mat4 expected;  // scale <2, 3, 4>, then translate <1, -2, 5>
+  expected << 2, 0, 0, 1,  0, 3, 0, -2,  0, 0, 4, 5,  0, 0, 0, 1;
+  const Transform t = Transform::scale(Vec3(2, 3, 4)).then(Transform::translate(Vec3(1, -2, 5)));
+  CHECK((t.matrix() - expected).cwiseAbs().maxCoeff() < 1e-12);
+  Mat4 inverse;  // x = (x' - 1) / 2, ...
+  inverse << 0.5, 0, 0, -0.5,  0, 1.0 / 3, 0, 2.0 / 3,  0, 0, 0.25, -1.25,  0, 0, 0, 1;
+  CHECK((t.inverse_matrix() - inverse).cwiseAbs().maxCoeff() < 1e-12);
 }
 
 TEST_CASE("transforms compose and invert; normals use the inverse transpose") {

@@ -1,7 +1,9 @@
 // CSG by crossing-list sweeps, against POV-Ray's semantics (csg/combine.h).
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <random>
+#include <vector>
 
 #include "csg/combine.h"
 #include "csg/csg_node.h"
@@ -147,32 +149,70 @@ TEST_CASE("inverse of a union is the intersection of the inverted children") {
   CHECK(node.inside(Vec3(4, 0, 0)));
 }
 
-TEST_CASE("random slab CSG trees: spans agree with inside tests") {
+namespace {
+
+// The same tree as plain intervals on x, evaluated by hand: the oracle for the random trees.
+struct SlabSpec {
+  double lo, hi;
+  bool inverted;
+  bool contains(double x) const { return (x > lo && x < hi) != inverted; }
+};
+struct TreeSpec {
+  std::vector<SlabSpec> kids;
+  CsgOp op = CsgOp::Union;
+  bool difference = false;               // kids[0] minus the rest
+  std::optional<SlabSpec> outer_cut;     // the whole tree minus this slab
+  bool contains(double x) const {
+    bool in;
+    if (difference) {
+      in = kids[0].contains(x);
+      for (size_t i = 1; i < kids.size(); ++i) in = in && !kids[i].contains(x);
+    } else if (op == CsgOp::Intersection) {
+      in = true;
+      for (const auto& k : kids) in = in && k.contains(x);
+    } else {  // union and merge enclose the same solid
+      in = false;
+      for (const auto& k : kids) in = in || k.contains(x);
+    }
+    return in && !(outer_cut && outer_cut->contains(x));
+  }
+};
+
+}  // namespace
+
+TEST_CASE("random slab CSG trees: inside() and the spans agree with the tree evaluated by hand") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-5, 5);
   RenderContext ctx;
   for (int trial = 0; trial < 300; ++trial) {
+    TreeSpec spec;
     std::vector<std::unique_ptr<Object>> kids;
     const int n = 2 + trial % 3;
     for (int i = 0; i < n; ++i) {
       double a = u(rng), b = u(rng);
       if (a > b) std::swap(a, b);
       kids.push_back(slab(a, b + 0.1));
-      if (trial % 5 == 0 && i == 1) kids.back()->invert();
+      const bool inverted = trial % 5 == 0 && i == 1;
+      if (inverted) kids.back()->invert();
+      spec.kids.push_back({a, b + 0.1, inverted});
     }
-    const CsgOp op = static_cast<CsgOp>(trial % 3);
-    std::unique_ptr<Object> node = trial % 7 == 0 ? make_difference(std::move(kids))
-                                                  : std::make_unique<CsgNode>(op, std::move(kids));
+    spec.op = static_cast<CsgOp>(trial % 3);
+    spec.difference = trial % 7 == 0;
+    std::unique_ptr<Object> node = spec.difference ? make_difference(std::move(kids))
+                                                   : std::make_unique<CsgNode>(spec.op, std::move(kids));
     if (trial % 4 == 0) {  // nest: (node) minus a slab, so a union's internal crossings feed a sweep
+      const double lo = u(rng), hi = u(rng) + 6;
       std::vector<std::unique_ptr<Object>> outer;
       outer.push_back(std::move(node));
-      outer.push_back(slab(u(rng), u(rng) + 6));
+      outer.push_back(slab(lo, hi));
       node = make_difference(std::move(outer));
+      spec.outer_cut = SlabSpec{lo, hi, false};
     }
     const Ray ray{Vec3(u(rng), 0.3, 0), Vec3(trial % 2 ? 1.0 : -1.0, 0, 0)};
     CrossingList out;
     node->intersect(ray, 0, kInfinity, out, ctx);
-    // Walk the crossings: between them, the inside state must equal the inside test.
+    CHECK(out.inside_at_start == spec.contains(ray.origin.x()));
+    // Between the crossings the state, and the inside test, must be the tree's.
     for (int k = 0; k < 50; ++k) {
       const double t = std::abs(u(rng)) * 2.5;
       int before = -1;
@@ -181,7 +221,9 @@ TEST_CASE("random slab CSG trees: spans agree with inside tests") {
       bool near = false;
       for (const auto& c : out.crossings) near |= std::abs(c.t - t) < 1e-9;
       if (near) continue;
-      CHECK(out.inside_after(before) == node->inside(ray.at(t)));
+      const bool expected = spec.contains(ray.at(t).x());
+      CHECK(out.inside_after(before) == expected);
+      CHECK(node->inside(ray.at(t)) == expected);
     }
   }
 }

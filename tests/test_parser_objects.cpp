@@ -44,10 +44,9 @@ sphere { 0, 1 scale <1, 2, 3> }
   CHECK(prim(s, 0).transform().point(Vec3(1, 0, 0)).isApprox(Vec3(3, 0, 0)));
   CHECK(prim(s, 1).transform().point(Vec3(1, 0, 0)).isApprox(Vec3(4, 0, 0)));
   // POV-Ray rotate about z by 90: x -> y (left-handed)
-  CHECK(prim(s, 2).transform().point(Vec3(1, 0, 0)).isApprox(Transform::rotate(Vec3(0, 0, 90)).point(Vec3(1, 0, 0))));
   CHECK(prim(s, 2).transform().point(Vec3(1, 0, 0)).isApprox(Vec3(0, 1, 0)));
-  const Transform xy = Transform::rotate(Vec3(90, 0, 0)).then(Transform::rotate(Vec3(0, 90, 0)));
-  CHECK(prim(s, 3).transform().point(Vec3(1, 2, 3)).isApprox(xy.point(Vec3(1, 2, 3))));
+  // rotate <90, 90, 0>: about x first, (1, 2, 3) -> (1, -3, 2), then about y, -> (2, -3, -1).
+  CHECK(prim(s, 3).transform().point(Vec3(1, 2, 3)).isApprox(Vec3(2, -3, -1)));
   CHECK(prim(s, 4).transform().point(Vec3(1, 1, 1)).isApprox(Vec3(5, 6, 7)));
   CHECK(prim(s, 5).transform().point(Vec3(1, 1, 1)).isApprox(Vec3(1, 2, 3)));
 }

@@ -45,8 +45,9 @@ TEST_CASE("parser camera: sky and transforms") {
   CHECK(s.camera.right.isApprox(Vec3(0, -1.33, 0)));
   Scene t = load37("camera { location <0, 0, -5> look_at 0 translate <1, 2, 3> rotate <0, 90, 0> }");
   // translate then rotate about y by 90: (1, 2, -2) -> (-2, 2, -1)
-  CHECK(t.camera.location.isApprox(Transform::rotate(Vec3(0, 90, 0)).point(Vec3(1, 2, -2))));
-  CHECK(t.camera.direction.isApprox(Transform::rotate(Vec3(0, 90, 0)).vector(Vec3(0, 0, 1))));
+  CHECK(t.camera.location.isApprox(Vec3(-2, 2, -1)));
+  // The direction (0, 0, 1) turns with it: POV-Ray's rotate y 90 takes +z to +x.
+  CHECK(t.camera.direction.isApprox(Vec3(1, 0, 0)));
 }
 
 TEST_CASE("parser camera: orthographic view matches the look_at plane") {

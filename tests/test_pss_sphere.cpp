@@ -2,10 +2,12 @@
 // icosahedron on the unit sphere, radial normals, random rays, epsilon 1e-13 absolute.
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <random>
 #include <string>
 
 #include "core/pss/point_set_shape.h"
+#include "tests/pss_oracle.h"
 #include "tests/pss_test_clouds.h"
 
 using namespace pss;
@@ -170,7 +172,7 @@ TEST_CASE("rays that miss, start inside, are cut short, or have a long direction
   }
 }
 
-TEST_CASE("inside() agrees with the sphere and with the spans along rays") {
+TEST_CASE("inside() agrees with the analytic sphere and with the sign of the MLS implicit function") {
   const auto& s = ico_shape();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.3, 1.3);
@@ -182,6 +184,25 @@ TEST_CASE("inside() agrees with the sphere and with the spans along rays") {
     ++checked;
   }
   CHECK(checked > 300);
+  // Near the surface (the MLS sphere lies 1.6e-5 inside the unit sphere, see kRadiusBound),
+  // inside() follows the implicit function's sign, which follows the sphere.
+  std::uniform_real_distribution<double> d(2e-4, 0.3 * s.params().h);
+  int near_checked = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double offset = (i % 2 ? 1 : -1) * d(rng);
+    const Vec3 p = (1 + offset) * random_unit(rng);
+    const std::optional<bool> oracle = test::implicit_inside(s, p, 1e-6);
+    REQUIRE(oracle.has_value());
+    CHECK(*oracle == (offset < 0));
+    CHECK(s.inside(p) == *oracle);
+    ++near_checked;
+  }
+  CHECK(near_checked == 300);
+}
+
+TEST_CASE("crossings along random rays alternate and bound spans that are inside the sphere") {
+  const auto& s = ico_shape();
+  std::mt19937 rng(13);
   ThreadContext ctx;
   std::vector<LocalCrossing> out;
   for (int i = 0; i < 100; ++i) {
@@ -191,8 +212,7 @@ TEST_CASE("inside() agrees with the sphere and with the spans along rays") {
     double prev = 0;
     for (size_t k = 0; k <= out.size(); ++k) {
       const double next = k < out.size() ? out[k].t : prev + 1;
-      const double mid = 0.5 * (prev + next);
-      CHECK(s.inside(ray.at(mid)) == state);
+      CHECK((ray.at(0.5 * (prev + next)).norm() < 1) == state);  // the analytic sphere
       if (k < out.size()) {
         CHECK(out[k].entering == !state);  // alternation
         state = out[k].entering;

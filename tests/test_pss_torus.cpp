@@ -1,4 +1,5 @@
-// A torus cloud: up to four crossings per ray, alternating, agreeing with inside().
+// A torus cloud: up to four crossings per ray, alternating; the spans between them and
+// inside() agree with the analytic torus.
 #include <doctest/doctest.h>
 
 #include <random>
@@ -26,7 +27,7 @@ const PointSetShape& torus_shape() {
 
 }  // namespace
 
-TEST_CASE("torus: crossings alternate, lie on the torus, and agree with inside()") {
+TEST_CASE("torus: crossings alternate, lie on the torus; spans and inside() agree with the analytic torus") {
   const auto& s = torus_shape();
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(-1.6, 1.6);
@@ -51,8 +52,8 @@ TEST_CASE("torus: crossings alternate, lie on the torus, and agree with inside()
       // Between crossings the state is constant: test the middle of each span.
       const Vec3 mid = ray.at(0.5 * (prev + out[k].t));
       if (std::abs(std::hypot(std::hypot(mid.x(), mid.y()) - kR, mid.z()) - kr) > 2e-3) {
-        CHECK(s.inside(mid) == state);
         CHECK(test::inside_torus(mid, kR, kr) == state);
+        CHECK(s.inside(mid) == test::inside_torus(mid, kR, kr));
       }
       state = out[k].entering;
       prev = out[k].t;

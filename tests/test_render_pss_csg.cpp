@@ -2,6 +2,8 @@
 // through its middle. Lives in the full test binary: the pss module alone does not link csg.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <optional>
 #include <random>
 
 #include "core/object.h"
@@ -10,11 +12,12 @@
 #include "core/pss/point_set_shape.h"
 #include "core/shapes/shapes.h"
 #include "csg/csg_node.h"
+#include "tests/pss_oracle.h"
 #include "tests/test_support.h"
 
 using namespace pss;
 
-TEST_CASE("bunny minus a box: crossings alternate entry/exit and agree with inside()") {
+TEST_CASE("bunny minus a box: crossings alternate; inside() and the spans follow the implicit function and the box") {
   std::vector<std::string> warnings;
   PointCloud cloud = load_point_cloud(test::source_path("samples/data/bunny.ply"), warnings);
   if (!cloud.has_normals()) estimate_normals(cloud);
@@ -41,7 +44,7 @@ TEST_CASE("bunny minus a box: crossings alternate entry/exit and agree with insi
   const double r = 0.5 * ext.norm() + 0.05;
   RenderContext ctx;
   CrossingList out;
-  int bad_order = 0, bad_inside = 0, bad_point = 0, with_hits = 0, cut_faces = 0, probes = 0;
+  int bad_order = 0, bad_inside = 0, bad_span = 0, bad_point = 0, with_hits = 0, cut_faces = 0, probes = 0;
   for (int i = 0; i < 600; ++i) {
     const Vec3 o = c + r * Vec3(g(rng), g(rng), g(rng)).normalized();
     const Vec3 target = box.lo + Vec3(u(rng) * ext.x(), u(rng) * ext.y(), u(rng) * ext.z());
@@ -71,17 +74,33 @@ TEST_CASE("bunny minus a box: crossings alternate entry/exit and agree with insi
     }
     if (out.crossings.empty()) continue;
     ++with_hits;
-    for (size_t k = 0; k + 1 < out.crossings.size(); ++k) {
-      const double a = out.crossings[k].t, b = out.crossings[k + 1].t;
-      if (b - a < 0.5 * p.h) continue;
-      ++probes;
-      if (diff->inside(ray.at(a + (0.25 + 0.5 * u(rng)) * (b - a))) != out.crossings[k].inside_after) ++bad_inside;
+    // Just before and after each crossing: the difference's inside is the bunny's (the sign
+    // of its implicit function, where that is defined and trusted) outside the slab. Both
+    // inside() and the state the crossing list gives must match it.
+    const auto& xs = out.crossings;
+    for (size_t k = 0; k < xs.size(); ++k) {
+      const double gap_before = k == 0 ? kInfinity : xs[k].t - xs[k - 1].t;
+      const double gap_after = k + 1 == xs.size() ? kInfinity : xs[k + 1].t - xs[k].t;
+      for (const int side : {-1, 1}) {
+        const double step = std::min(0.25 * p.h, (side < 0 ? gap_before : gap_after) / 3);
+        const Vec3 x = ray.at(xs[k].t + side * step);
+        const std::optional<bool> in_bunny = test::implicit_inside(*bunny, x, 1e-2 * p.h);
+        if (!in_bunny) continue;
+        const bool in_slab = (x.array() > cut_lo.array()).all() && (x.array() < cut_hi.array()).all();
+        const bool expected = *in_bunny && !in_slab;
+        ++probes;
+        const bool listed = side < 0 ? (k == 0 ? out.inside_at_start : xs[k - 1].inside_after) : xs[k].inside_after;
+        if (listed != expected) ++bad_span;
+        if (diff->inside(x) != expected) ++bad_inside;
+      }
     }
   }
   MESSAGE("bunny - box: rays with hits " << with_hits << ", cut-face crossings " << cut_faces << ", probes " << probes);
   CHECK(with_hits > 200);
   CHECK(cut_faces > 100);
+  CHECK(probes > with_hits);
   CHECK(bad_order == 0);
   CHECK(bad_point == 0);
+  CHECK(bad_span == 0);
   CHECK(bad_inside == 0);
 }

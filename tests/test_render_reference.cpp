@@ -92,11 +92,10 @@ Comparison compare(const Rgb8Image& a, const Rgb8Image& b) {
   return c;
 }
 
-// What each scene achieved against POV-Ray when its gate was set (pssray at the commit that
-// introduced this table, Release build, this machine; the ASan build gives the same figures):
-// the largest difference in levels and the number of differing pixels. A change that makes a
-// scene worse than its figures plus the margin of gate_of() fails; one that makes it better
-// should lower its figures here.
+// What each scene achieved against POV-Ray when its gate was set: the largest difference in
+// levels and the number of differing pixels. A change that makes a scene worse than its
+// figures plus the margin of limit_of() fails; one that makes it better lowers its row. A new
+// scene gets a row the same way (tests/reference/README.md).
 struct Gate {
   const char* scene;
   int max_diff;          // levels
@@ -175,15 +174,20 @@ void check_scene(const std::string& name) {
   const pss::OutputGamma gamma = pss::output_gamma_for(scene.globals);
   const Rgb8Image ours = to_rgb8(img, gamma);
   const Comparison c = compare(ours, ref);
+  MESSAGE(name << ": max diff " << c.max_diff << " levels, " << c.pixels_differ << " of " << ref.width * ref.height
+               << " pixels differ, PSNR " << (std::isinf(c.psnr) ? 999.0 : c.psnr) << " dB");
   const Gate* gate = gate_for(name);
-  REQUIRE_MESSAGE(gate != nullptr, name << " has no figures in kGates");
-  const Limit lim = limit_of(*gate);
-  MESSAGE(name << ": max diff " << c.max_diff << " levels (allowed " << lim.max_diff << "), " << c.pixels_differ
-               << " of " << ref.width * ref.height << " pixels differ (allowed " << lim.pixels_differ << "), PSNR "
-               << (std::isinf(c.psnr) ? 999.0 : c.psnr) << " dB");
-  CHECK(c.max_diff <= lim.max_diff);
-  CHECK(c.pixels_differ <= lim.pixels_differ);
-  if (c.max_diff > lim.max_diff || c.pixels_differ > lim.pixels_differ) write_failure_images(name, img, gamma, ours, ref);
+  bool ok = gate != nullptr;
+  CHECK_MESSAGE(ok, name << " has no row in kGates (see tests/reference/README.md)");
+  if (gate) {
+    const Limit lim = limit_of(*gate);
+    CAPTURE(lim.max_diff);
+    CAPTURE(lim.pixels_differ);
+    CHECK(c.max_diff <= lim.max_diff);
+    CHECK(c.pixels_differ <= lim.pixels_differ);
+    ok = c.max_diff <= lim.max_diff && c.pixels_differ <= lim.pixels_differ;
+  }
+  if (!ok) write_failure_images(name, img, gamma, ours, ref);
 }
 
 }  // namespace
