@@ -15,8 +15,10 @@
 #include "core/image.h"
 #include "core/scene.h"
 #include "core/transform.h"
+#include "tests/test_support.h"
 
 using namespace pss;
+using pss::test::temp_path;
 
 TEST_CASE("POV-Ray rotations are left-handed: rotate y 90 maps +x to -z... and +z to +x") {
   const Transform r = Transform::rotate(Vec3(0, 90, 0));
@@ -122,9 +124,6 @@ TEST_CASE("8-bit output encoding matches POV-Ray 3.7 measurements") {
 }
 
 namespace {
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("pssray_test_" + name)).string();
-}
 Image gradient(int w, int h) {
   Image img(w, h);
   for (int y = 0; y < h; ++y)
@@ -146,7 +145,7 @@ TEST_CASE("PNG round trip, written whole through a temporary name") {
   CHECK(int(data[2]) == int(encode_8bit(0.25, OutputGamma{})));
   stbi_image_free(data);
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
-    CHECK(e.path().string().find("roundtrip.png.tmp") == std::string::npos);
+    CHECK(e.path().string().find(std::filesystem::path(path).filename().string() + ".tmp") == std::string::npos);
   std::filesystem::remove(path);
   CHECK_THROWS_AS(write_png("/nonexistent-dir/x.png", img, OutputGamma{}), std::runtime_error);
   CHECK_FALSE(std::filesystem::exists("/nonexistent-dir/x.png"));

@@ -8,6 +8,7 @@
 #include "core/pss/point_set.h"
 #include "core/pss/point_set_shape.h"
 #include "tests/pss_test_clouds.h"
+#include "tests/test_support.h"
 
 using namespace pss;
 
@@ -44,8 +45,8 @@ class FakeArgs : public ShapeArgs {
 
 // The level-4 icosphere written as XYZ text, with or without normals (inward: negated).
 std::string write_ico(bool normals, double sign = 1.0) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    (normals ? (sign > 0 ? "pss_test_ico_n.xyz" : "pss_test_ico_inward.xyz") : "pss_test_ico.xyz");
+  const std::string path =
+      test::temp_path(normals ? (sign > 0 ? "ico_n.xyz" : "ico_inward.xyz") : "ico.xyz");
   std::ofstream f(path);
   f.precision(17);
   const PointCloud c = test::icosphere(4);
@@ -54,16 +55,16 @@ std::string write_ico(bool normals, double sign = 1.0) {
     if (normals) f << ' ' << sign * c.normals[i].x() << ' ' << sign * c.normals[i].y() << ' ' << sign * c.normals[i].z();
     f << '\n';
   }
-  return path.string();
+  return path;
 }
 
 // A flat 10 x 10 grid at z = 0, spacing 0.1, normals +z (an open scan); diagonal 0.9 sqrt 2.
 std::string write_grid() {
-  const auto path = std::filesystem::temp_directory_path() / "pss_test_grid.xyz";
+  const std::string path = test::temp_path("grid.xyz");
   std::ofstream f(path);
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j) f << 0.1 * i << ' ' << 0.1 * j << " 0 0 0 1\n";
-  return path.string();
+  return path;
 }
 
 const PointSetShape* surface_of(const std::unique_ptr<Shape>& shape) {

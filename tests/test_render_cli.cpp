@@ -34,7 +34,7 @@ RunResult run_pssray(const std::string& args) {
 }
 
 std::string tmp(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("pssray_cli_" + name)).string();
+  return pss::test::temp_path("cli_" + name);
 }
 
 std::vector<unsigned char> load_rgb(const std::string& path, int& w, int& h) {
