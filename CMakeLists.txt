@@ -96,7 +96,7 @@ target_compile_options(pssray PRIVATE ${PSSRAY_WARNINGS})
 target_link_libraries(pssray PRIVATE pssray_parser CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # ---------------------------------------------------------------- tests
-# tests/test_<module>_*.cpp; pssray_tests holds them all (the one binary ctest runs).
+# tests/test_<module>_*.cpp; pssray_tests holds them all (ctest runs each case on its own).
 # For work on one module, -DPSSRAY_DEV_MODULE=<module> adds dev_tests with only that
 # module's tests, linked against only that module's library.
 enable_testing()

@@ -20,14 +20,12 @@ sphere { <0, 0, 0>, 1 pigment { color rgb <1, 0, 0> } }
   CHECK(s.warnings.empty());
 }
 
-TEST_CASE("parser: colors.inc from the POV-Ray include folder") {
-  ParseOptions opt;
-  opt.include_paths.push_back("/usr/share/povray-3.7/include");
+TEST_CASE("parser: colors.inc from the POV-Ray include folder, searched by default") {
   Scene s = load_scene_string(R"(#version 3.7;
 #include "colors.inc"
 sphere { 0, 1 pigment { color Gray50 } }
 sphere { 0, 1 pigment { NeonPink } }
-)", "t.pss", opt);
+)", "t.pss");
   REQUIRE(s.objects.size() == 2);
   CHECK(s.warnings.size() == 1);  // assumed_gamma missing; colors.inc itself is clean
 }

@@ -134,13 +134,11 @@ light_source { <Twice(2), 0, 0>, rgb 1 }
   CHECK(eval_num("defined(K)", "#macro M() #local K = 1; #end\nM()\n") == 0);
 }
 
-TEST_CASE("parser macros: the colour macros of colors.inc") {
-  ParseOptions opt;
-  opt.include_paths.push_back("/usr/share/povray-3.7/include");
+TEST_CASE("parser macros: the colour macros of colors.inc (POV-Ray's include folder, by default)") {
   Scene s = load37(R"(#include "colors.inc"
 sphere { 0, 1 pigment { color CH2RGB(120) } }
 sphere { 0, 1 pigment { color CHSV2RGB(<240, 1, 1, 0, 0>) } }
-)", opt);
+)");
   CHECK(prim(s, 0).texture->pigment->color.rgb.isApprox(RGB(0, 1, 0)));
   CHECK(prim(s, 1).texture->pigment->color.rgb.isApprox(RGB(0, 0, 1)));
 }
