@@ -1,4 +1,5 @@
-// k-nearest-neighbour lists with a nanoflann kd-tree (1.4 API, see DEPENDENCIES.md gotcha 8).
+// k-nearest-neighbour lists with a nanoflann kd-tree. Debian 12 ships nanoflann 1.4, not the 1.5 of
+// the online docs: SearchParams (not SearchParameters), pair results, squared radii for L2.
 #include "core/pointcloud/knn_graph.h"
 
 #include <nanoflann.hpp>
