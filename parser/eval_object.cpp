@@ -11,7 +11,7 @@
 namespace pss {
 
 namespace {
-constexpr int kMaxCsgDepth = 1000;
+constexpr int kMaxCsgDepth = 256;  // 1000 overflowed the 8 MB stack in the builder under ASan
 }  // namespace
 
 Transform Evaluator::eval_transform(const Item& it) {

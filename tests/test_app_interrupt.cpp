@@ -42,6 +42,14 @@ long black_pixels(const std::string& png, int& w, int& h) {
   return black;
 }
 
+// The issue's bound is a second; sanitizer builds run several times slower (1.26 s was seen under
+// ASan on a loaded machine), so they get more room.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kStopSeconds = 5.0;
+#else
+constexpr double kStopSeconds = 1.0;
+#endif
+
 }  // namespace
 
 TEST_CASE("app interrupt: a signal during the render writes the finished pixels, the rest black") {
@@ -55,7 +63,7 @@ TEST_CASE("app interrupt: a signal during the render writes the finished pixels,
     int code = 0;
     const double seconds = signal_and_wait(p, sig, code);
     CHECK(code == 128 + sig);
-    CHECK(seconds < 1.0);
+    CHECK(seconds < kStopSeconds);
     const std::regex notice("pssray: interrupted by " + name + ": wrote partial image " + out +
                             " with ([0-9]+) of 12288 pixels rendered \\([0-9.]+%\\), the rest black");
     std::smatch m;
@@ -80,7 +88,7 @@ TEST_CASE("app interrupt: --no-partial writes nothing and keeps the old file byt
   int code = 0;
   const double seconds = signal_and_wait(p, SIGINT, code);
   CHECK(code == 130);
-  CHECK(seconds < 1.0);
+  CHECK(seconds < kStopSeconds);
   CHECK_MESSAGE(p.output().find("pssray: interrupted by SIGINT with ") != std::string::npos, p.output());
   CHECK(p.output().find("; nothing written (--no-partial)") != std::string::npos);
   CHECK(read_bytes(out) == "an older image\n");
@@ -99,7 +107,7 @@ TEST_CASE("app interrupt: a signal while the scene is read exits at once with no
   int code = 0;
   const double seconds = signal_and_wait(p, SIGTERM, code);
   CHECK(code == 143);
-  CHECK(seconds < 1.0);
+  CHECK(seconds < kStopSeconds);
   CHECK_MESSAGE(p.output() == "pssray: interrupted by SIGTERM; stopped, nothing (more) written\n", p.output());
   CHECK(read_bytes(out) == "an older image\n");
   CHECK(dir.files() == std::vector<std::string>{"out.png"});

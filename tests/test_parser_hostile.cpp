@@ -39,20 +39,20 @@ TEST_CASE("hostile: a flat chain of 250000 terms is evaluated, not a stack overf
   CHECK(error_of(scene37("#macro Unused() " + chain("+", 250000) + " #end")).empty());
 }
 
-TEST_CASE("hostile: CSG nested deeper than 1000 levels is a located error") {
+TEST_CASE("hostile: CSG nested deeper than 256 levels is a located error") {
   const std::string loop = "#declare A = sphere { 0, 1 }\n#for (I, 1, N)\n"
                            "  #declare A = union { object { A } sphere { I * x, 1 } }\n#end\nobject { A }\n";
   auto with_n = [&](int n) { return "#declare N = " + std::to_string(n) + ";\n" + loop; };
-  CHECK(error_of(scene37(with_n(999))).empty());  // 1000 levels: the deepest allowed
+  CHECK(error_of(scene37(with_n(255))).empty());  // 256 levels: the deepest allowed
   CHECK(error_of(with_n(10000)) ==
-        "scene.pss:4:16: error: CSG nested deeper than 1000 levels (to collect objects in a loop, put "
+        "scene.pss:4:16: error: CSG nested deeper than 256 levels (to collect objects in a loop, put "
         "the loop inside one union)\n"
         "  #declare A = union { object { A } sphere { I * x, 1 } }\n"
         "               ^");
   // difference and intersection nest the same way.
   CHECK(error_of("#declare A = sphere { 0, 1 }\n#for (I, 1, 5000) #declare A = difference { object "
                  "{ A } sphere { 0, 1 } } #end")
-            .find("scene.pss:2:32: error: CSG nested deeper than 1000 levels") == 0);
+            .find("scene.pss:2:32: error: CSG nested deeper than 256 levels") == 0);
 }
 
 TEST_CASE("hostile: object copies that double are stopped by the scene's object budget") {
