@@ -14,10 +14,9 @@ if(PSSRAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# ThreadSanitizer (not combinable with ASan). Meaningful only with an instrumented oneTBB:
-# Debian's libtbb is not, so TSan does not see parallel_for hand its work to the workers and
-# reports every read of data the main thread wrote before (about 1,500 reports on the
-# threaded cases, e.g. kd-tree searches). Not in .ci/run until TBB is built with it.
+# ThreadSanitizer (not combinable with ASan). Debian's libtbb is not built with TSan, which
+# then cannot see parallel_for hand work to its threads (about 1,500 false reports), so TSan
+# builds run the parallel loops on std::threads instead (core/parallel.h). Run by .ci/run.
 option(PSSRAY_TSAN "Build with ThreadSanitizer" OFF)
 if(PSSRAY_TSAN)
   if(PSSRAY_SANITIZE OR PSSRAY_FUZZ)

@@ -1,16 +1,12 @@
 #include "core/render.h"
 
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <unistd.h>
 
 #include "core/integrator.h"
+#include "core/parallel.h"
 #include "core/scene_bvh.h"
 
 namespace pss {
@@ -98,8 +94,8 @@ std::vector<char> pixels_to_supersample(const Image& img, double threshold) {
   return marked;
 }
 
-// One render's passes over its tiles, on its own task arena, with one RenderContext per
-// thread. Every pass stops early when the render is cancelled.
+// One render's passes over its tiles, on its own threads (core/parallel.h), with one
+// RenderContext per thread. Every pass stops early when the render is cancelled.
 class TilePasses {
  public:
   TilePasses(const Scene& scene, const Integrator& integrator, const RenderOptions& opt, Image& img, int threads)
@@ -108,7 +104,7 @@ class TilePasses {
         opt_(opt),
         img_(img),
         tiles_(make_tiles(img.width, img.height, opt.tile_size)),
-        arena_(threads),
+        loop_(threads),
         // Progress counts pixels of work: one pass without AA, plus the supersampling pass.
         progress_(opt.progress, uint64_t(img.width) * uint64_t(img.height) * (opt.aa_threshold >= 0 ? 2 : 1)) {}
 
@@ -156,7 +152,7 @@ class TilePasses {
 
   void finish(TraceStats& total) {
     progress_.finish();
-    for (const RenderContext& ctx : contexts_) total.add(ctx.stats);
+    loop_.for_each_context([&](const RenderContext& ctx) { total.add(ctx.stats); });
   }
 
  private:
@@ -182,18 +178,15 @@ class TilePasses {
   template <class Row>
   Totals for_each_row(Row&& row) {
     std::atomic<uint64_t> pixels{0}, counted{0};
-    arena_.execute([&] {
-      tbb::parallel_for(size_t(0), tiles_.size(), [&](size_t ti) {
-        RenderContext& ctx = contexts_.local();
-        const Tile& t = tiles_[ti];
-        const uint64_t rays_before = ctx.stats.camera_rays;
-        uint64_t done = 0, count = 0;
-        for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
-          count += row(y, t.x0, t.x1, ctx);
-        pixels += done;
-        counted += count;
-        progress_.advance(done, ctx.stats.camera_rays - rays_before);
-      });
+    loop_.run(tiles_.size(), [&](size_t ti, RenderContext& ctx) {
+      const Tile& t = tiles_[ti];
+      const uint64_t rays_before = ctx.stats.camera_rays;
+      uint64_t done = 0, count = 0;
+      for (int y = t.y0; y < t.y1 && !cancelled(); ++y, done += uint64_t(t.x1 - t.x0))
+        count += row(y, t.x0, t.x1, ctx);
+      pixels += done;
+      counted += count;
+      progress_.advance(done, ctx.stats.camera_rays - rays_before);
     });
     return {pixels.load(), counted.load()};
   }
@@ -203,8 +196,7 @@ class TilePasses {
   const RenderOptions& opt_;
   Image& img_;
   const std::vector<Tile> tiles_;
-  tbb::task_arena arena_;
-  tbb::enumerable_thread_specific<RenderContext> contexts_;
+  PerThreadLoop<RenderContext> loop_;
   ProgressLine progress_;
   std::atomic<bool> stopped_{false};
 };
@@ -221,7 +213,7 @@ Image render(const Scene& scene, const RenderOptions& opt, RenderStats& stats) {
   Image img(w, h);
   if (opt.want_depth) img.depth.assign(size_t(w) * size_t(h), std::numeric_limits<float>::infinity());
   if (opt.want_normal) img.normal.assign(size_t(w) * size_t(h), Vec3::Zero());
-  const int threads = opt.threads > 0 ? opt.threads : tbb::info::default_concurrency();
+  const int threads = opt.threads > 0 ? opt.threads : default_concurrency();
   stats.threads = threads;
 
   const auto t_render = Clock::now();

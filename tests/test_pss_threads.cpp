@@ -1,11 +1,10 @@
 // The ball cache under many threads: same crossings as a serial run, cache filled once.
 #include <doctest/doctest.h>
 
-#include <tbb/parallel_for.h>
-
 #include <cstring>
 #include <random>
 
+#include "core/parallel.h"
 #include "core/pss/point_set_shape.h"
 #include "tests/pss_test_clouds.h"
 
@@ -64,12 +63,14 @@ TEST_CASE("parallel rays on a cold cache give the serial answers") {
     auto shared = make_ico(kind);  // cold cache, filled concurrently
     std::vector<Result> parallel(n);
     std::vector<TraceStats> stats(static_cast<size_t>(n));
-    tbb::parallel_for(0, n, [&](int i) {
-      ThreadContext local;
-      Result& r = parallel[size_t(i)];
-      r.inside = shared->intersect(rays[size_t(i)], 0, kInfinity, r.crossings, local);
-      r.occluded = shared->occluded(rays[size_t(i)], 0, kInfinity, local);  // shares the cache too
-      stats[size_t(i)] = local.stats;
+    parallel_for_chunks(0, size_t(n), 1, [&](size_t begin, size_t end) {
+      for (size_t i = begin; i != end; ++i) {
+        ThreadContext local;
+        Result& r = parallel[i];
+        r.inside = shared->intersect(rays[i], 0, kInfinity, r.crossings, local);
+        r.occluded = shared->occluded(rays[i], 0, kInfinity, local);  // shares the cache too
+        stats[i] = local.stats;
+      }
     });
     int mismatches = 0;
     for (int i = 0; i < n; ++i) mismatches += !same(serial[size_t(i)], parallel[size_t(i)]);

@@ -3,8 +3,8 @@
 #include "core/pointcloud/knn_graph.h"
 
 #include <nanoflann.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+
+#include "core/parallel.h"
 
 namespace pss::detail {
 
@@ -36,10 +36,10 @@ KnnGraph build_knn_graph(const std::vector<Vec3>& points, int k) {
   tree.buildIndex();
 
   const std::size_t want = std::size_t(graph.k) + 1;  // the point itself comes back too
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 256), [&](const auto& range) {
+  parallel_for_chunks(0, points.size(), 256, [&](std::size_t begin, std::size_t end) {
     std::vector<std::uint32_t> idx(want);
     std::vector<double> dist(want);
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+    for (std::size_t i = begin; i != end; ++i) {
       const std::size_t found = tree.knnSearch(points[i].data(), want, idx.data(), dist.data());
       std::uint32_t* out = graph.neighbours.data() + i * std::size_t(graph.k);
       std::size_t n = 0;

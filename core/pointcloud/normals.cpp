@@ -3,9 +3,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <string>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
+#include "core/parallel.h"
 #include "core/pointcloud/knn_graph.h"
 
 namespace pss {
@@ -27,8 +26,8 @@ void estimate_normals(PointCloud& cloud, int neighbours) {
   const detail::KnnGraph graph = detail::build_knn_graph(cloud.points, neighbours);
   const auto& pts = cloud.points;
   std::vector<Vec3> normals(pts.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pts.size(), 512), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+  parallel_for_chunks(0, pts.size(), 512, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i != end; ++i) {
       const std::uint32_t* nb = graph.row(i);
       // Centre on the point itself first: keeps the covariance sums well scaled for clouds far
       // from the origin, then shift to the true centroid.
