@@ -34,6 +34,10 @@ namespace pss {
 
 #ifndef PSSRAY_TSAN_BUILD
 
+// Embree's device configuration: its defaults, but in TSan builds one thread, so that Embree
+// runs no TBB threads either and builds its BVHs on the calling thread.
+inline constexpr const char* kEmbreeDeviceConfig = nullptr;
+
 // The thread count when none is asked for.
 inline int default_concurrency() { return tbb::info::default_concurrency(); }
 
@@ -68,6 +72,8 @@ class PerThreadLoop {
 };
 
 #else  // PSSRAY_TSAN_BUILD
+
+inline constexpr const char* kEmbreeDeviceConfig = "threads=1";
 
 inline int default_concurrency() { return int(std::max(1u, std::thread::hardware_concurrency())); }
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/parallel.h"
+
 namespace pss {
 
 namespace {
@@ -32,7 +34,7 @@ BallHierarchy::BallHierarchy(const std::vector<Vec3>& centres, double radius) : 
   AABB box;
   for (const Vec3& c : centres) box.extend(c);
   if (!centres.empty()) offset_ = box.center();
-  RTCDevice device = rtcNewDevice(nullptr);
+  RTCDevice device = rtcNewDevice(kEmbreeDeviceConfig);
   if (!device) throw std::runtime_error("point_set: cannot create the Embree device");
   RTCScene scene = rtcNewScene(device);
   rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
