@@ -12,6 +12,13 @@
 namespace pss::test {
 
 // A 3.7 scene with assumed_gamma 1 around `body`, so no version warnings appear.
+// s written n times in a row (long chains and deep nesting for the limit tests).
+inline std::string repeat(const std::string& s, int n) {
+  std::string r;
+  for (int i = 0; i < n; ++i) r += s;
+  return r;
+}
+
 inline std::string scene37(const std::string& body) {
   return "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n" + body;
 }

@@ -12,12 +12,6 @@ using namespace pss::test;
 
 namespace {
 
-std::string repeat(const std::string& s, int n) {
-  std::string r;
-  for (int i = 0; i < n; ++i) r += s;
-  return r;
-}
-
 // "1 op 1 op ... 1" with n terms.
 std::string chain(const std::string& op, int n) {
   std::string r = "1";

@@ -7,16 +7,6 @@
 using namespace pss;
 using namespace pss::test;
 
-namespace {
-
-std::string repeat(const std::string& s, int n) {
-  std::string r;
-  for (int i = 0; i < n; ++i) r += s;
-  return r;
-}
-
-}  // namespace
-
 TEST_CASE("parser limits: nesting too deep is an error, not a stack overflow") {
   // One level per line; the error is at the token that would open level 257.
   CHECK(error_of(repeat("union {\n", 300)) ==

@@ -7,6 +7,7 @@
 #include "core/pointcloud/normals.h"
 #include "core/pss/point_set_shape.h"
 #include "core/shape_args.h"
+#include "tests/pointcloud_test_util.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -14,13 +15,7 @@ namespace {
 std::string guard(const std::string& name) { return pss::test::source_path("tests/data/pointcloud/guards/" + name); }
 
 std::string error_of(const std::string& name) {
-  std::vector<std::string> warnings;
-  try {
-    pss::load_point_cloud(guard(name), warnings);
-  } catch (const pss::PointCloudError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return pss::test::cloud_load_error(guard(name));
 }
 
 // The message with the file's path taken off the front.

@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include "core/pointcloud/load.h"
+#include "tests/pointcloud_test_util.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -11,13 +12,7 @@ namespace {
 std::string data(const std::string& name) { return pss::test::source_path("tests/data/pointcloud/" + name); }
 
 std::string error_of(const std::string& name) {
-  std::vector<std::string> warnings;
-  try {
-    pss::load_point_cloud(data(name), warnings);
-  } catch (const pss::PointCloudError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return pss::test::cloud_load_error(data(name));
 }
 
 }  // namespace
