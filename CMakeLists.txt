@@ -67,7 +67,9 @@ function(pssray_library name glob)
   target_compile_options(${name} PRIVATE ${PSSRAY_WARNINGS})
 endfunction()
 
-pssray_library(pssray_core "core/*.cpp")
+# core holds the texture system (core/texture/, patterns in core/texture/patterns/): the
+# integrator evaluates it.
+pssray_library(pssray_core "core/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp")
 target_link_libraries(pssray_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
 pssray_library(pssray_shapes "core/shapes/*.cpp")
