@@ -54,7 +54,11 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, int level, double weight,
   Vec3 n = hit.crossing.normal.normalized();
   if (n.dot(d) > 0) n = -n;  // shade two-sided: the normal faces the incoming ray
 
-  const Color pc = tex.pigment->eval(p);
+  PatternPoint at;
+  at.p = p;
+  at.normal = n;
+  at.ray_dir = d;
+  const Color pc = tex.pigment->eval(at, ctx);
   const bool legacy = g.language_version < 3.7;
   // Share of the surface's own colour; the rest of the light passes through.
   const double alpha = legacy ? 1.0 - (pc.filter * max_component(pc.rgb) + pc.transmit)
@@ -182,7 +186,10 @@ RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3
     o.intersect(ray, kShadowTolerance, dist, list, ctx);
     for (const Crossing& c : list.crossings) {
       if (c.prim->no_shadow) continue;
-      filter *= c.prim->texture->pigment->eval(ray.at(c.t)).transmitted();
+      PatternPoint at;
+      at.p = ray.at(c.t);
+      at.ray_dir = ray.dir;
+      filter *= c.prim->texture->pigment->eval(at, ctx).transmitted();
       if ((filter <= 0).all()) {
         blocked = true;
         return false;

@@ -1,63 +1,50 @@
-// Surface appearance, POV-Ray's model: pigment (colour with filter/transmit), finish, interior.
+// Finish and interior, POV-Ray's model (reference manual r3_4, "Finish", "Interior").
+// Pigments, normals and textures are in core/texture/.
 #pragma once
 
-#include <memory>
-#include <vector>
-
+#include "core/color.h"
 #include "core/math.h"
-#include "core/transform.h"
 
 namespace pss {
-
-// A colour as POV-Ray carries it: rgb plus filter (light passes tinted by rgb) and transmit
-// (light passes untinted).
-struct Color {
-  RGB rgb = RGB::Zero();
-  double filter = 0;
-  double transmit = 0;
-
-  static Color gray(double v) { return {RGB::Constant(v), 0, 0}; }
-  // Light that passes through a surface of this colour (3.7 semantics: rgb*f + t).
-  RGB transmitted() const { return rgb * filter + transmit; }
-  bool operator==(const Color& o) const {
-    return (rgb == o.rgb).all() && filter == o.filter && transmit == o.transmit;
-  }
-};
-
-// A pigment evaluates to a colour at a world-space point. Patterns work in pattern space:
-// pattern_space maps pattern space to world space (the pigment's transforms plus the
-// transforms of the object applied after the pigment was given).
-class Pigment {
- public:
-  enum class Kind { Solid, Checker };
-  Kind kind = Kind::Solid;
-  Color color;                                   // Solid
-  std::vector<std::shared_ptr<const Pigment>> entries;  // Checker: two sub-pigments
-  Transform pattern_space;
-
-  Color eval(const Vec3& world_p) const;
-};
 
 struct Finish {
   RGB ambient = RGB::Constant(0.1);
   double diffuse = 0.6;
+  double diffuse_back = 0.0;  // diffuse A, B: the second value lights the back side
+  bool diffuse_albedo = false;
   double brilliance = 1.0;
   double phong = 0.0;
   double phong_size = 40.0;
+  bool phong_albedo = false;
   double specular = 0.0;
   double roughness = 0.05;
-  RGB reflection = RGB::Zero();
+  bool specular_albedo = false;
   double metallic = 0.0;  // 0..1: highlights take the pigment colour by this amount
   RGB emission = RGB::Zero();
+  double crand = 0.0;
+  // reflection { [min] max fresnel falloff exponent metallic }; `reflection c` sets both.
+  RGB reflection = RGB::Zero();      // the only value, or variable reflection's maximum (grazing)
+  RGB reflection_min = RGB::Zero();  // variable reflection's minimum (facing the viewer)
+  bool reflection_variable = false;  // min and max given
+  bool reflection_fresnel = false;
+  double reflection_falloff = 1.0;
+  double reflection_exponent = 1.0;
+  double reflection_metallic = 0.0;
+  bool conserve_energy = false;
+  // irid { amount thickness turbulence }
+  double irid = 0.0;
+  double irid_thickness = 0.0;
+  double irid_turbulence = 0.0;
 };
 
 struct Interior {
   double ior = 1.0;
-};
-
-struct Texture {
-  std::shared_ptr<const Pigment> pigment;  // never null once built
-  Finish finish;
+  double fade_distance = 0.0;  // 0: no fading
+  double fade_power = 0.0;
+  RGB fade_color = RGB::Zero();
+  double dispersion = 1.0;
+  int dispersion_samples = 7;
+  double caustics = 0.0;
 };
 
 }  // namespace pss

@@ -52,12 +52,7 @@ AABB Primitive::bounds() const { return bounds_; }
 
 bool Primitive::blocks_all_light() const {
   if (no_shadow) return false;
-  if (!texture || !texture->pigment) return true;
-  const Pigment& p = *texture->pigment;
-  if (p.kind == Pigment::Kind::Solid) return p.color.filter == 0 && p.color.transmit == 0;
-  for (const auto& e : p.entries)
-    if (e->kind != Pigment::Kind::Solid || e->color.filter != 0 || e->color.transmit != 0) return false;
-  return true;
+  return !texture || texture->opaque();
 }
 
 }  // namespace pss

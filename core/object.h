@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/crossing.h"
-#include "core/material.h"
+#include "core/texture/texture.h"
 #include "core/shape.h"
 #include "core/transform.h"
 

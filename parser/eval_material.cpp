@@ -2,16 +2,24 @@
 // Each body starts from a given value (an identifier or the object's current one) and edits it.
 #include "parser/evaluator.h"
 #include "parser/grammar.h"
+#include "parser/pattern_registry.h"
 
 namespace pss {
 
 namespace {
 
-std::shared_ptr<const Pigment> solid(const Color& c) {
-  auto p = std::make_shared<Pigment>();
-  p->color = c;
-  return p;
-}
+std::shared_ptr<const Pigment> solid(const Color& c) { return Pigment::solid(c); }
+
+// The arguments of a pattern written without parameters.
+struct NoPatternArgs final : PatternArgs {
+  bool has(const std::string&) const override { return false; }
+  double number(const std::string&, double fallback) const override { return fallback; }
+  Vec3 vector(const std::string&, const Vec3& fallback) const override { return fallback; }
+  std::vector<double> numbers(const std::string&) const override { return {}; }
+  std::string word(const std::string&) const override { return {}; }
+  std::string resolve_path(const std::string& path) const override { return path; }
+  void warn(const std::string&) const override {}
+};
 
 }  // namespace
 
@@ -51,16 +59,18 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
       return;
     }
     if (it.word == "checker") {
+      const PatternEntry& checker = *find_pattern("checker");
       auto p = std::make_shared<Pigment>();
-      p->kind = Pigment::Kind::Checker;
-      p->entries = {solid(Color{RGB(0, 0, 1), 0, 0}), solid(Color{RGB(0, 1, 0), 0, 0})};
+      p->kind = Pigment::Kind::List;
+      p->pattern = Pattern(checker.factory(NoPatternArgs{}), {});
+      for (const auto& rgb : checker.default_list) p->list.push_back(solid(Color{RGB(rgb[0], rgb[1], rgb[2]), 0, 0}));
       for (size_t i = 0; i < it.body.size(); ++i) {
         const Item& entry = it.body[i];
         if (entry.kind == ItemKind::Block) {
-          p->entries[i] = eval_pigment(*entry.block, nullptr);
+          p->list[i] = eval_pigment(*entry.block, nullptr);
         } else {
           const Value v = eval(*entry.args[0]);
-          p->entries[i] = v.kind == ValueKind::Pigment ? v.pigment : solid(to_color(v, entry.loc));
+          p->list[i] = v.kind == ValueKind::Pigment ? v.pigment : solid(to_color(v, entry.loc));
         }
       }
       out = p;

@@ -19,16 +19,11 @@ const char* kind_name(ValueKind k) {
 }
 
 std::shared_ptr<const Pigment> transformed(const std::shared_ptr<const Pigment>& p, const Transform& t) {
-  auto out = std::make_shared<Pigment>(*p);
-  out->pattern_space = p->pattern_space.then(t);
-  for (auto& e : out->entries) e = transformed(e, t);
-  return out;
+  return p->transformed(t);
 }
 
 std::shared_ptr<const Texture> transformed(const std::shared_ptr<const Texture>& tex, const Transform& t) {
-  auto out = std::make_shared<Texture>(*tex);
-  if (out->pigment) out->pigment = transformed(out->pigment, t);
-  return out;
+  return tex->transformed(t);
 }
 
 }  // namespace pss

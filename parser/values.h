@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/light.h"
-#include "core/material.h"
+#include "core/texture/texture.h"
 #include "core/transform.h"
 #include "csg/combine.h"
 #include "parser/shape_registry.h"

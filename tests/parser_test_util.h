@@ -27,6 +27,14 @@ inline Scene load37(const std::string& body, const ParseOptions& opt = {}) {
   return load_scene_string(scene37(body), "t.pss", opt);
 }
 
+// A pigment's colour at a world point (a fresh thread context per call: tests only).
+inline Color pigment_at(const Pigment& p, const Vec3& world) {
+  ThreadContext ctx;
+  PatternPoint at;
+  at.p = world;
+  return p.eval(at, ctx);
+}
+
 inline Primitive& prim(const Scene& s, size_t i = 0) {
   REQUIRE(i < s.objects.size());
   auto* p = dynamic_cast<Primitive*>(s.objects[i].get());

@@ -23,7 +23,7 @@ object { O pigment { P } finish { F } interior { I } }
   REQUIRE(s.objects.size() == 3);
   CHECK(prim(s, 0).transform().point(Vec3::Zero()).isApprox(Vec3(2, 4, 6)));
   CHECK(prim(s, 0).texture->pigment->color.rgb.isApprox(RGB(1, 0, 0)));
-  CHECK(prim(s, 1).texture->pigment->kind == Pigment::Kind::Checker);
+  CHECK(prim(s, 1).texture->pigment->kind == Pigment::Kind::List);
   CHECK(prim(s, 1).texture->finish.phong == 0.5);
   CHECK(prim(s, 1).interior->ior == 1.5);
 }

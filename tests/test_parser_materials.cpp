@@ -49,21 +49,21 @@ plane { y, 0 pigment { checker rgb 1, rgb 0 scale 2 } }
 plane { y, 0 pigment { checker pigment { rgb <1, 0, 0> } pigment { checker rgb 1, rgb 0.5 scale 0.5 } } }
 )");
   const Pigment& p0 = *prim(s, 0).texture->pigment;
-  CHECK(p0.kind == Pigment::Kind::Checker);
-  CHECK(p0.eval(Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 1)));  // even: blue
-  CHECK(p0.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 1, 0)));  // odd: green
+  CHECK(p0.kind == Pigment::Kind::List);
+  CHECK(pigment_at(p0, Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 1)));  // even: blue
+  CHECK(pigment_at(p0, Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 1, 0)));  // odd: green
   const Pigment& p1 = *prim(s, 1).texture->pigment;
-  CHECK(p1.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 1, 1)));  // scaled: cell size 2
-  CHECK(p1.eval(Vec3(2.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 0)));
+  CHECK(pigment_at(p1, Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 1, 1)));  // scaled: cell size 2
+  CHECK(pigment_at(p1, Vec3(2.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 0)));
   const Pigment& p2 = *prim(s, 2).texture->pigment;
-  CHECK(p2.eval(Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 0, 0)));
-  CHECK(p2.eval(Vec3(1.25, 0.25, 0.25)).rgb.isApprox(RGB(1, 1, 1)));
-  CHECK(p2.eval(Vec3(1.75, 0.25, 0.25)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
+  CHECK(pigment_at(p2, Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 0, 0)));
+  CHECK(pigment_at(p2, Vec3(1.25, 0.25, 0.25)).rgb.isApprox(RGB(1, 1, 1)));
+  CHECK(pigment_at(p2, Vec3(1.75, 0.25, 0.25)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
   // A second rgb starts the second entry, commas or not (POV-Ray renders both colours).
   Scene t = load37("plane { y, 0 pigment { checker rgb 1 rgb 0.5 } }");
   const Pigment& p3 = *prim(t, 0).texture->pigment;
-  CHECK(p3.eval(Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 1, 1)));
-  CHECK(p3.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
+  CHECK(pigment_at(p3, Vec3(0.5, 0.5, 0.5)).rgb.isApprox(RGB(1, 1, 1)));
+  CHECK(pigment_at(p3, Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
 }
 
 TEST_CASE("parser textures: given before a transform they move, after they do not") {
@@ -73,11 +73,11 @@ sphere { 0, 1 translate <1, 0, 0> pigment { checker } }
 union { sphere { 0, 1 pigment { checker } } translate <1, 0, 0> }
 )");
   const Pigment& moved = *prim(s, 0).texture->pigment;
-  CHECK(moved.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 1)));
+  CHECK(pigment_at(moved, Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 1)));
   const Pigment& fixed = *prim(s, 1).texture->pigment;
-  CHECK(fixed.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 1, 0)));
+  CHECK(pigment_at(fixed, Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 1, 0)));
   const Pigment& in_csg = *child_prim(csg(s, 2), 0).texture->pigment;
-  CHECK(in_csg.eval(Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 1)));
+  CHECK(pigment_at(in_csg, Vec3(1.5, 0.5, 0.5)).rgb.isApprox(RGB(0, 0, 1)));
 }
 
 TEST_CASE("parser finishes") {

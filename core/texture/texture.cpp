@@ -1,0 +1,34 @@
+#include "core/texture/texture.h"
+
+#include <algorithm>
+
+namespace pss {
+
+bool Texture::opaque() const {
+  auto all_opaque = [](const auto& range, auto get) {
+    return std::all_of(range.begin(), range.end(), [&](const auto& e) { return get(e)->opaque(); });
+  };
+  switch (kind) {
+    case Kind::Plain:
+      return !pigment || pigment->opaque();
+    case Kind::Map:
+      return all_opaque(textures.entries, [](const auto& e) { return e.item; });
+    case Kind::List:
+      return all_opaque(list, [](const auto& e) { return e; });
+    case Kind::Layered:  // light passes only through a point where every layer lets it through
+      return std::any_of(list.begin(), list.end(), [](const auto& e) { return e->opaque(); });
+  }
+  return false;
+}
+
+std::shared_ptr<const Texture> Texture::transformed(const Transform& t) const {
+  auto out = std::make_shared<Texture>(*this);
+  if (pigment) out->pigment = pigment->transformed(t);
+  if (normal) out->normal = normal->transformed(t);
+  out->pattern.modifiers().space = pattern.modifiers().space.then(t);
+  for (auto& e : out->textures.entries) e.item = e.item->transformed(t);
+  for (auto& e : out->list) e = e->transformed(t);
+  return out;
+}
+
+}  // namespace pss
