@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Point sets from 10 thousand to 10 million points: load, normal estimation, setup and render
-# times, peak memory per point, and thread scaling from 1 to 2 threads.
+# Point sets from 10 thousand to 10 million points: setup (load, kd-tree, balls), normal
+# estimation and render times, peak memory per point, and thread scaling from 1 to 2 threads.
 #
 #   bash bench/scale.sh [--sizes "10000 100000 1000000 10000000"] [--kinds "bunny wavy"]
 #                       [--size WxH] [--out FILE] [--plots DIR]
@@ -63,20 +63,20 @@ PY
 }
 
 table=$work/table
-printf "%-6s %9s %8s %8s %9s %9s %9s %8s %9s %9s %8s\n" kind points load_s normals_s setup_s render1_s render2_s speedup wall2_s peak_MiB B/point > "$table"
+printf "%-6s %9s %9s %9s %9s %9s %8s %9s %9s %8s\n" kind points setup_s normals_s render1_s render2_s speedup wall2_s peak_MiB B/point > "$table"
 for kind in $kinds; do
   for n in $sizes; do
     "$build/bench_make_cloud" "$kind" "$n" "$work/cloud.ply" bench/data/bunny_mesh.ply
     write_scene "$kind" file
-    read -r parse1 setup1 _ render1 _ _ <<< "$(render 1)"
-    read -r parse2 setup2 _ render2 wall2 peak <<< "$(render 2)"
+    read -r _ _ _ render1 _ _ <<< "$(render 1)"
+    read -r _ setup2 _ render2 wall2 peak <<< "$(render 2)"
     write_scene "$kind" estimate
     read -r _ setup_est _ _ _ _ <<< "$(render 2)"
-    # parse includes loading the file; shape setup the kd-tree, ball hierarchy (and, with
+    # Shape setup is reading the file, the kd-tree and the ball hierarchy (and, with
     # `normals estimate`, the estimation: its cost is the difference).
-    awk -v k="$kind" -v n="$n" -v load="$parse2" -v s="$setup2" -v se="$setup_est" -v r1="$render1" \
+    awk -v k="$kind" -v n="$n" -v s="$setup2" -v se="$setup_est" -v r1="$render1" \
         -v r2="$render2" -v w="$wall2" -v m="$peak" 'BEGIN {
-      printf "%-6s %9d %8.2f %8.2f %9.2f %9.2f %9.2f %8.2f %9.2f %9.0f %8.0f\n", k, n, load, se - s, s, r1, r2,
+      printf "%-6s %9d %9.2f %9.2f %9.2f %9.2f %8.2f %9.2f %9.0f %8.0f\n", k, n, s, se - s, r1, r2,
              (r2 > 0 ? r1 / r2 : 0), w, m, m * 1048576 / n }' >> "$table"
     rm -f "$work/cloud.ply"
   done
@@ -102,10 +102,10 @@ set xlabel 'points'
 set ylabel 'seconds'
 set title 'pssray: time against points (${width}x${height}, 2 threads)'
 set key left top
-plot $(plot_lines 3 load), $(plot_lines 5 setup), $(plot_lines 7 render)
+plot $(plot_lines 3 setup), $(plot_lines 4 'normal estimation'), $(plot_lines 6 render)
 set output '$plots/perf_threads.png'
 set title 'pssray: render time on 1 and 2 threads'
-plot $(plot_lines 6 '1 thread'), $(plot_lines 7 '2 threads')
+plot $(plot_lines 5 '1 thread'), $(plot_lines 6 '2 threads')
 GP
   echo "plots: $plots/perf_points.png $plots/perf_threads.png"
 fi
