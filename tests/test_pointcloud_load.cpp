@@ -200,3 +200,19 @@ TEST_CASE("pointcloud load: the sample data") {
   CHECK(scan.points.size() == 40256);
   CHECK_FALSE(scan.has_normals());
 }
+
+// Integer and float properties, after another element: the direct binary reader when that
+// element has fixed-size records (camera), PCL's when it has lists (face).
+TEST_CASE("pointcloud load: binary PLY vertices of integer types after another element") {
+  for (const char* name : {"types_after_camera.ply", "types_after_face.ply"}) {
+    CAPTURE(name);
+    const PointCloud c = load_clean(name);
+    REQUIRE(c.points.size() == 12);
+    REQUIRE(c.has_normals());
+    CHECK(c.points[0] == Vec3(-3, 0, 0));
+    CHECK(c.points[3] == Vec3(0, 300000, 1.5));
+    CHECK(c.normals[1] == Vec3(1, 0, 0));
+    CHECK(c.normals[2] == Vec3(0, -1, 0));
+    CHECK(c.points[11] == Vec3(8, 1100000, 5.5));
+  }
+}

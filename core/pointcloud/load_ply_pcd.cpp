@@ -21,6 +21,7 @@
 
 #include "core/pointcloud/loaders.h"
 #include "core/pointcloud/pcd_header.h"
+#include "core/pointcloud/ply_binary.h"
 #include "core/pointcloud/ply_header.h"
 
 namespace pss::detail {
@@ -142,6 +143,7 @@ PointCloud read_ply(const std::string& path) {
   if (const std::string truncation = describe_ply_truncation(path, header); !truncation.empty())
     throw PointCloudError(path + ": " + truncation);
   if (vertex->count == 0) return {};
+  if (PointCloud direct; read_ply_binary_vertices(path, header, direct)) return direct;
   QuietPcl quiet;
   pcl::PCLPointCloud2 blob;
   pcl::PLYReader reader;

@@ -128,6 +128,7 @@ class PlyHeaderParser {
     if (version != "1.0") fail("unsupported PLY version '" + version + "' (expected 1.0)");
     have_format_ = true;
     header_.ascii = format == "ascii";
+    header_.big_endian = format == "binary_big_endian";
   }
 
   void element(std::istringstream& words) {
@@ -237,6 +238,8 @@ std::size_t count_content_lines(const std::string& path, std::size_t offset, std
   }
   return lines + content;  // a last line without its newline
 }
+
+std::size_t ply_scalar_bytes(const std::string& type) { return type_bytes(type); }
 
 const PlyElement* PlyHeader::vertex() const {
   for (const auto& e : elements)

@@ -32,11 +32,15 @@ struct PlyElement {
 
 struct PlyHeader {
   bool ascii = true;
+  bool big_endian = false;  // binary_big_endian
   std::size_t header_bytes = 0;  // offset of the body
   std::vector<PlyElement> elements;
 
   const PlyElement* vertex() const;
 };
+
+// Bytes of a PLY scalar type (both spellings: uchar / uint8, ...); 0 for anything else.
+std::size_t ply_scalar_bytes(const std::string& type);
 
 // Parses and validates the header; throws PointCloudError "path:line: ..." (or "path: ..." for
 // what concerns the whole header) when the file is not PLY or its header is refused (above).
