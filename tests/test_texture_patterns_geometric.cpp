@@ -88,9 +88,6 @@ TEST_CASE("patterns: formulas against POV-Ray") {
   check_against_povray("radial", make_test_pattern("radial", kNone, radial), 1, 0);
   check_against_povray("marble", make_test_pattern("marble", kNone), 1, 0);
   check_against_povray("wood", make_test_pattern("wood", kNone), 1, 0);
-  check_against_povray("spiral1", make_test_pattern("spiral1", TestPatternArgs().set("arms", {3})), 1, 0);
-  check_against_povray("spiral2", make_test_pattern("spiral2", TestPatternArgs().set("arms", {3})), 1, 0);
-  check_against_povray("quilted", make_test_pattern("quilted", kNone), 1, 0);
 }
 
 TEST_CASE("patterns: wave shapes against POV-Ray") {

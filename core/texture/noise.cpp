@@ -84,13 +84,13 @@ double raw(const Vec3& p, bool improved) {
   return lerp(w, lerp(v, x00, x10), lerp(v, x01, x11));
 }
 
-// Gains from raw noise to POV-Ray's spread, measured on bozo over a 64x64 plane (the
-// standard deviation of the 8-bit values: generator 1 about 67 after clipping, 2 about 33,
-// 3 about 37; see docs/patterns figures in the report of issue 8).
-constexpr double kGainClassicClipped = 2.6;  // generator 1: clipped to [0,1]
-constexpr double kGainClassic = 1.25;        // generator 2: stays inside [0,1]
-constexpr double kGainImproved = 0.62;       // generator 3
-constexpr double kGainVector = 2.0;          // dnoise components
+// Gains from raw noise to POV-Ray's spread, fitted to bozo on the reference plane
+// (tests/test_texture_patterns_noise.cpp): standard deviation of the 8-bit values, POV-Ray
+// against ours, generator 1 61.6 / 65.3 (clipped), 2 31.3 / 31.7, 3 30.4 / 30.2.
+constexpr double kGainClassicClipped = 1.5;  // generator 1: clipped to [0,1]
+constexpr double kGainClassic = 0.7;         // generator 2: stays inside [0,1]
+constexpr double kGainImproved = 0.55;       // generator 3
+constexpr double kGainVector = 1.0;          // dnoise components
 
 // Decorrelates the three components of dnoise() (any fixed, far apart offsets do).
 const Vec3 kOffsetY(31.416, -47.853, 12.917);

@@ -42,7 +42,7 @@ class Square final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     const int ix = imod(cell_of(p.x()), 2), iz = imod(cell_of(p.z()), 2);
-    return double(iz == 0 ? ix : 3 - ix);
+    return double(iz == 0 ? 3 * ix : 1 + ix);
   }
   int list_size() const override { return 4; }
 };
@@ -66,20 +66,20 @@ class Triangular final : public PatternFunction {
   int list_size() const override { return 6; }
 };
 
-// brick: bricks of brick_size (mortar included) in rows along y, every other row shifted by
-// half a brick in x and z; mortar of the given thickness on the cell faces.
+// brick: bricks of brick_size (mortar included) in rows along y, rows shifted by half a brick
+// in x and z alternately; mortar of the given thickness on one side of each cell.
 class Brick final : public PatternFunction {
  public:
   Brick(const Vec3& size, double mortar) : size_(size), mortar_(mortar) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
+    // Measured: the mortar lies on the upper side of each cell in x, y and z; odd rows are
+    // shifted half a brick in x, even rows half a brick in z.
     const double row = std::floor(p.y() / size_.y());
     const bool odd = mod(row, 2) == 1;
     const double x = mod(p.x() + (odd ? size_.x() / 2 : 0), size_.x());
     const double y = mod(p.y(), size_.y());
-    const double z = mod(p.z() + (odd ? size_.z() / 2 : 0), size_.z());
-    const double hm = mortar_ / 2;
-    const bool in_mortar = x < hm || x >= size_.x() - hm || y < hm || y >= size_.y() - hm || z < hm ||
-                           z >= size_.z() - hm;
+    const double z = mod(p.z() + (odd ? 0 : size_.z() / 2), size_.z());
+    const bool in_mortar = x >= size_.x() - mortar_ || y >= size_.y() - mortar_ || z >= size_.z() - mortar_;
     return in_mortar ? 0 : 1;
   }
   int list_size() const override { return 2; }

@@ -1,0 +1,81 @@
+// The noise patterns cannot match POV-Ray pixel for pixel (POV-Ray's noise tables are its
+// own): they are gated on the statistics of their values over POV-Ray's 64x64 render of the
+// same plane (tests/reference/patterns): mean and spread in levels, and the histogram
+// distance (half the L1 distance of 16-bin histograms). Gates: measured plus about 4 levels
+// and 0.05 (figures in the case messages).
+#include <doctest/doctest.h>
+
+#include "core/texture/noise.h"
+#include "core/thread_context.h"
+#include "tests/texture_pattern_support.h"
+
+using namespace pss;
+using namespace pss::test;
+
+namespace {
+
+PatternModifiers generator(int g) {
+  PatternModifiers m;
+  m.noise_generator = g;
+  return m;
+}
+
+const TestPatternArgs kNone;
+
+}  // namespace
+
+TEST_CASE("patterns: noise ranges") {
+  Turbulence t;
+  for (int g = 1; g <= 3; ++g) {
+    double lo = 1, hi = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const Vec3 p(i * 0.0731, i * 0.0417 - 300, std::sin(i * 0.3) * 40);
+      const double n = noise::noise(p, g);
+      lo = std::min(lo, n), hi = std::max(hi, n);
+      CHECK_MESSAGE(noise::dnoise(p, g).cwiseAbs().maxCoeff() <= 2.5, "dnoise out of range");
+    }
+    CHECK(lo >= 0);
+    CHECK(hi <= 1);
+    CHECK(hi - lo > 0.5);  // not flat
+  }
+  // Far coordinates keep working (no overflow in the lattice index).
+  CHECK(std::isfinite(noise::noise(Vec3(1e15, -3e17, 7e12), 2)));
+  CHECK(noise::turbulate(Vec3(1, 2, 3), t, 2) == Vec3(1, 2, 3));  // no amount: no motion
+}
+
+TEST_CASE("patterns: noise generators against POV-Ray's statistics") {
+  check_stats_against_povray("bozo", make_test_pattern("bozo", kNone), 10, 4, 0.15);
+  check_stats_against_povray("bozo_1", make_test_pattern("bozo", kNone, generator(1)), 22, 8, 0.17);
+  check_stats_against_povray("bozo_3", make_test_pattern("bozo", kNone, generator(3)), 5, 4, 0.11);
+  PatternModifiers turb;
+  turb.turbulence.amount = Vec3::Constant(0.6);
+  check_stats_against_povray("bozo_turb", make_test_pattern("bozo", kNone, turb), 9, 6, 0.13);
+}
+
+TEST_CASE("patterns: noise patterns against POV-Ray's statistics") {
+  PatternModifiers s2;
+  s2.space = scaled(2);
+  check_stats_against_povray("granite", make_test_pattern("granite", kNone, s2), 12, 6, 0.15);
+  check_stats_against_povray("dents", make_test_pattern("dents", kNone), 8, 8, 0.13);
+  check_stats_against_povray("wrinkles", make_test_pattern("wrinkles", kNone), 5, 4, 0.12);
+  check_stats_against_povray("agate", make_test_pattern("agate", kNone), 6, 4, 0.09);
+  PatternModifiers marble;
+  marble.turbulence.amount = Vec3::Constant(0.8);
+  check_stats_against_povray("marble_turb", make_test_pattern("marble", kNone, marble), 10, 5, 0.09);
+  PatternModifiers wood;
+  wood.turbulence.amount = Vec3::Constant(0.1);
+  wood.space = scaled(0.5);
+  check_stats_against_povray("wood_turb", make_test_pattern("wood", kNone, wood), 7, 4, 0.09);
+  check_stats_against_povray("crackle", make_test_pattern("crackle", kNone), 8, 12, 0.12);
+  check_stats_against_povray("crackle_form", make_test_pattern("crackle", TestPatternArgs().set("form", {1, 0, 0})),
+                             24, 4, 0.22);
+  check_stats_against_povray("crackle_solid", make_test_pattern("crackle", TestPatternArgs().set("solid", {1})), 12,
+                             8, 0.54);
+  PatternModifiers cells;
+  cells.space = scaled(0.25);
+  check_stats_against_povray("cells", make_test_pattern("cells", kNone, cells), 8, 6, 0.18);
+  PatternModifiers half;
+  half.space = scaled(0.5);
+  check_stats_against_povray("ripples", make_test_pattern("ripples", kNone, half), 4, 8, 0.15);
+  check_stats_against_povray("waves", make_test_pattern("waves", kNone, half), 13, 6, 0.21);
+}
