@@ -35,8 +35,9 @@ double cell_random(double a, double b, double c, int k) {
   return double(h >> 11) / double(1ull << 53);
 }
 
-// warp { black_hole <c>, r ... }: points inside the sphere pulled toward its centre (pushed
-// away with inverse) by (1 - d/r)^falloff * strength of their distance d, at most d.
+// warp { black_hole <c>, r ... }: the pattern inside the sphere drawn toward its centre, so
+// the lookup point moves away from the centre (toward it with inverse) by
+// (1 - d/r)^falloff * strength of its distance d, at most d (measured: pixel-exact).
 Vec3 black_hole_warp(const Warp& w, const Vec3& p) {
   Vec3 c = w.center;
   for (int k = 0; k < 3; ++k)
@@ -50,54 +51,62 @@ Vec3 black_hole_warp(const Warp& w, const Vec3& p) {
   if (len >= w.radius || len == 0 || w.radius <= 0) return p;
   const double closeness = 1 - len / w.radius;
   const double force = std::min(std::pow(closeness, w.falloff) * w.strength, 1.0);
-  return w.inverse ? Vec3(p + d * force) : Vec3(p - d * force);
+  return w.inverse ? Vec3(p - d * force) : Vec3(p + d * force);
 }
-
-// The axis frame of a mapping warp: `axis` the orientation, (a, b) the plane across it. For
-// the default orientation z the frame is x, y, z itself.
-struct Frame {
-  Vec3 a, b, axis;
-  explicit Frame(const Vec3& orientation) {
-    axis = orientation.norm() > 0 ? orientation.normalized() : Vec3(0, 0, 1);
-    const Vec3 ref = std::fabs(axis.y()) < 0.999 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
-    a = ref.cross(axis).normalized();
-    b = axis.cross(a);
-  }
-};
 
 double fraction_turn(double y, double x) {
   double u = std::atan2(y, x) / (2 * kPi);
   return u < 0 ? u + 1 : u;
 }
 
-Vec3 mapping_warp(const Warp& w, const Vec3& p) {
-  const Frame f(w.orientation);
-  const double x = p.dot(f.a), y = p.dot(f.b), h = p.dot(f.axis);
+// The mapping warps, measured against POV-Ray 3.7 (tests/test_texture_patterns_warps.cpp):
+// each maps around the y axis, u = atan2(z, x) / 2 pi in [0,1):
+//   cylindrical (u r^e, y, r)          r the distance from the y axis
+//   spherical   (u r^e, v r^e, r)      v = asin(y / r) / pi + 1/2, r the distance from 0
+//   toroidal    (u r^e, v r^e, r)      v = atan2(y, ring) / 2 pi + 1/2, ring the distance
+//                                      from the y axis minus major_radius, r = |(ring, y)|
+// with e = dist_exp, and the result turned from the default orientation z to the one given
+// (orientation y sends (a, b, c) to (a, -c, b), orientation x to (c, b, -a): a turn about y
+// by the orientation's azimuth, then about x by its elevation).
+Vec3 base_mapping(const Warp& w, const Vec3& p) {
+  const double u = fraction_turn(p.z(), p.x());
+  const double axial = std::hypot(p.x(), p.z());
   switch (w.kind) {
-    case Warp::Kind::Cylindrical: {
-      const double r = std::hypot(x, y);
-      return Vec3(fraction_turn(y, x), h, std::pow(r, w.dist_exp));
-    }
+    case Warp::Kind::Cylindrical: return Vec3(u * std::pow(axial, w.dist_exp), p.y(), axial);
     case Warp::Kind::Spherical: {
       const double r = p.norm();
-      const double v = r > 0 ? std::acos(std::clamp(h / r, -1.0, 1.0)) / kPi : 0;
-      return Vec3(fraction_turn(y, x), v, std::pow(r, w.dist_exp));
+      const double v = r > 0 ? std::asin(std::clamp(p.y() / r, -1.0, 1.0)) / kPi + 0.5 : 0.5;
+      const double k = std::pow(r, w.dist_exp);
+      return Vec3(u * k, v * k, r);
     }
     case Warp::Kind::Toroidal: {
-      const double ring = std::hypot(x, y) - w.major_radius;
-      const double r = std::hypot(ring, h);
-      return Vec3(fraction_turn(y, x), fraction_turn(h, ring), std::pow(r, w.dist_exp));
+      const double ring = axial - w.major_radius;
+      const double r = std::hypot(ring, p.y());
+      const double v = std::atan2(p.y(), ring) / (2 * kPi) + 0.5;
+      const double k = std::pow(r, w.dist_exp);
+      return Vec3(u * k, v * k, r);
     }
     default: break;
   }
   return p;
 }
 
+Vec3 mapping_warp(const Warp& w, const Vec3& p) {
+  const Vec3 m = base_mapping(w, p);
+  const Vec3 o = w.orientation.norm() > 0 ? w.orientation.normalized() : Vec3(0, 0, 1);
+  const double azimuth = std::atan2(o.x(), o.z()), elevation = std::asin(std::clamp(o.y(), -1.0, 1.0));
+  const double ca = std::cos(azimuth), sa = std::sin(azimuth), ce = std::cos(elevation), se = std::sin(elevation);
+  const Vec3 a(ca * m.x() + sa * m.z(), m.y(), -sa * m.x() + ca * m.z());  // about y
+  return Vec3(a.x(), ce * a.y() - se * a.z(), se * a.y() + ce * a.z());    // about x
+}
+
 // warp { planar <n>, d }: the pattern of the plane with normal n at distance d, extruded
-// along z.
+// along z (measured for n = z; other normals: the plane's own axes).
 Vec3 planar_warp(const Warp& w, const Vec3& p) {
-  const Frame f(w.orientation);
-  return f.a * p.x() + f.b * p.y() + f.axis * w.plane_distance;
+  const Vec3 n = w.orientation.norm() > 0 ? w.orientation.normalized() : Vec3(0, 0, 1);
+  const Vec3 ref = std::fabs(n.y()) < 0.999 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
+  const Vec3 a = ref.cross(n).normalized(), b = n.cross(a);
+  return a * p.x() + b * p.y() + n * w.plane_distance;
 }
 
 }  // namespace
