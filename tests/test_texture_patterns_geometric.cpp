@@ -88,6 +88,7 @@ TEST_CASE("patterns: formulas against POV-Ray") {
   check_against_povray("radial", make_test_pattern("radial", kNone, radial), 1, 0);
   check_against_povray("marble", make_test_pattern("marble", kNone), 1, 0);
   check_against_povray("wood", make_test_pattern("wood", kNone), 1, 0);
+  check_against_povray("spiral1", make_test_pattern("spiral1", TestPatternArgs().set("arms", {3})), 1, 0);
 }
 
 TEST_CASE("patterns: wave shapes against POV-Ray") {

@@ -10,6 +10,10 @@
 namespace pss {
 namespace {
 
+// facets' tilt per unit of bump amount, fitted to the spread of POV-Ray's lit-plane render
+// (tests/test_texture_patterns_normals.cpp).
+constexpr double kFacetsGain = 1.54;
+
 struct Nearest {
   double d[3] = {kInfinity, kInfinity, kInfinity};
   Vec3 point = Vec3::Zero();  // the closest feature point
@@ -83,7 +87,7 @@ class Facets final : public PatternFunction {
     const Vec3 c = near.point;
     const int64_t i = cell_of(c.x()), j = cell_of(c.y()), k = cell_of(c.z());
     const Vec3 tilt(cell_random(i, j, k, 4) - 0.5, cell_random(i, j, k, 5) - 0.5, cell_random(i, j, k, 6) - 0.5);
-    const Vec3 out = n + 2 * amount * m.space.normal(tilt);
+    const Vec3 out = n + kFacetsGain * amount * m.space.normal(tilt);
     if (out.squaredNorm() > 0) n = out.normalized();
     return true;
   }

@@ -41,17 +41,18 @@ class Wood final : public PatternFunction {
   WaveType default_wave() const override { return WaveType::Triangle; }
 };
 
-// spiral1: arms winding around z like a screw thread; spiral2: two sets of arms winding in
-// opposite directions (the product of both windings' triangle waves).
+// spiral1: arms winding around z like a screw thread, the band at z + r + arms * angle / 2 pi
+// (measured pixel-exact, angle = atan2(y, x), a quarter-turn offset). spiral2 (two sets of
+// arms winding in opposite directions) is not matched yet: it keeps the opposite winding.
 class Spiral final : public PatternFunction {
  public:
   Spiral(double arms, bool crossed) : arms_(arms), crossed_(crossed) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    const double turn = arms_ * std::atan2(-p.x(), p.y()) / (2 * kPi);
+    const double turn = arms_ * std::atan2(p.y(), p.x()) / (2 * kPi);
     const double r = std::hypot(p.x(), p.y());
     const double t = band_turbulence(p, m);
-    if (!crossed_) return frac(p.z() + turn - r + t);
-    return frac(p.z() + turn + r + t);
+    if (!crossed_) return frac(p.z() + r + turn + 0.75 + t);
+    return frac(p.z() + r - turn + 0.75 + t);
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }

@@ -10,6 +10,10 @@ namespace pss {
 namespace {
 
 constexpr int kWaveCentres = 10;
+// Normal tilt per unit of bump amount, fitted to the spread of POV-Ray's lit-plane renders
+// (tests/test_texture_patterns_normals.cpp).
+constexpr double kRipplesGain = 0.59;
+constexpr double kWavesGain = 4.3;
 
 const std::array<Vec3, kWaveCentres>& wave_centres() {
   static const std::array<Vec3, kWaveCentres> c = [] {
@@ -44,7 +48,7 @@ class Ripples final : public PatternFunction {
       const double slope = waves_ ? -std::sin(phase) / (1 + d) : std::cos(phase);
       g += r / d * slope;
     }
-    const Vec3 out = n + amount * m.space.normal(g / kWaveCentres);
+    const Vec3 out = n + amount * (waves_ ? kWavesGain : kRipplesGain) * m.space.normal(g / kWaveCentres);
     if (out.squaredNorm() > 0) n = out.normalized();
     return true;
   }

@@ -1,0 +1,59 @@
+// The patterns that perturb normals by a formula of their own (bumps, dents, wrinkles,
+// ripples, waves, facets) against POV-Ray's renders of a lit plane (normal_cases.txt in
+// tests/reference/patterns: level = 255 * n . normalize(<1, 0, -1>), 180.3 unperturbed). The
+// noise is our own, so the gates are on the statistics of the level: mean and spread in
+// levels, measured plus about 4 (figures in the case messages).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/thread_context.h"
+#include "tests/texture_pattern_support.h"
+
+using namespace pss;
+using namespace pss::test;
+
+namespace {
+
+std::vector<double> lit_plane(const Pattern& p, double amount) {
+  ThreadContext ctx;
+  const Vec3 light = Vec3(1, 0, -1).normalized();
+  std::vector<double> v;
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i) {
+      PatternPoint at;
+      at.p = reference_pixel_point(i, j);
+      at.normal = Vec3(0, 0, -1);
+      Vec3 n = at.normal;
+      REQUIRE(p.function()->perturb_normal(p.pattern_point(at, ctx), p.modifiers(), amount, n, ctx));
+      v.push_back(std::max(0.0, n.dot(light)));
+    }
+  return v;
+}
+
+void check_normal(const std::string& name, const Pattern& p, double amount, double max_mean_diff, double max_sd_diff) {
+  const ValueStats ours = value_stats(lit_plane(p, amount));
+  const ValueStats pov = value_stats(read_reference(name));
+  MESSAGE(name << ": mean " << ours.mean << " vs " << pov.mean << ", sd " << ours.sd << " vs " << pov.sd);
+  CHECK_MESSAGE(std::fabs(ours.mean - pov.mean) <= max_mean_diff, name << " mean");
+  CHECK_MESSAGE(std::fabs(ours.sd - pov.sd) <= max_sd_diff, name << " spread");
+}
+
+PatternModifiers scaled_mods(double s) {
+  PatternModifiers m;
+  m.space = scaled(s);
+  return m;
+}
+
+const TestPatternArgs kNone;
+
+}  // namespace
+
+TEST_CASE("patterns: normal perturbations against POV-Ray's statistics") {
+  check_normal("normal_bumps", make_test_pattern("bumps", kNone), 0.5, 10, 4);
+  check_normal("normal_dents", make_test_pattern("dents", kNone), 0.8, 5, 4);
+  check_normal("normal_wrinkles", make_test_pattern("wrinkles", kNone), 0.5, 8, 5);
+  check_normal("normal_ripples", make_test_pattern("ripples", kNone, scaled_mods(0.5)), 0.5, 4, 4);
+  check_normal("normal_waves", make_test_pattern("waves", kNone, scaled_mods(0.5)), 0.5, 6, 7);
+  check_normal("normal_facets", make_test_pattern("facets", TestPatternArgs().set("coords", {0.5})), 0.3, 9, 4);
+}
