@@ -20,6 +20,7 @@ TEST_CASE("patterns: list patterns against POV-Ray") {
   const Transform xz = rotated(Vec3(-90, 0, 0)).then(scaled(0.5));
   check_against_povray("hexagon", make_test_pattern("hexagon", kNone, with_space(xz)), 1, 0);
   check_against_povray("square", make_test_pattern("square", kNone, with_space(xz)), 1, 0);
+  check_against_povray("triangular", make_test_pattern("triangular", kNone, with_space(xz)), 1, 0);
   check_against_povray("brick", make_test_pattern("brick", kNone, with_space(scaled(0.1))), 1, 0);
 }
 

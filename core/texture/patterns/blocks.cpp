@@ -47,21 +47,24 @@ class Square final : public PatternFunction {
   int list_size() const override { return 4; }
 };
 
-// triangular: unit-side equilateral triangles, six around each vertex, entry by position
-// around the vertex.
+// triangular: unit-side equilateral triangles with edges parallel to x, in rows along z,
+// odd rows shifted half a side; six entries around each vertex (the entry of each triangle
+// measured from POV-Ray's render, by row parity and position in the row).
 class Triangular final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
+    static constexpr int kEntry[2][6] = {{0, 3, 4, 5, 2, 1}, {2, 1, 0, 3, 4, 5}};
     const double h = std::sqrt(3.0) / 2;
     const int64_t row = cell_of(p.z() / h);
     const double zr = p.z() / h - double(row);  // 0..1 within the row
-    const double xs = p.x() - (row & 1 ? 0.5 : 0.0);
+    const int odd = imod(row, 2);
+    const double xs = p.x() - (odd ? 0.5 : 0.0);
     const int64_t col = cell_of(xs);
     const double xr = xs - double(col);
-    // In each unit cell of the row an upward triangle and a downward one.
+    // In each unit of the row an upward triangle and halves of two downward ones.
     const bool up = zr <= 1 - 2 * std::fabs(xr - 0.5);
-    int64_t t = 2 * col + (up ? 0 : (xr < 0.5 ? -1 : 1));
-    return double(imod(t + 3 * (row & 1), 6));
+    const int64_t t = 2 * col + (up ? 0 : (xr < 0.5 ? -1 : 1));
+    return double(kEntry[odd][imod(t, 6)]);
   }
   int list_size() const override { return 6; }
 };
