@@ -39,6 +39,11 @@ TEST_CASE("patterns: fractals against POV-Ray") {
                                                        .set("interior", {1, 1})
                                                        .set("exterior", {1, 1})),
                        1, 0);
+  TestPatternArgs magnet;
+  magnet.set("type", {1}).set("first", {20}).set_word("form", "mandel");
+  check_against_povray("magnet1",
+                       make_test_pattern("magnet", magnet, with_space(scaled(0.7).then(translated(Vec3(1.3, 0, 0))))),
+                       1, 0);
 }
 
 TEST_CASE("patterns: parameter errors") {

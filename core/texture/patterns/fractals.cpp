@@ -12,6 +12,12 @@ using Complex = std::complex<double>;
 
 enum class Formula { Power, Magnet1, Magnet2 };
 
+// The magnet formulas also leave the loop where the orbit has settled on their fixed point 1
+// (measured: |z - 1| between 0.0046 and 0.011 at the iteration POV-Ray stops; 0.01 taken).
+// Their escape: |z|^2 > 1e4 (measured; 4, 100 and 1e8 each miss about 140 of 4096 pixels).
+constexpr double kMagnetConverged = 1e-4;  // |z - 1|^2
+constexpr double kMagnetBailout = 1e4;     // |z|^2
+
 struct Colouring {
   int type;
   double factor;
@@ -67,11 +73,12 @@ class Fractal final : public PatternFunction {
     Complex z = julia_ ? pt : (f_ == Formula::Power ? pt : Complex(0, 0));
     const Complex c = julia_ ? c_ : pt;
     double min_abs = std::abs(z);
-    const double bailout = f_ == Formula::Power ? 4.0 : 1e4;
     for (int i = 0; i < max_; ++i) {
       z = step(f_, z, c, exponent_);
       const double n2 = std::norm(z);
-      if (!(n2 <= bailout)) return std::clamp(colour(out_, true, i, max_, z, min_abs), 0.0, 1.0);
+      const double bailout = f_ == Formula::Power ? 4.0 : kMagnetBailout;
+      if (!(n2 <= bailout) || (f_ != Formula::Power && std::norm(z - 1.0) < kMagnetConverged))
+        return std::clamp(colour(out_, true, i, max_, z, min_abs), 0.0, 1.0);
       min_abs = std::min(min_abs, std::sqrt(n2));
     }
     return std::clamp(colour(in_, false, max_, max_, z, min_abs), 0.0, 1.0);
