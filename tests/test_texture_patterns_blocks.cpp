@@ -44,6 +44,16 @@ TEST_CASE("patterns: fractals against POV-Ray") {
   check_against_povray("magnet1",
                        make_test_pattern("magnet", magnet, with_space(scaled(0.7).then(translated(Vec3(1.3, 0, 0))))),
                        1, 0);
+  TestPatternArgs magnet2;
+  magnet2.set("type", {2}).set("first", {0.3, 0.2}).set("second", {20}).set_word("form", "julia");
+  check_against_povray("magnet2_julia", make_test_pattern("magnet", magnet2, with_space(scaled(0.7))), 1, 0);
+  check_against_povray("julia_types",
+                       make_test_pattern("julia", TestPatternArgs()
+                                                      .set("complex", {-0.7, 0.3})
+                                                      .set("iterations", {40})
+                                                      .set("interior", {2, 1})
+                                                      .set("exterior", {7, 5})),
+                       1, 0);
 }
 
 TEST_CASE("patterns: parameter errors") {

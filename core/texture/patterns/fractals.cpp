@@ -46,7 +46,8 @@ Complex step(Formula f, Complex z, Complex c, int exponent) {
 }
 
 // Types 2..6 read the last orbit point; 1 is the escape count (exterior) or the smallest
-// |z| of the orbit (interior).
+// |z| of the orbit (interior). Values outside [0,1] are left to Pattern, which wraps them
+// (measured: interior 2 at a real part of -0.283 reads 0.717).
 double colour(const Colouring& col, bool exterior, int iterations, int max_iter, Complex last, double min_abs) {
   switch (col.type) {
     case 0: return col.factor;
@@ -78,10 +79,10 @@ class Fractal final : public PatternFunction {
       const double n2 = std::norm(z);
       const double bailout = f_ == Formula::Power ? 4.0 : kMagnetBailout;
       if (!(n2 <= bailout) || (f_ != Formula::Power && std::norm(z - 1.0) < kMagnetConverged))
-        return std::clamp(colour(out_, true, i, max_, z, min_abs), 0.0, 1.0);
+        return colour(out_, true, i, max_, z, min_abs);
       min_abs = std::min(min_abs, std::sqrt(n2));
     }
-    return std::clamp(colour(in_, false, max_, max_, z, min_abs), 0.0, 1.0);
+    return colour(in_, false, max_, max_, z, min_abs);
   }
 
  private:
