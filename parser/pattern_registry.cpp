@@ -58,9 +58,10 @@ const std::vector<PatternEntry>& all_patterns() {
       {"ripples", {}, {}, &make_ripples},
       {"waves", {}, {}, &make_waves},
       {"quilted", {}, {{"control0", P::Expr}, {"control1", P::Expr}}, &make_quilted},
-      // Of the surface: slope <direction> [, lo, hi] [altitude <a>]; aoi.
+      // Of the surface: slope { <direction> [, lo, hi] [altitude <a> [, lo, hi]] } (the braces
+      // and altitude's three values need the parser: numbers("altitude") = {ax, ay, az[, lo, hi]}); aoi.
       {"slope", {{"direction", P::Expr}, {"lo_slope", P::Expr, true}, {"hi_slope", P::Expr, true}},
-       {{"altitude", P::Expr}, {"altitude_range", P::Exprs2}}, &make_slope},
+       {{"altitude", P::Expr}}, &make_slope},
       {"aoi", {}, {}, &make_aoi},
       // density_file df3 "file" [interpolate N]: `file` is a string, read with word().
       {"density_file", {{"format", P::Word}, {"file", P::Expr}}, {{"interpolate", P::Expr}}, &make_density_file},

@@ -7,6 +7,7 @@
 # Each case of cases.txt: name, then the pigment body (pattern and modifiers; a continuous
 # pattern gets the grey map [0 rgb 0] [1 rgb 1]; list patterns write their grey entries).
 # Each case of normal_cases.txt: name, then the normal body, on a white plane lit obliquely.
+# Each case of sphere_cases.txt: name, then the pigment body, on a sphere of radius 2.
 # Needs Debian's povray 3.7. Usage: tests/reference/patterns/make_pattern_references.sh
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -25,6 +26,12 @@ render() {
 camera { orthographic location <0, 0, -1> direction z right 4*x up 4*y }
 light_source { <1000, 0, -1000> rgb 1 parallel point_at <0, 0, 0> }
 plane { -z, 0 texture { pigment { rgb 1 } normal { $body } finish { ambient 0 diffuse 1 } } }
+POV
+  elif [ "$kind" = sphere ]; then
+    # A sphere of radius 2 at the origin filling the view: the normal-dependent patterns.
+    cat >"$tmp/$name.pov" <<POV
+camera { orthographic location <0, 0, -3> direction z right 4*x up 4*y }
+sphere { 0, 2 texture { pigment { $body } finish { ambient 1 diffuse 0 } } }
 POV
   else
     cat >"$tmp/$name.pov" <<POV
@@ -49,3 +56,8 @@ while IFS='|' read -r name body; do
   case $name in ''|'#'*) continue ;; esac
   render "$name" "$body" normal
 done <"$here/normal_cases.txt"
+while IFS='|' read -r name body; do
+  case $name in ''|'#'*) continue ;; esac
+  body=$(printf '%s' "$body" | sed "s/MAP/$MAP/")
+  render "$name" "$body" sphere
+done <"$here/sphere_cases.txt"
