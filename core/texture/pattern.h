@@ -58,7 +58,8 @@ struct Warp {
   double plane_distance = 0;  // Planar: warp { planar <normal>, distance } (normal in orientation)
 };
 
-// Default: the pattern's own default wave (triangle for marble and wood, ramp otherwise);
+// Default: the pattern's own default wave (triangle for marble, wood, spiral1 and spiral2,
+// ramp otherwise);
 // the parser leaves it unless a wave keyword is written.
 enum class WaveType { Ramp, Triangle, Sine, Scallop, Cubic, Poly, Default };
 
@@ -66,7 +67,7 @@ enum class WaveType { Ramp, Triangle, Sine, Scallop, Cubic, Poly, Default };
 struct PatternModifiers {
   Transform space;          // pattern space -> world: the pattern's (and its owners') transforms
   Turbulence turbulence;    // the pattern's own 'turbulence' keyword (classic turbulence)
-  std::vector<Warp> warps;  // warp { } blocks in the order written
+  std::vector<Warp> warps;  // warp { } blocks (and Transform entries) in the order written
   WaveType wave = WaveType::Default;
   double wave_exponent = 1;  // poly_wave exponent
   double frequency = 1, phase = 0;
@@ -94,7 +95,7 @@ class PatternFunction {
   // applies it as the last step of the point mapping, after every warp and transform
   // (measured: `gradient x turbulence 0.3 warp { repeat x }` stays periodic in x).
   virtual bool handles_turbulence() const { return false; }
-  // The wave a pattern uses when no wave keyword is written (marble and wood: triangle).
+  // The wave a pattern uses when no wave keyword is written (marble, wood, spirals: triangle).
   virtual WaveType default_wave() const { return WaveType::Ramp; }
   // Patterns whose normal POV-Ray computes by a formula of its own rather than from the
   // slope of value() (bumps, dents, ripples, waves, wrinkles, facets): the perturbed normal
