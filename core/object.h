@@ -74,6 +74,8 @@ class Primitive final : public Object {
 
   // Appearance. texture may be null until the builder propagates a default.
   std::shared_ptr<const Texture> texture;
+  // interior_texture { }: the texture seen from inside the object; null = `texture` there too.
+  std::shared_ptr<const Texture> interior_texture;
   std::shared_ptr<const Interior> interior;  // null = no interior given (ior 1)
   bool no_shadow = false;
   bool hollow = false;

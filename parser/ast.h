@@ -63,6 +63,9 @@ enum class ItemKind {
   MacroCall, // word(args...) where an item may stand; parsed in the caller's context
   Switch,    // #switch (args[0]) body = Case items #end
   Case,      // #case (args[0]) | #range (args[0], args[1]) | #else (word says which), body
+  MapEntry,  // [ ... ] in a map body (word: the map): color_map/slope_map: the parts as items in
+             // body; pigment/normal/texture_map: args[0] the value (has_arg), block the body
+  Default,   // #default { texture | pigment | finish | normal }: block
 };
 
 struct Item {
@@ -86,7 +89,7 @@ struct Item {
   std::string call_shape;
 };
 
-// word { positional... items... }. For checker entries the items of a Keyword are in body.
+// word { positional... items... }.
 struct Block {
   std::string word;
   FileLoc loc;

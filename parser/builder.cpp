@@ -64,6 +64,7 @@ class EvaluatedShapeArgs final : public ShapeArgs {
 
 struct Inherited {
   std::shared_ptr<const Texture> texture;    // already in world space
+  std::shared_ptr<const Texture> interior_texture;
   std::shared_ptr<const Interior> interior;
   bool no_shadow = false;
   bool hollow = false;
@@ -82,6 +83,8 @@ class Builder {
     const Transform world = d.xf.then(parent);
     Inherited mine = in;
     if (d.texture) mine.texture = parent.is_identity() ? d.texture : transformed(d.texture, parent);
+    if (d.interior_texture)
+      mine.interior_texture = parent.is_identity() ? d.interior_texture : transformed(d.interior_texture, parent);
     if (d.interior) mine.interior = d.interior;
     mine.no_shadow = in.no_shadow || d.no_shadow;
     mine.hollow = in.hollow || d.hollow;
@@ -112,6 +115,7 @@ class Builder {
         }
         auto prim = std::make_unique<Primitive>(shape, world);
         prim->texture = mine.texture ? mine.texture : default_texture_;
+        prim->interior_texture = mine.interior_texture;
         prim->interior = mine.interior;
         prim->no_shadow = mine.no_shadow;
         prim->hollow = mine.hollow;

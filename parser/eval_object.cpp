@@ -44,24 +44,30 @@ Transform Evaluator::eval_transform(const Item& it) {
 void Evaluator::apply_transform(ObjectDesc& d, const Transform& t) {
   d.xf = d.xf.then(t);
   if (d.texture) d.texture = transformed(d.texture, t);
+  if (d.interior_texture) d.interior_texture = transformed(d.interior_texture, t);
 }
 
-// modifier -> transform | texture | pigment | finish | interior | no_shadow | hollow | inverse
+// modifier -> transform | texture | pigment | normal | finish | material | interior
+//           | interior_texture | no_shadow | hollow | inverse
 void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string& owner) {
   const std::string& w = it.word;
   if (is_transform_keyword(w)) {
     apply_transform(d, eval_transform(it));
   } else if (w == "texture") {
-    d.texture = eval_texture(*it.block, nullptr);
-  } else if (w == "pigment" || w == "finish") {
-    // Modifies the object's texture, creating one (default pigment and finish) if needed.
-    auto tex = std::make_shared<Texture>(d.texture ? *d.texture : Texture{});
-    if (!tex->pigment) tex->pigment = std::make_shared<Pigment>();  // black
-    if (w == "pigment")
-      tex->pigment = eval_pigment(*it.block, tex->pigment);
-    else
-      tex->finish = *eval_finish(*it.block, tex->finish);
-    d.texture = tex;
+    add_texture_layer(d, eval_texture(*it.block, nullptr));
+  } else if (w == "pigment" || w == "finish" || w == "normal") {
+    // Edits the object's top texture layer, creating one from the #default if needed.
+    std::shared_ptr<Texture> top = editable_top(d);
+    if (w == "pigment") top->pigment = eval_pigment(*it.block, top->pigment);
+    else if (w == "normal") top->normal = eval_normal(*it.block, top->normal);
+    else top->finish = *eval_finish(*it.block, top->finish);
+  } else if (w == "material") {
+    const std::shared_ptr<const MaterialDesc> m = eval_material(*it.block);
+    if (m->texture) add_texture_layer(d, m->texture);
+    if (m->interior_texture) d.interior_texture = m->interior_texture;
+    if (m->interior) d.interior = m->interior;
+  } else if (w == "interior_texture") {
+    d.interior_texture = eval_texture(*it.block, nullptr);
   } else if (w == "interior") {
     d.interior = eval_interior(*it.block, d.interior ? *d.interior : Interior{});
   } else if (w == "no_shadow") {
@@ -73,6 +79,22 @@ void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string
   } else {
     not_allowed(it, owner);
   }
+}
+
+// POV-Ray layers every texture given to an object over the one it has (several texture { }
+// in a row, or object { Textured texture { } }).
+void Evaluator::add_texture_layer(ObjectDesc& d, std::shared_ptr<const Texture> t) {
+  if (!d.texture) {
+    d.texture = std::move(t);
+    return;
+  }
+  auto layered = std::make_shared<Texture>();
+  layered->kind = Texture::Kind::Layered;
+  for (const auto* tex : {&d.texture, &t}) {
+    if ((*tex)->kind == Texture::Kind::Layered) layered->list.insert(layered->list.end(), (*tex)->list.begin(), (*tex)->list.end());
+    else layered->list.push_back(*tex);
+  }
+  d.texture = layered;
 }
 
 std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {

@@ -112,7 +112,7 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
     items_before_version_ = true;
   switch (it.kind) {
     case ItemKind::Declare: {
-      Value v = it.block ? eval_declared_block(*it.block) : eval(*it.args[0]);
+      Value v = declared_value(it);
       if (it.local)
         scopes_.back()[it.word] = std::move(v);
       else
@@ -163,6 +163,9 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
     }
     case ItemKind::Switch:
       switch_cases(it, fn);
+      break;
+    case ItemKind::Default:
+      eval_default(*it.block);
       break;
     default:
       break;
@@ -291,6 +294,17 @@ const std::vector<Item>& Evaluator::included_tree(const std::string& path, const
   return *include_trees_.emplace(path, std::move(tree)).first->second;
 }
 
+// #declare's value: an expression, a block, or texture layers (texture { A } texture { B }).
+Value Evaluator::declared_value(const Item& it) {
+  if (!it.block) return eval(*it.args[0]);
+  if (it.body.empty()) return eval_declared_block(*it.block);
+  std::vector<const Block*> layers{it.block.get()};
+  for (const Item& layer : it.body) layers.push_back(layer.block.get());
+  Value v = Value::of(ValueKind::Texture);
+  v.texture = eval_layers(layers);
+  return v;
+}
+
 Value Evaluator::eval_declared_block(const Block& b) {
   Value v;
   Ctx ctx = Ctx::Top;
@@ -306,12 +320,35 @@ Value Evaluator::eval_declared_block(const Block& b) {
       break;
     case Ctx::Finish:
       v.kind = ValueKind::Finish;
-      v.finish = eval_finish(b, Finish{});
+      v.finish = eval_finish(b, default_texture_->finish);  // POV-Ray copies the #default finish
       break;
     case Ctx::Interior:
       v.kind = ValueKind::Interior;
       v.interior = eval_interior(b, Interior{});
       break;
+    case Ctx::Normal:
+      v.kind = ValueKind::Normal;
+      v.normal = eval_normal(b, nullptr);
+      if (!v.normal) {  // normal { } with nothing in it: a normal that leaves the surface flat
+        auto flat = std::make_shared<Normal>();
+        flat->amount = 0;
+        v.normal = flat;
+      }
+      break;
+    case Ctx::Material:
+      v.kind = ValueKind::Material;
+      v.material = eval_material(b);
+      break;
+    case Ctx::Map: {
+      static const std::pair<const char*, ValueKind> kinds[] = {
+          {"color_map", ValueKind::ColorMap},     {"colour_map", ValueKind::ColorMap},
+          {"pigment_map", ValueKind::PigmentMap}, {"normal_map", ValueKind::NormalMap},
+          {"slope_map", ValueKind::SlopeMap},     {"texture_map", ValueKind::TextureMap}};
+      for (const auto& [word, kind] : kinds)
+        if (b.word == word) v.kind = kind;
+      v.map = std::make_shared<MapValue>(eval_map(b));
+      break;
+    }
     default:  // the parser lets only objects through otherwise
       v.kind = ValueKind::Object;
       v.object = eval_object(b);
@@ -335,7 +372,10 @@ void Evaluator::top_item(const Item& it) {
   } else if (b.word == "global_settings") {
     eval_globals(b);
   } else if (is_object_keyword(b.word)) {
-    std::shared_ptr<const ObjectDesc> d = eval_object(b);
+    std::shared_ptr<ObjectDesc> d = eval_object(b);
+    // POV-Ray gives an object left without a texture the #default texture in force where
+    // the object is placed (a declared one: where it is used), in world space.
+    if (!d->texture && d->kind != ObjectDesc::Kind::Light) d->texture = default_texture_;
     objects_ += d->parts;
     if (objects_ > options_.max_objects)
       throw_error(b.loc, "the scene would hold more than " + std::to_string(options_.max_objects) +

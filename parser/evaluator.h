@@ -30,6 +30,8 @@ struct SceneDesc {
   std::vector<std::string> warnings;
 };
 
+class PatternBuild;
+
 class Evaluator {
  public:
   explicit Evaluator(const ParseOptions& options) : options_(options) {}
@@ -54,8 +56,20 @@ class Evaluator {
   Vec3 to_vec3(const Value& v, const FileLoc& loc);
   double to_float(const Value& v, const FileLoc& loc);
 
+  // A value used where a finite number is needed (1/0 alone is fine, as in POV-Ray):
+  // "<what> must be finite" at loc otherwise. Returns the value.
+  static double require_finite(double v, const FileLoc& loc, const std::string& what);
+  static Vec3 require_finite(const Vec3& v, const FileLoc& loc, const std::string& what);
+  static RGB require_finite(const RGB& v, const FileLoc& loc, const std::string& what);
+
  private:
+  friend class PatternBuild;  // walks warp { } bodies
   using ItemFn = std::function<void(const Item&)>;
+
+  // What #default sets (POV-Ray's Default_Texture): every texture, pigment, normal and
+  // finish starts from it, and a top-level object left without a texture gets it.
+  std::shared_ptr<const Texture> default_texture_ = plain_black_texture();
+  static std::shared_ptr<const Texture> plain_black_texture();
 
   const ParseOptions& options_;
   FileAccess access_;  // set by run(), from the main file's folder
@@ -123,12 +137,26 @@ class Evaluator {
   void add_child(ObjectDesc& parent, std::shared_ptr<const ObjectDesc> child, const FileLoc& loc);
   void object_modifier(ObjectDesc& d, const Item& it, const std::string& owner);
   void apply_transform(ObjectDesc& d, const Transform& t);
+  void add_texture_layer(ObjectDesc& d, std::shared_ptr<const Texture> t);
   Transform eval_transform(const Item& it);
   std::shared_ptr<ObjectDesc> eval_light(const Block& b);
 
-  // ---- appearance (eval_material.cpp)
+  // ---- appearance (eval_texture.cpp, eval_pigment.cpp, eval_normal.cpp, eval_maps.cpp)
+  // A null start means the #default one.
   std::shared_ptr<const Texture> eval_texture(const Block& b, std::shared_ptr<const Texture> start);
+  // texture { A } texture { B } ...: the layers, bottom first (one texture stays itself).
+  std::shared_ptr<const Texture> eval_layers(const std::vector<const Block*>& blocks);
   std::shared_ptr<const Pigment> eval_pigment(const Block& b, std::shared_ptr<const Pigment> start);
+  std::shared_ptr<const Normal> eval_normal(const Block& b, std::shared_ptr<const Normal> start);
+  std::shared_ptr<const MaterialDesc> eval_material(const Block& b);
+  MapValue eval_map(const Block& b);
+  void eval_map_entry(const Item& entry, const std::string& map, MapValue& out);
+  void eval_body_entry(const Item& entry, const std::string& map, MapValue& out);
+  Value declared_value(const Item& declare);
+  void eval_default(const Block& b);
+  // The object's top texture layer, editable by pigment/normal/finish (a new layer from the
+  // default when the top is not a plain texture).
+  std::shared_ptr<Texture> editable_top(ObjectDesc& d);
   std::shared_ptr<const Finish> eval_finish(const Block& b, const Finish& start);
   std::shared_ptr<const Interior> eval_interior(const Block& b, const Interior& start);
   RGB eval_rgb_or_float(const Expr& e);
@@ -137,12 +165,6 @@ class Evaluator {
   Camera eval_camera(const Block& b);
   Color eval_background(const Block& b);
   void eval_globals(const Block& b);
-
-  // A value used where a finite number is needed (1/0 alone is fine, as in POV-Ray):
-  // "<what> must be finite" at loc otherwise. Returns the value.
-  static double require_finite(double v, const FileLoc& loc, const std::string& what);
-  static Vec3 require_finite(const Vec3& v, const FileLoc& loc, const std::string& what);
-  static RGB require_finite(const RGB& v, const FileLoc& loc, const std::string& what);
 
   [[noreturn]] void not_allowed(const Item& it, const std::string& owner);
 };

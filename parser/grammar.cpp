@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "parser/pattern_registry.h"
 #include "parser/shape_registry.h"
 
 namespace pss {
@@ -27,10 +28,21 @@ const Entry kTransforms[] = {
     {"translate", Arg::Expr}, {"rotate", Arg::Expr}, {"scale", Arg::Expr}, {"matrix", Arg::Expr}};
 
 const Entry kModifiers[] = {
-    {"texture", Arg::Block, Ctx::Texture}, {"pigment", Arg::Block, Ctx::Pigment},
-    {"finish", Arg::Block, Ctx::Finish},   {"interior", Arg::Block, Ctx::Interior},
-    {"no_shadow", Arg::None},              {"hollow", Arg::OptExpr},
+    {"texture", Arg::Block, Ctx::Texture},   {"pigment", Arg::Block, Ctx::Pigment},
+    {"finish", Arg::Block, Ctx::Finish},     {"interior", Arg::Block, Ctx::Interior},
+    {"normal", Arg::Block, Ctx::Normal},     {"material", Arg::Block, Ctx::Material},
+    {"interior_texture", Arg::Block, Ctx::Texture},
+    {"no_shadow", Arg::None},                {"hollow", Arg::OptExpr},
     {"inverse", Arg::None}};
+
+// The blocks a #declare (or a macro's value) may hold besides objects.
+const Entry kDeclarable[] = {
+    {"texture", Arg::Block, Ctx::Texture},  {"pigment", Arg::Block, Ctx::Pigment},
+    {"finish", Arg::Block, Ctx::Finish},    {"interior", Arg::Block, Ctx::Interior},
+    {"normal", Arg::Block, Ctx::Normal},    {"material", Arg::Block, Ctx::Material},
+    {"color_map", Arg::Block, Ctx::Map},    {"colour_map", Arg::Block, Ctx::Map},
+    {"pigment_map", Arg::Block, Ctx::Map},  {"normal_map", Arg::Block, Ctx::Map},
+    {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map}};
 
 const Entry kCamera[] = {
     {"perspective", Arg::None}, {"orthographic", Arg::None}, {"location", Arg::Expr},
@@ -47,9 +59,42 @@ const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"assumed_gamma", Arg::Expr},
                           {"ambient_light", Arg::Expr}};
 
-const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment}, {"finish", Arg::Block, Ctx::Finish}};
+const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
+                          {"normal", Arg::Block, Ctx::Normal},
+                          {"finish", Arg::Block, Ctx::Finish},
+                          {"texture_map", Arg::Block, Ctx::Map},
+                          {"average", Arg::None}};
 
-const Entry kPigment[] = {{"checker", Arg::Checker}};
+// What every pattern takes, in pigments, normals and textures (patterns themselves and
+// their own keywords come from the pattern registry).
+const Entry kPatternModifiers[] = {
+    {"turbulence", Arg::Expr},   {"octaves", Arg::Expr},       {"omega", Arg::Expr},
+    {"lambda", Arg::Expr},       {"frequency", Arg::Expr},     {"phase", Arg::Expr},
+    {"ramp_wave", Arg::None},    {"triangle_wave", Arg::None}, {"sine_wave", Arg::None},
+    {"scallop_wave", Arg::None}, {"cubic_wave", Arg::None},    {"poly_wave", Arg::OptExpr},
+    {"noise_generator", Arg::Expr}, {"warp", Arg::Block, Ctx::Warp}};
+
+const Entry kPigment[] = {{"color_map", Arg::Block, Ctx::Map},  {"colour_map", Arg::Block, Ctx::Map},
+                          {"pigment_map", Arg::Block, Ctx::Map}, {"quick_color", Arg::Expr},
+                          {"quick_colour", Arg::Expr},           {"average", Arg::None}};
+
+const Entry kNormal[] = {{"normal_map", Arg::Block, Ctx::Map}, {"slope_map", Arg::Block, Ctx::Map},
+                         {"bump_size", Arg::Expr},             {"accuracy", Arg::Expr},
+                         {"no_bump_scale", Arg::OptExpr},      {"average", Arg::None}};
+
+const Entry kMaterial[] = {{"texture", Arg::Block, Ctx::Texture}, {"interior", Arg::Block, Ctx::Interior},
+                           {"interior_texture", Arg::Block, Ctx::Texture}};
+
+const Entry kWarp[] = {
+    {"turbulence", Arg::Expr},  {"octaves", Arg::Expr},     {"omega", Arg::Expr},
+    {"lambda", Arg::Expr},      {"repeat", Arg::Expr},      {"offset", Arg::Expr},
+    {"flip", Arg::Expr},        {"black_hole", Arg::Exprs2}, {"strength", Arg::Expr},
+    {"falloff", Arg::Expr},     {"inverse", Arg::None},     {"cylindrical", Arg::None},
+    {"spherical", Arg::None},   {"toroidal", Arg::None},    {"planar", Arg::OptExprs2},
+    {"orientation", Arg::Expr}, {"dist_exp", Arg::Expr},    {"major_radius", Arg::Expr}};
+
+const Entry kDefault[] = {{"texture", Arg::Block, Ctx::Texture}, {"pigment", Arg::Block, Ctx::Pigment},
+                          {"finish", Arg::Block, Ctx::Finish},   {"normal", Arg::Block, Ctx::Normal}};
 
 const Entry kFinish[] = {
     {"ambient", Arg::Expr},     {"diffuse", Arg::Expr},     {"brilliance", Arg::Expr},
@@ -71,7 +116,33 @@ bool look(const Entry (&table)[N], const std::string& word, Rule& out) {
   return false;
 }
 
+// A pattern of the registry, or a keyword some registered pattern takes (the evaluator
+// checks that it belongs to the body's pattern).
+bool look_pattern(const std::string& word, Rule& out) {
+  if (find_pattern(word)) {
+    out = {Arg::Pattern, Ctx::Top};
+    return true;
+  }
+  for (const PatternEntry& p : all_patterns())
+    if (const PatternParam* k = p.find_keyword(word)) {
+      switch (k->kind) {
+        case PatternParamKind::Flag: out = {Arg::None, Ctx::Top}; break;
+        case PatternParamKind::Expr: out = {Arg::Expr, Ctx::Top}; break;
+        case PatternParamKind::Exprs2: out = {Arg::Exprs2, Ctx::Top}; break;
+        case PatternParamKind::Word: out = {Arg::Word, Ctx::Top}; break;
+      }
+      return true;
+    }
+  return false;
+}
+
+bool look_pattern_body(const std::string& word, Rule& out) {
+  return look(kPatternModifiers, word, out) || look(kTransforms, word, out) || look_pattern(word, out);
+}
+
 }  // namespace
+
+bool holds_pattern(Ctx c) { return c == Ctx::Pigment || c == Ctx::Normal || c == Ctx::Texture; }
 
 bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& word, Rule& out) {
   switch (ctx) {
@@ -94,9 +165,17 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
     case Ctx::Globals:
       return look(kGlobals, word, out);
     case Ctx::Texture:
-      return look(kTexture, word, out) || look(kTransforms, word, out);
+      return look(kTexture, word, out) || look_pattern_body(word, out);
     case Ctx::Pigment:
-      return look(kPigment, word, out) || look(kTransforms, word, out);
+      return look(kPigment, word, out) || look_pattern_body(word, out);
+    case Ctx::Normal:
+      return look(kNormal, word, out) || look_pattern_body(word, out);
+    case Ctx::Material:
+      return look(kMaterial, word, out) || look(kTransforms, word, out);
+    case Ctx::Warp:
+      return look(kWarp, word, out);
+    case Ctx::Default:
+      return look(kDefault, word, out);
     case Ctx::Finish:
       return look(kFinish, word, out);
     case Ctx::Reflection:
@@ -106,6 +185,7 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:
+    case Ctx::Map:
       return false;
   }
   return false;
@@ -131,7 +211,7 @@ bool top_block_context(const std::string& w, Ctx& out) {
 
 bool appearance_block_context(const std::string& w, Ctx& out) {
   Rule r;
-  if (!look(kModifiers, w, r) || r.arg != Arg::Block) return false;
+  if (!look(kDeclarable, w, r)) return false;
   out = r.sub;
   return true;
 }
@@ -247,6 +327,12 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
+    add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
+    w.insert("default");
+    for (const PatternEntry& p : all_patterns()) {
+      w.insert(p.keyword);
+      for (const PatternParam& k : p.keywords) w.insert(k.name);
+    }
     for (const ShapeEntry& s : all_shapes()) {
       w.insert(s.keyword);
       for (const KeywordArg& k : s.keywords) w.insert(k.word);

@@ -7,6 +7,9 @@ namespace pss {
 
 enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, Texture, Pigment,
                  Finish, Reflection, Interior,
+                 Normal, Material, Warp,
+                 Map,      // color_map, pigment_map, normal_map, slope_map, texture_map: [ entries ]
+                 Default,  // #default { texture | pigment | finish | normal }
                  MacroExpr };  // a macro called inside an expression: its body yields a value
 
 // How a keyword's argument is written.
@@ -18,7 +21,11 @@ enum class Arg {
   Word,         // normals estimate
   Block,        // pigment { ... }
   ExprOrBlock,  // reflection 0.5 | reflection { ... }
-  Checker,      // checker [entry [,] [entry]] with entry = colour | pigment { ... }
+  Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
+  OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
+  Pattern,      // a pattern of the registry (parser/pattern_registry.h): its positional
+                // parameters, then a list pattern's entries (colours | pigment/normal/texture
+                // blocks, per the body), then in a normal the optional bump amount
 };
 
 struct Rule {
@@ -35,8 +42,11 @@ bool is_object_keyword(const std::string& word);
 Ctx object_context(const std::string& word);
 // camera, background, global_settings: their body's context.
 bool top_block_context(const std::string& word, Ctx& out);
-// texture, pigment, finish, interior (which may also stand alone in #declare and macro values).
+// texture, pigment, finish, interior, normal, material and the maps (color_map, ...): the
+// blocks that may also stand alone in #declare and macro values.
 bool appearance_block_context(const std::string& word, Ctx& out);
+// Bodies that may hold a pattern (pigment, normal, texture).
+bool holds_pattern(Ctx c);
 bool is_transform_keyword(const std::string& word);  // translate rotate scale matrix
 
 // Any POV-Ray 3.7 reserved word (supported or not) or word of our grammar's tables, so an

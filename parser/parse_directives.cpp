@@ -5,7 +5,7 @@
 namespace pss {
 
 // directive -> #declare | #local | #undef | #if | #ifdef | #ifndef | #while | #for | #version
-//            | #include | #debug | #warning | #error | #macro
+//            | #include | #debug | #warning | #error | #macro | #default
 void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
   const Token open = cur();
   const std::string& d = open.text;
@@ -65,6 +65,8 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
     it.args.push_back(expr());
   } else if (d == "macro") {
     skip_macro(it);
+  } else if (d == "default") {
+    return default_directive(open.loc, out);
   } else if (d == "switch") {
     switch_directive(bc, it, open);
   } else if (d == "end" || d == "else" || d == "elseif") {
@@ -221,7 +223,8 @@ void Parser::skip_macro(Item& it) {
   }
 }
 
-// declare value -> object | texture | pigment | finish | interior block | expr
+// declare value -> object | texture {texture} | pigment | finish | interior | normal | material
+//                | map block | expr
 void Parser::declare_value(Item& it) {
   const Token& t = cur();
   if (t.kind == TokenKind::Word && next_tok().is_punct("{")) {
@@ -233,6 +236,16 @@ void Parser::declare_value(Item& it) {
       const FileLoc loc = t.loc;
       advance();
       it.block = block(w, loc, {c, c == Ctx::Shape ? w : "", w, loc});
+      // #declare T = texture { A } texture { B }: a layered texture, B over A.
+      while (c == Ctx::Texture && cur().is_word("texture") && next_tok().is_punct("{")) {
+        Item layer;
+        layer.kind = ItemKind::Block;
+        layer.loc = cur().loc;
+        layer.word = "texture";
+        advance();
+        layer.block = block("texture", layer.loc, {c, "", "texture", layer.loc});
+        it.body.push_back(std::move(layer));
+      }
       return;
     }
     if (is_reserved(w)) throw_error(t.loc, "unsupported: declaring a '" + w + "'");

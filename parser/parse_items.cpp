@@ -2,6 +2,7 @@
 // appear at top level and inside any body.
 #include "parser/parser.h"
 #include "parser/parser_impl.h"
+#include "parser/pattern_registry.h"
 #include "parser/shape_registry.h"
 
 namespace pss {
@@ -9,7 +10,7 @@ namespace pss {
 namespace {
 
 bool ends_item_list(const Token& t) {
-  if (t.kind == TokenKind::End || t.is_punct("}")) return true;
+  if (t.kind == TokenKind::End || t.is_punct("}") || t.is_punct("]")) return true;
   return t.kind == TokenKind::Directive &&
          (t.text == "end" || t.text == "else" || t.text == "elseif" || t.text == "case" ||
           t.text == "range" || t.text == "break");
@@ -26,6 +27,9 @@ bool allows_expressions(Ctx c) {
     case Ctx::Background:
     case Ctx::Texture:
     case Ctx::Pigment:
+    case Ctx::Normal:
+    case Ctx::Material:
+    case Ctx::Map:
     case Ctx::Finish:
     case Ctx::Reflection:
     case Ctx::Interior:
@@ -78,13 +82,22 @@ std::vector<Item> Parser::file() {
 // items -> { item }, up to '}', end of file, #end, #else or #elseif
 void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
   const DepthGuard guard(*this);
-  while (!ends_item_list(cur())) item(bc, out);
+  while (!ends_item_list(cur())) {
+    if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
+    else item(bc, out);
+  }
 }
 
 // item -> directive | keyword [args] | object | expression
 void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
   const Token& t = cur();
   if (t.kind == TokenKind::Directive) return directive(bc, out);
+  // POV-Ray 3.7 also takes `default { }` without the '#' (measured).
+  if (t.is_word("default") && next_tok().is_punct("{")) {
+    const FileLoc loc = t.loc;
+    advance();
+    return default_directive(loc, out);
+  }
   if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(")) return macro_call(bc, out);
   if (t.kind == TokenKind::Word) {
     Rule rule;
@@ -142,7 +155,7 @@ Item Parser::expr_item() {
   return it;
 }
 
-// keyword item -> word [expr | expr, expr, expr, expr | word | '{' body '}' | checker entries]
+// keyword item -> word [expr | expr, expr [, expr, expr] | word | '{' body '}' | pattern]
 void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>& out) {
   Item it;
   it.kind = ItemKind::Keyword;
@@ -163,11 +176,20 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
       }
       break;
     case Arg::Exprs4:
-      for (int i = 0; i < 4; ++i) {
+    case Arg::Exprs2:
+      for (int i = 0; i < (rule.arg == Arg::Exprs2 ? 2 : 4); ++i) {
         if (i > 0) accept_punct(",");
         it.args.push_back(expr());
       }
       break;
+    case Arg::OptExprs2:
+      for (int i = 0; i < 2 && (starts_expression(bc) || (i > 0 && cur().is_punct(","))); ++i) {
+        if (i > 0) accept_punct(",");
+        it.args.push_back(expr());
+      }
+      break;
+    case Arg::Pattern:
+      return pattern_item(bc, std::move(it), out);
     case Arg::Word: {
       if (cur().kind != TokenKind::Word && cur().kind != TokenKind::String)
         fail_expected("a word after '" + it.word + "'");
@@ -191,38 +213,8 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
         it.args.push_back(expr());
       }
       break;
-    case Arg::Checker:
-      checker_entries(it);
-      break;
   }
   out.push_back(std::move(it));
-}
-
-bool Parser::starts_checker_entry() const {
-  if (cur().is_word("pigment")) return next_tok().is_punct("{");
-  return starts_expression({Ctx::Pigment, "", "checker", {}});
-}
-
-// checker entries -> [entry [','] [entry]], entry -> colour | pigment '{' body '}'
-void Parser::checker_entries(Item& it) {
-  for (int i = 0; i < 2; ++i) {
-    if (i > 0 && !accept_punct(",") && !starts_checker_entry()) return;
-    if (!starts_checker_entry()) {
-      if (i == 0) return;
-      fail_expected("a colour or pigment after ','");
-    }
-    if (cur().is_word("pigment")) {
-      Item p;
-      p.kind = ItemKind::Block;
-      p.loc = cur().loc;
-      p.word = "pigment";
-      advance();
-      p.block = block("pigment", p.loc, {Ctx::Pigment, "", "pigment", p.loc});
-      it.body.push_back(std::move(p));
-    } else {
-      it.body.push_back(expr_item());
-    }
-  }
 }
 
 // block -> '{' positional items '}'

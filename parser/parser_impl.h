@@ -83,8 +83,14 @@ class Parser {
   Item expr_item();
   std::unique_ptr<Block> block(const std::string& word, const FileLoc& loc, const BodyCtx& bc);
   void positional_args(const BodyCtx& bc, Block& b);
-  void checker_entries(Item& it);
-  bool starts_checker_entry() const;
+  // ---- patterns and maps (parse_patterns.cpp)
+  void pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out);
+  void pattern_positional(const BodyCtx& bc, const struct PatternEntry& entry, Item& it);
+  void list_entries(const BodyCtx& bc, size_t count, Item& it);
+  bool starts_list_entry(const BodyCtx& bc) const;
+  Item entry_block(const std::string& word, Ctx ctx);
+  void map_entry(const BodyCtx& bc, std::vector<Item>& out);
+  void default_directive(const FileLoc& loc, std::vector<Item>& out);
   void directive(const BodyCtx& bc, std::vector<Item>& out);
   void if_directive(const BodyCtx& bc, Item& it, const Token& open);
   std::vector<Item> directive_body(const BodyCtx& bc);

@@ -14,6 +14,13 @@ const char* kind_name(ValueKind k) {
     case ValueKind::Finish: return "a finish";
     case ValueKind::Interior: return "an interior";
     case ValueKind::Macro: return "a macro";
+    case ValueKind::Normal: return "a normal";
+    case ValueKind::Material: return "a material";
+    case ValueKind::ColorMap: return "a colour map";
+    case ValueKind::PigmentMap: return "a pigment map";
+    case ValueKind::NormalMap: return "a normal map";
+    case ValueKind::SlopeMap: return "a slope map";
+    case ValueKind::TextureMap: return "a texture map";
   }
   return "a value";
 }

@@ -20,7 +20,24 @@ namespace pss {
 
 struct ObjectDesc;
 
-enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro };
+enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
+                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap };
+
+// material { texture interior }: what it gives an object.
+struct MaterialDesc {
+  std::shared_ptr<const Texture> texture;           // null: none given
+  std::shared_ptr<const Texture> interior_texture;  // null: none given
+  std::shared_ptr<const Interior> interior;         // null: none given
+};
+
+// A declared map (#declare M = color_map { ... }): the entries of one of its kinds.
+struct MapValue {
+  BlendMap<Color> colors;
+  BlendMap<std::shared_ptr<const Pigment>> pigments;
+  BlendMap<std::shared_ptr<const Normal>> normals;
+  BlendMap<Eigen::Vector2d> slopes;
+  BlendMap<std::shared_ptr<const Texture>> textures;
+};
 
 struct Item;
 
@@ -37,13 +54,35 @@ struct Value {
   std::shared_ptr<const Finish> finish;
   std::shared_ptr<const Interior> interior;
   const Item* macro = nullptr;  // Macro: its #macro item (the syntax trees outlive evaluation)
+  std::shared_ptr<const Normal> normal;
+  std::shared_ptr<const MaterialDesc> material;
+  std::shared_ptr<const MapValue> map;  // ColorMap .. TextureMap
 
-  static Value number(double f) { return {ValueKind::Float, {f}, {}, {}, {}, {}, {}, {}, nullptr}; }
-  static Value vec(std::vector<double> c) { return {ValueKind::Vector, std::move(c), {}, {}, {}, {}, {}, {}, nullptr}; }
-  static Value color(const Color& c) {
-    return {ValueKind::Color, {c.rgb[0], c.rgb[1], c.rgb[2], c.filter, c.transmit}, {}, {}, {}, {}, {}, {}, nullptr};
+  static Value of(ValueKind k) {
+    Value v;
+    v.kind = k;
+    return v;
   }
-  static Value string(std::string s) { return {ValueKind::String, {}, std::move(s), {}, {}, {}, {}, {}, nullptr}; }
+  static Value number(double f) {
+    Value v = of(ValueKind::Float);
+    v.v = {f};
+    return v;
+  }
+  static Value vec(std::vector<double> c) {
+    Value v = of(ValueKind::Vector);
+    v.v = std::move(c);
+    return v;
+  }
+  static Value color(const Color& c) {
+    Value v = of(ValueKind::Color);
+    v.v = {c.rgb[0], c.rgb[1], c.rgb[2], c.filter, c.transmit};
+    return v;
+  }
+  static Value string(std::string s) {
+    Value v = of(ValueKind::String);
+    v.s = std::move(s);
+    return v;
+  }
 };
 
 // A primitive's evaluated arguments, in the types its registry entry declares.
@@ -74,6 +113,7 @@ struct ObjectDesc {
   // to the object after its texture was given moves the texture too.
   Transform xf;
   std::shared_ptr<const Texture> texture;    // null: none of its own
+  std::shared_ptr<const Texture> interior_texture;  // inside surfaces; null: none of its own
   std::shared_ptr<const Interior> interior;  // null: none of its own
   bool no_shadow = false;
   bool hollow = false;
@@ -86,7 +126,7 @@ struct ObjectDesc {
   long long parts = 1;
 };
 
-// Pigments and textures moved by a transform (checker entries move with their parent).
+// Pigments and textures moved by a transform (pattern entries move with their parent).
 std::shared_ptr<const Pigment> transformed(const std::shared_ptr<const Pigment>& p, const Transform& t);
 std::shared_ptr<const Texture> transformed(const std::shared_ptr<const Texture>& tex, const Transform& t);
 

@@ -1,0 +1,195 @@
+// texture { }: plain (pigment, normal, finish), a pattern with a texture_map or a list
+// pattern's texture entries, average; layers (texture { A } texture { B }); material { };
+// #default; and how an object's texture is edited by pigment/normal/finish.
+#include "parser/evaluator.h"
+#include "parser/pattern_build.h"
+
+namespace pss {
+
+std::shared_ptr<const Texture> Evaluator::plain_black_texture() {
+  auto t = std::make_shared<Texture>();
+  t->pigment = std::make_shared<Pigment>();  // POV-Ray's default pigment is black
+  return t;
+}
+
+namespace {
+
+// The layers of a texture, bottom first (a plain or pattern texture is one layer).
+void append_layers(const std::shared_ptr<const Texture>& t, std::vector<std::shared_ptr<const Texture>>& out) {
+  if (t->kind == Texture::Kind::Layered) out.insert(out.end(), t->list.begin(), t->list.end());
+  else out.push_back(t);
+}
+
+}  // namespace
+
+// texture -> '{' [Identifier] { pigment | normal | finish | pattern [entries] | texture_map |
+//            average | pattern-modifier | transform } '}'
+std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shared_ptr<const Texture> start) {
+  auto cur = std::make_shared<Texture>(start ? *start : *default_texture_);
+  PatternBuild pb(*this, "texture");
+  pb.start_from(cur->pattern);
+  bool map = cur->kind == Texture::Kind::Map, average = false;
+  FileLoc average_loc = b.loc;
+  auto plain = [&](const Item& it) {
+    if (cur->kind != Texture::Kind::Plain)
+      throw_error(it.loc, "'" + it.word + "' cannot edit a texture made of other textures (a pattern or layers)");
+  };
+  walk(b.items, [&](const Item& it) {
+    const std::string& w = it.word;
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (v.kind != ValueKind::Texture)
+        throw_error(it.loc, std::string("expected a texture identifier, found ") + kind_name(v.kind));
+      *cur = *v.texture;
+      pb.start_from(cur->pattern);
+      map = cur->kind == Texture::Kind::Map;
+      average = false;
+    } else if (w == "pigment" && it.kind == ItemKind::Block) {
+      plain(it);
+      cur->pigment = eval_pigment(*it.block, cur->pigment);
+    } else if (w == "normal") {
+      plain(it);
+      cur->normal = eval_normal(*it.block, cur->normal);
+    } else if (w == "finish") {
+      plain(it);
+      cur->finish = *eval_finish(*it.block, cur->finish);
+    } else if (pb.take(it)) {
+      if (pb.pattern_item() != &it) return;
+      map = average = false;
+      cur->list.clear();
+      for (const Item& e : it.body) cur->list.push_back(eval_texture(*e.block, nullptr));
+    } else if (w == "texture_map") {
+      cur->textures = eval_map(*it.block).textures;
+      map = true;
+    } else if (w == "average") {
+      average = true;
+      average_loc = it.loc;
+    } else if (is_transform_keyword(w)) {
+      const Transform t = eval_transform(it);
+      *cur = *cur->transformed(t);
+      pb.transform(t);
+    } else {
+      not_allowed(it, "texture");
+    }
+  });
+  if (!pb.has_pattern() && !average) {
+    if (map) throw_error(b.loc, "a texture_map needs a pattern");
+    return cur;
+  }
+  cur->pattern = pb.build();
+  if (average) throw_error(average_loc, "'average' of textures is not supported (average pigments or normals instead)");
+  if (map) {
+    if (cur->textures.entries.empty()) throw_error(b.loc, "the texture_map has no entries");
+    cur->kind = Texture::Kind::Map;
+  } else if (cur->pattern.is_list()) {
+    if (cur->list.empty()) throw_error(b.loc, "a list pattern in a texture needs its 'texture { }' entries");
+    while (cur->list.size() < static_cast<size_t>(cur->pattern.list_size())) cur->list.push_back(default_texture_);
+    cur->kind = Texture::Kind::List;
+  } else {
+    throw_error(b.loc, "a pattern in a texture needs a texture_map");
+  }
+  return cur;
+}
+
+std::shared_ptr<const Texture> Evaluator::eval_layers(const std::vector<const Block*>& blocks) {
+  if (blocks.size() == 1) return eval_texture(*blocks[0], nullptr);
+  auto layered = std::make_shared<Texture>();
+  layered->kind = Texture::Kind::Layered;
+  for (const Block* b : blocks) append_layers(eval_texture(*b, nullptr), layered->list);
+  return layered;
+}
+
+// material -> '{' [Identifier] { texture | interior | interior_texture | transform } '}'
+std::shared_ptr<const MaterialDesc> Evaluator::eval_material(const Block& b) {
+  auto m = std::make_shared<MaterialDesc>();
+  walk(b.items, [&](const Item& it) {
+    const std::string& w = it.word;
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (v.kind != ValueKind::Material)
+        throw_error(it.loc, std::string("expected a material identifier, found ") + kind_name(v.kind));
+      *m = *v.material;
+    } else if (w == "texture") {
+      // Several textures in a row are layers, as in an object.
+      auto t = eval_texture(*it.block, nullptr);
+      if (m->texture) {
+        auto layered = std::make_shared<Texture>();
+        layered->kind = Texture::Kind::Layered;
+        append_layers(m->texture, layered->list);
+        append_layers(t, layered->list);
+        t = layered;
+      }
+      m->texture = t;
+    } else if (w == "interior_texture") {
+      m->interior_texture = eval_texture(*it.block, nullptr);
+    } else if (w == "interior") {
+      m->interior = eval_interior(*it.block, m->interior ? *m->interior : Interior{});
+    } else if (is_transform_keyword(w)) {
+      const Transform t = eval_transform(it);
+      if (m->texture) m->texture = m->texture->transformed(t);
+      if (m->interior_texture) m->interior_texture = m->interior_texture->transformed(t);
+    } else {
+      not_allowed(it, "material");
+    }
+  });
+  return m;
+}
+
+// #default { texture | pigment | finish | normal }: what later ones start from.
+void Evaluator::eval_default(const Block& b) {
+  walk(b.items, [&](const Item& it) {
+    auto def = std::make_shared<Texture>(*default_texture_);
+    const std::string& w = it.word;
+    if (w == "texture") {
+      auto t = eval_texture(*it.block, default_texture_);
+      if (t->kind != Texture::Kind::Plain)
+        throw_error(it.loc, "the #default texture must be a plain texture (pigment, normal, finish)");
+      def = std::make_shared<Texture>(*t);
+    } else if (w == "pigment") {
+      def->pigment = eval_pigment(*it.block, def->pigment);
+    } else if (w == "normal") {
+      def->normal = eval_normal(*it.block, def->normal);
+    } else if (w == "finish") {
+      def->finish = *eval_finish(*it.block, def->finish);
+    } else {
+      not_allowed(it, "#default");
+    }
+    default_texture_ = def;
+  });
+}
+
+std::shared_ptr<Texture> Evaluator::editable_top(ObjectDesc& d) {
+  if (!d.texture) {
+    auto t = std::make_shared<Texture>(*default_texture_);
+    d.texture = t;
+    return t;
+  }
+  std::shared_ptr<Texture> out;
+  if (d.texture->kind == Texture::Kind::Layered) {
+    auto layered = std::make_shared<Texture>(*d.texture);
+    if (layered->list.back()->kind == Texture::Kind::Plain) {
+      out = std::make_shared<Texture>(*layered->list.back());
+      layered->list.back() = out;
+    } else {
+      out = std::make_shared<Texture>(*default_texture_);
+      layered->list.push_back(out);
+    }
+    d.texture = layered;
+    return out;
+  }
+  if (d.texture->kind == Texture::Kind::Plain) {
+    out = std::make_shared<Texture>(*d.texture);
+    d.texture = out;
+    return out;
+  }
+  // A pattern texture cannot take a pigment of its own: a new plain layer goes over it.
+  auto layered = std::make_shared<Texture>();
+  layered->kind = Texture::Kind::Layered;
+  layered->list.push_back(d.texture);
+  out = std::make_shared<Texture>(*default_texture_);
+  layered->list.push_back(out);
+  d.texture = layered;
+  return out;
+}
+
+}  // namespace pss
