@@ -12,7 +12,58 @@ using P = PatternParamKind;
 
 const std::vector<PatternEntry>& all_patterns() {
   static const std::vector<PatternEntry> entries = {
+      // List patterns, with POV-Ray's entries when none are written (measured for brick:
+      // mortar rgb 0.5, brick rgb <0.6, 0.15, 0.15>; the others as r3_4 names them).
       {"checker", {}, {}, &make_checker, {{0, 0, 1}, {0, 1, 0}}},
+      {"hexagon", {}, {}, &make_hexagon, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}}},
+      {"square", {}, {}, &make_square, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}},
+      {"triangular", {}, {}, &make_triangular, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 0}}},
+      {"brick", {}, {{"brick_size", P::Expr}, {"mortar", P::Expr}}, &make_brick, {{0.5, 0.5, 0.5}, {0.6, 0.15, 0.15}}},
+      // Formulas of the point.
+      {"gradient", {{"orientation", P::Expr}}, {}, &make_gradient},
+      {"onion", {}, {}, &make_onion},
+      {"spherical", {}, {}, &make_spherical},
+      {"cylindrical", {}, {}, &make_cylindrical},
+      {"planar", {}, {}, &make_planar},
+      {"boxed", {}, {}, &make_boxed},
+      {"leopard", {}, {}, &make_leopard},
+      {"radial", {}, {}, &make_radial},
+      // Noise.
+      {"bozo", {}, {}, &make_bozo},
+      {"spotted", {}, {}, &make_bozo},
+      {"bumps", {}, {}, &make_bumps},
+      {"dents", {}, {}, &make_dents},
+      {"granite", {}, {}, &make_granite},
+      {"wrinkles", {}, {}, &make_wrinkles},
+      // Bands with their own turbulence.
+      {"marble", {}, {}, &make_marble},
+      {"wood", {}, {}, &make_wood},
+      {"agate", {}, {{"agate_turb", P::Expr}}, &make_agate},
+      {"spiral1", {{"arms", P::Expr}}, {}, &make_spiral1},
+      {"spiral2", {{"arms", P::Expr}}, {}, &make_spiral2},
+      // Cells.
+      {"crackle", {}, {{"form", P::Expr}, {"metric", P::Expr}, {"offset", P::Expr}, {"solid", P::Flag}},
+       &make_crackle},
+      {"cells", {}, {}, &make_cells},
+      {"facets", {}, {{"coords", P::Expr}, {"size", P::Expr}}, &make_facets},
+      // Fractals: interior/exterior TYPE, FACTOR.
+      {"mandel", {{"iterations", P::Expr}},
+       {{"exponent", P::Expr}, {"interior", P::Exprs2}, {"exterior", P::Exprs2}}, &make_mandel},
+      {"julia", {{"complex", P::Expr}, {"iterations", P::Expr}},
+       {{"exponent", P::Expr}, {"interior", P::Exprs2}, {"exterior", P::Exprs2}}, &make_julia},
+      // magnet TYPE mandel ITERATIONS | magnet TYPE julia COMPLEX, ITERATIONS
+      {"magnet", {{"type", P::Expr}, {"form", P::Word}, {"first", P::Expr}, {"second", P::Expr, true}},
+       {{"interior", P::Exprs2}, {"exterior", P::Exprs2}}, &make_magnet},
+      // Waves.
+      {"ripples", {}, {}, &make_ripples},
+      {"waves", {}, {}, &make_waves},
+      {"quilted", {}, {{"control0", P::Expr}, {"control1", P::Expr}}, &make_quilted},
+      // Of the surface: slope <direction> [, lo, hi] [altitude <a>]; aoi.
+      {"slope", {{"direction", P::Expr}, {"lo_slope", P::Expr, true}, {"hi_slope", P::Expr, true}},
+       {{"altitude", P::Expr}, {"altitude_range", P::Exprs2}}, &make_slope},
+      {"aoi", {}, {}, &make_aoi},
+      // density_file df3 "file" [interpolate N]: `file` is a string, read with word().
+      {"density_file", {{"format", P::Word}, {"file", P::Expr}}, {{"interpolate", P::Expr}}, &make_density_file},
   };
   return entries;
 }

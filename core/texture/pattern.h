@@ -34,10 +34,16 @@ struct Turbulence {
   bool active() const { return (amount.array() != 0).any(); }
 };
 
-// warp { ... }: a remapping of pattern space, applied in the order written.
+// warp { ... }: a remapping of pattern space. POV-Ray applies warps and the transforms
+// written between them in the order written (r3_4 "Warp"): a transform written before or
+// between warps is a Transform entry here; the transforms after the last warp (and the
+// owners' transforms) are PatternModifiers::space. The point mapping therefore runs from
+// `space` back through the list, last entry first (measured: `gradient x warp { repeat x }
+// scale 2` repeats every 2 units, `gradient x scale 2 warp { repeat x }` every unit).
 struct Warp {
-  enum class Kind { Turbulence, Repeat, BlackHole, Cylindrical, Spherical, Toroidal, Planar };
+  enum class Kind { Turbulence, Repeat, BlackHole, Cylindrical, Spherical, Toroidal, Planar, Transform };
   Kind kind = Kind::Turbulence;
+  Transform transform;    // Transform: pattern-forward, like PatternModifiers::space
   Turbulence turbulence;  // Turbulence
   // Repeat: the cell vector (one non-zero component), offset and flip per cell.
   Vec3 direction = Vec3::Zero(), offset = Vec3::Zero(), flip = Vec3::Zero();
@@ -52,17 +58,21 @@ struct Warp {
   double plane_distance = 0;  // Planar: warp { planar <normal>, distance } (normal in orientation)
 };
 
-enum class WaveType { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
+// Default: the pattern's own default wave (triangle for marble and wood, ramp otherwise);
+// the parser leaves it unless a wave keyword is written.
+enum class WaveType { Ramp, Triangle, Sine, Scallop, Cubic, Poly, Default };
 
 // What every pattern may carry besides its own parameters.
 struct PatternModifiers {
   Transform space;          // pattern space -> world: the pattern's (and its owners') transforms
   Turbulence turbulence;    // the pattern's own 'turbulence' keyword (classic turbulence)
   std::vector<Warp> warps;  // warp { } blocks in the order written
-  WaveType wave = WaveType::Ramp;
+  WaveType wave = WaveType::Default;
   double wave_exponent = 1;  // poly_wave exponent
   double frequency = 1, phase = 0;
-  int noise_generator = 3;  // 1, 2 or 3 (POV-Ray 3.7's default is 3)
+  // 1, 2 or 3. POV-Ray 3.7's default is 2 (measured: bozo without noise_generator renders
+  // the same pixels as noise_generator 2, not 3; r3_4 "Noise Generators" says so too).
+  int noise_generator = 2;
 };
 
 // One pattern's own computation, made by a factory of the pattern registry
@@ -71,7 +81,8 @@ class PatternFunction {
  public:
   virtual ~PatternFunction() = default;
   // The pattern at a point of pattern space (transforms and warps already applied), before
-  // frequency, phase and wave shaping: in [0,1] for a continuous pattern, the entry number
+  // frequency, phase and wave shaping: in [0,1] for a continuous pattern (gradient returns
+  // its negative side unwrapped, as POV-Ray does; Pattern wraps it), the entry number
   // (0 .. list_size()-1) for a list pattern. Receives the modifiers because some patterns
   // (agate, marble, wood, spiral1/2, ...) use the classic turbulence in their own way.
   virtual double value(const Vec3& p, const PatternPoint& at, const PatternModifiers& m,
@@ -80,8 +91,11 @@ class PatternFunction {
   // 0 for a continuous pattern.
   virtual int list_size() const { return 0; }
   // Whether the pattern applies the classic turbulence itself (in value()); otherwise Pattern
-  // applies it to the point before the warps, as POV-Ray does for most patterns.
+  // applies it as the last step of the point mapping, after every warp and transform
+  // (measured: `gradient x turbulence 0.3 warp { repeat x }` stays periodic in x).
   virtual bool handles_turbulence() const { return false; }
+  // The wave a pattern uses when no wave keyword is written (marble and wood: triangle).
+  virtual WaveType default_wave() const { return WaveType::Ramp; }
   // Patterns whose normal POV-Ray computes by a formula of its own rather than from the
   // slope of value() (bumps, dents, ripples, waves, wrinkles, facets): the perturbed normal
   // for a pattern-space point and normal, with the bump amount. nullopt-like: false when the
@@ -103,7 +117,8 @@ class Pattern {
   double value(const PatternPoint& at, ThreadContext& ctx) const;
   // A list pattern's entry number at the point.
   int index(const PatternPoint& at, ThreadContext& ctx) const;
-  // The point in pattern space (inverse transform, uv, classic turbulence, warps).
+  // The point in pattern space: uv or the world point, the inverse of `space`, the warps
+  // (last written first), then classic turbulence.
   Vec3 pattern_point(const PatternPoint& at, ThreadContext& ctx) const;
 
   bool is_list() const { return fn_ && fn_->list_size() > 0; }

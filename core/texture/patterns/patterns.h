@@ -1,5 +1,6 @@
 // The factories of every pattern (one file per pattern family in this folder), registered in
-// parser/pattern_registry.cpp.
+// parser/pattern_registry.cpp. Each reads its parameters by the names its registry entry
+// gives them and throws PatternError on bad values.
 #pragma once
 
 #include <memory>
@@ -9,6 +10,18 @@
 
 namespace pss {
 
-std::shared_ptr<const PatternFunction> make_checker(const PatternArgs&);
+using PatternMaker = std::shared_ptr<const PatternFunction>(const PatternArgs&);
+
+PatternMaker make_checker;                                                     // checker.cpp
+PatternMaker make_hexagon, make_square, make_triangular, make_brick;           // blocks.cpp
+PatternMaker make_gradient, make_onion, make_spherical, make_cylindrical;      // geometric.cpp
+PatternMaker make_planar, make_boxed, make_leopard, make_radial;               // geometric.cpp
+PatternMaker make_bozo, make_bumps, make_dents, make_granite, make_wrinkles;   // noise_patterns.cpp
+PatternMaker make_marble, make_wood, make_agate, make_spiral1, make_spiral2;   // marble_wood.cpp
+PatternMaker make_crackle, make_cells, make_facets;                            // crackle.cpp
+PatternMaker make_mandel, make_julia, make_magnet;                             // fractals.cpp
+PatternMaker make_ripples, make_waves, make_quilted;                           // waves.cpp
+PatternMaker make_slope, make_aoi;                                             // surface.cpp
+PatternMaker make_density_file;                                                // density_file.cpp
 
 }  // namespace pss

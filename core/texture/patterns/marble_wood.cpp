@@ -1,0 +1,94 @@
+// The banded patterns whose classic turbulence POV-Ray applies in a way of its own (r3_4
+// "Turbulence": agate, marble, spiral1, spiral2, wood): marble and the spirals add scalar
+// turbulence to the band position, wood bends its rings by the vector turbulence, agate
+// has its own turbulence (agate_turb). All but agate use the triangle wave by default.
+#include <cmath>
+
+#include "core/texture/noise.h"
+#include "core/texture/patterns/patterns.h"
+
+namespace pss {
+namespace {
+
+double frac(double v) { return v - std::floor(v); }
+
+// The classic turbulence as a scalar offset of the band: turbulence() is centred (its mean
+// over octaves removed) and scaled by the amount's x component.
+double band_turbulence(const Vec3& p, const PatternModifiers& m) {
+  const Turbulence& t = m.turbulence;
+  if (!t.active()) return 0;
+  double mean = 0.5, w = 1;
+  for (int i = 1; i < t.octaves; ++i) mean += 0.5 * (w *= t.omega);
+  return t.amount.x() * 2 * (noise::turbulence(p, t, m.noise_generator) - mean);
+}
+
+class Marble final : public PatternFunction {
+ public:
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
+    return frac(p.x() + band_turbulence(p, m));
+  }
+  bool handles_turbulence() const override { return true; }
+  WaveType default_wave() const override { return WaveType::Triangle; }
+};
+
+class Wood final : public PatternFunction {
+ public:
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
+    const Vec3 q = noise::turbulate(p, m.turbulence, m.noise_generator);
+    return frac(std::hypot(q.x(), q.y()));
+  }
+  bool handles_turbulence() const override { return true; }
+  WaveType default_wave() const override { return WaveType::Triangle; }
+};
+
+// spiral1: arms winding around z like a screw thread; spiral2: two sets of arms winding in
+// opposite directions (the product of both windings' triangle waves).
+class Spiral final : public PatternFunction {
+ public:
+  Spiral(double arms, bool crossed) : arms_(arms), crossed_(crossed) {}
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
+    const double turn = arms_ * std::atan2(-p.x(), p.y()) / (2 * kPi);
+    const double r = std::hypot(p.x(), p.y());
+    const double t = band_turbulence(p, m);
+    if (!crossed_) return frac(p.z() + turn - r + t);
+    return frac(p.z() + turn + r + t);
+  }
+  bool handles_turbulence() const override { return true; }
+  WaveType default_wave() const override { return WaveType::Triangle; }
+
+ private:
+  double arms_;
+  bool crossed_;
+};
+
+// agate: bands along z bent by its own strong turbulence, shaped so that both ends of the
+// map are wide (measured: 10% of a plane below 1/16, 18% above 15/16).
+class Agate final : public PatternFunction {
+ public:
+  explicit Agate(double turb) : turb_(turb) {}
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
+    static const Turbulence kAgateTurb{Vec3::Ones(), 8, 0.5, 2.0};
+    const double n = turb_ * noise::turbulence(p, kAgateTurb, m.noise_generator);
+    const double s = 0.5 + 0.5 * std::sin(2 * kPi * (p.z() + 2 * n));
+    return std::pow(std::clamp(s, 0.0, 1.0), 0.77);
+  }
+
+ private:
+  double turb_;
+};
+
+}  // namespace
+
+std::shared_ptr<const PatternFunction> make_marble(const PatternArgs&) { return std::make_shared<Marble>(); }
+std::shared_ptr<const PatternFunction> make_wood(const PatternArgs&) { return std::make_shared<Wood>(); }
+std::shared_ptr<const PatternFunction> make_agate(const PatternArgs& a) {
+  return std::make_shared<Agate>(a.number("agate_turb", 1.0));
+}
+std::shared_ptr<const PatternFunction> make_spiral1(const PatternArgs& a) {
+  return std::make_shared<Spiral>(a.number("arms", 1), false);
+}
+std::shared_ptr<const PatternFunction> make_spiral2(const PatternArgs& a) {
+  return std::make_shared<Spiral>(a.number("arms", 1), true);
+}
+
+}  // namespace pss

@@ -1,0 +1,106 @@
+// The noise patterns: bozo, spotted, bumps, dents, granite, wrinkles. Their values follow
+// POV-Ray's measured statistics on a plane (see core/texture/noise.h); bumps, dents and
+// wrinkles perturb normals by a formula of their own.
+#include <cmath>
+
+#include "core/texture/noise.h"
+#include "core/texture/patterns/patterns.h"
+
+namespace pss {
+namespace {
+
+enum class NoiseKind { Bozo, Bumps, Dents, Granite, Wrinkles };
+
+// Wrinkles: ten octaves of centred noise, each half the size and weight of the one before.
+double wrinkles_value(const Vec3& p, int gen) {
+  double sum = 0.5, scale = 1, weight = 1;
+  for (int i = 0; i < 10; ++i) {
+    sum += weight * (noise::noise(p * scale, gen) - 0.5);
+    scale *= 2;
+    weight *= 0.5;
+  }
+  return sum;
+}
+
+// Granite: 1/f sum of |noise - 0.5| over six octaves at four times the pattern's scale.
+double granite_value(const Vec3& p, int gen) {
+  double sum = 0, freq = 1;
+  for (int i = 0; i < 6; ++i) {
+    sum += std::fabs(0.5 - noise::noise(p * (4 * freq), gen)) / freq;
+    freq *= 2;
+  }
+  return 2.1 * sum;
+}
+
+Vec3 wrinkles_gradient(const Vec3& p, int gen) {
+  Vec3 g = Vec3::Zero();
+  double scale = 1, weight = 1;
+  for (int i = 0; i < 10; ++i) {
+    g += weight * noise::dnoise(p * scale, gen);
+    scale *= 2;
+    weight *= 0.5;
+  }
+  return g;
+}
+
+class NoisePattern final : public PatternFunction {
+ public:
+  explicit NoisePattern(NoiseKind k) : kind_(k) {}
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
+    const int gen = m.noise_generator;
+    switch (kind_) {
+      case NoiseKind::Dents: {
+        const double n = noise::noise(p, gen);
+        return n * n * n;
+      }
+      case NoiseKind::Granite: return std::min(1.0, granite_value(p, gen));
+      case NoiseKind::Wrinkles: return std::clamp(wrinkles_value(p, gen), 0.0, 1.0);
+      case NoiseKind::Bozo:
+      case NoiseKind::Bumps: break;
+    }
+    return noise::noise(p, gen);
+  }
+  // bumps: the normal tilted along the vector noise; dents: along the noise gradient,
+  // weighted by noise^3 (deep dents where noise is high); wrinkles: the octave sum.
+  bool perturb_normal(const Vec3& p, const PatternModifiers& m, double amount, Vec3& n,
+                      ThreadContext&) const override {
+    const int gen = m.noise_generator;
+    Vec3 d;
+    switch (kind_) {
+      case NoiseKind::Bumps: d = noise::dnoise(p, gen); break;
+      case NoiseKind::Dents: {
+        const double v = noise::noise(p, gen);
+        d = noise::dnoise(p, gen) * (v * v * v);
+        break;
+      }
+      case NoiseKind::Wrinkles: d = wrinkles_gradient(p, gen); break;
+      default: return false;
+    }
+    const Vec3 out = n + amount * m.space.normal(d);
+    if (out.squaredNorm() > 0) n = out.normalized();
+    return true;
+  }
+
+ private:
+  NoiseKind kind_;
+};
+
+}  // namespace
+
+std::shared_ptr<const PatternFunction> make_bozo(const PatternArgs&) {
+  return std::make_shared<NoisePattern>(NoiseKind::Bozo);
+}
+std::shared_ptr<const PatternFunction> make_bumps(const PatternArgs&) {
+  return std::make_shared<NoisePattern>(NoiseKind::Bumps);
+}
+std::shared_ptr<const PatternFunction> make_dents(const PatternArgs&) {
+  return std::make_shared<NoisePattern>(NoiseKind::Dents);
+}
+std::shared_ptr<const PatternFunction> make_granite(const PatternArgs&) {
+  return std::make_shared<NoisePattern>(NoiseKind::Granite);
+}
+std::shared_ptr<const PatternFunction> make_wrinkles(const PatternArgs&) {
+  return std::make_shared<NoisePattern>(NoiseKind::Wrinkles);
+}
+
+}  // namespace pss

@@ -1,0 +1,88 @@
+// ripples and waves (circular waves from ten fixed centres in the unit cube, r3_4
+// "Ripples Pattern") and quilted (cushions over unit cubes, control0/control1).
+#include <array>
+#include <cmath>
+
+#include "core/texture/patterns/cell_hash.h"
+#include "core/texture/patterns/patterns.h"
+
+namespace pss {
+namespace {
+
+constexpr int kWaveCentres = 10;
+
+const std::array<Vec3, kWaveCentres>& wave_centres() {
+  static const std::array<Vec3, kWaveCentres> c = [] {
+    std::array<Vec3, kWaveCentres> v;
+    for (int i = 0; i < kWaveCentres; ++i) v[i] = Vec3(cell_random(i, 7, 0, 0), cell_random(i, 7, 0, 1), cell_random(i, 7, 0, 2));
+    return v;
+  }();
+  return c;
+}
+
+class Ripples final : public PatternFunction {
+ public:
+  explicit Ripples(bool waves) : waves_(waves) {}
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
+    double sum = 0;
+    for (const Vec3& c : wave_centres()) {
+      const double d = (p - c).norm();
+      sum += waves_ ? std::cos(2 * kPi * d) : std::sin(2 * kPi * d);
+    }
+    return 0.5 + 0.5 * sum / kWaveCentres;
+  }
+  // Each centre tilts the normal along its radial direction by the slope of its wave; waves
+  // fade with distance (1 / (1 + d)).
+  bool perturb_normal(const Vec3& p, const PatternModifiers& m, double amount, Vec3& n,
+                      ThreadContext&) const override {
+    Vec3 g = Vec3::Zero();
+    for (const Vec3& c : wave_centres()) {
+      const Vec3 r = p - c;
+      const double d = r.norm();
+      if (d == 0) continue;
+      const double phase = 2 * kPi * (d * m.frequency + m.phase);
+      const double slope = waves_ ? -std::sin(phase) / (1 + d) : std::cos(phase);
+      g += r / d * slope;
+    }
+    const Vec3 out = n + amount * m.space.normal(g / kWaveCentres);
+    if (out.squaredNorm() > 0) n = out.normalized();
+    return true;
+  }
+
+ private:
+  bool waves_;
+};
+
+// The seam profile across a cube: a cubic Bezier from 0 at the face to 1 at the centre;
+// control0 and control1 0 make it a straight slope, 1 an S curve (r3_4 "Quilted Pattern").
+double quilt_profile(double t, double c0, double c1) {
+  const double a = (1 - c0) / 3, b = (2 + c1) / 3, s = 1 - t;
+  return 3 * s * s * t * a + 3 * s * t * t * b + t * t * t;
+}
+
+class Quilted final : public PatternFunction {
+ public:
+  Quilted(double c0, double c1) : c0_(c0), c1_(c1) {}
+  double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
+    double v = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double f = p[k] - std::floor(p[k]);
+      const double t = 1 - 2 * std::fabs(f - 0.5);  // 0 at a face, 1 at the centre
+      v += quilt_profile(t, c0_, c1_);
+    }
+    return std::clamp(v / 3, 0.0, 1.0);
+  }
+
+ private:
+  double c0_, c1_;
+};
+
+}  // namespace
+
+std::shared_ptr<const PatternFunction> make_ripples(const PatternArgs&) { return std::make_shared<Ripples>(false); }
+std::shared_ptr<const PatternFunction> make_waves(const PatternArgs&) { return std::make_shared<Ripples>(true); }
+std::shared_ptr<const PatternFunction> make_quilted(const PatternArgs& a) {
+  return std::make_shared<Quilted>(a.number("control0", 1), a.number("control1", 1));
+}
+
+}  // namespace pss
