@@ -98,6 +98,7 @@ void Evaluator::walk(const std::vector<Item>& items, const ItemFn& fn) {
       case ItemKind::Expr:
       case ItemKind::Keyword:
       case ItemKind::Block:
+      case ItemKind::MapEntry:
         if (!version_set_) items_before_version_ = true;
         fn(it);
         break;

@@ -48,7 +48,9 @@ void Parser::pattern_positional(const BodyCtx& bc, const PatternEntry& entry, It
       pos_ = saved;
       return s;
     }();
-    if (p.optional && !comma_then_value && !starts_expression(bc)) return;
+    // An optional parameter is introduced by its comma (slope <dir>, lo, hi), so that in a
+    // normal `slope y 0.5` keeps 0.5 as the bump amount.
+    if (p.optional && !comma_then_value) return;
     if (i > 0) accept_punct(",");
     const int count = p.kind == PatternParamKind::Exprs2 ? 2 : p.kind == PatternParamKind::Flag ? 0 : 1;
     for (int k = 0; k < count; ++k) {

@@ -91,6 +91,7 @@ void PatternBuild::set_param(const std::string& name, const Expr& e, bool append
 }
 
 bool PatternBuild::take(const Item& it) {
+  if (it.kind == ItemKind::Block) return it.word == "warp" && take_modifier(it);
   if (it.kind != ItemKind::Keyword) return false;
   if (const PatternEntry* e = find_pattern(it.word)) {
     entry_ = e;
@@ -148,6 +149,15 @@ bool PatternBuild::take_modifier(const Item& it) {
     if (g != 1 && g != 2 && g != 3) throw_error(it.args[0]->loc, "noise_generator must be 1, 2 or 3");
     mods_.noise_generator = static_cast<int>(g);
   } else if (w == "warp") {
+    // The transforms written before a warp act before it: they become a Transform entry of
+    // the warp list, and `space` holds only what is written after the last warp.
+    if (!mods_.space.is_identity()) {
+      Warp t;
+      t.kind = Warp::Kind::Transform;
+      t.transform = mods_.space;
+      mods_.warps.push_back(t);
+      mods_.space = Transform{};
+    }
     mods_.warps.push_back(eval_warp(*it.block));
   } else {
     return false;

@@ -60,9 +60,9 @@ TEST_CASE("parser errors: unknown identifier, wrong type, unsupported keyword") 
         "scene.pss:1:1: error: unsupported keyword 'blob'\n"
         "blob { threshold 0.5 }\n"
         "^");
-  CHECK(error_of("sphere { 0, 1 pigment { granite } }") ==
-        "scene.pss:1:25: error: unsupported keyword 'granite'\n"
-        "sphere { 0, 1 pigment { granite } }\n"
+  CHECK(error_of("sphere { 0, 1 pigment { material_map } }") ==
+        "scene.pss:1:25: error: unsupported keyword 'material_map'\n"
+        "sphere { 0, 1 pigment { material_map } }\n"
         "                        ^");
   CHECK(error_of("sphere { 0, 1 phong 1 }") ==
         "scene.pss:1:15: error: 'phong' is not allowed inside 'sphere'\n"
