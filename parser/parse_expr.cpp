@@ -66,6 +66,7 @@ int Parser::binary_precedence(const Token& t) const {
   if (s == "|") return 1;
   if (s == "&") return 1;
   if (s == ">" && in_vector_) return 0;
+  if (s == "<" && in_map_entry_) return 0;
   if (s == "=" || s == "!=" || s == "<" || s == "<=" || s == ">" || s == ">=") return 3;
   if (s == "+" || s == "-") return 4;
   if (s == "*" || s == "/") return 5;
@@ -141,10 +142,11 @@ ExprPtr Parser::primary() {
       if (t.text == "(") {
         const FileLoc open = t.loc;
         advance();
-        const bool saved = in_vector_;
-        in_vector_ = false;
+        const bool saved = in_vector_, saved_entry = in_map_entry_;
+        in_vector_ = in_map_entry_ = false;
         ExprPtr inner = expr();
         in_vector_ = saved;
+        in_map_entry_ = saved_entry;
         expect_close(")", "(", open);
         return inner;
       }

@@ -126,6 +126,12 @@ void Parser::map_entry(const BodyCtx& bc, std::vector<Item>& out) {
                    : bc.owner == "texture_map" ? Ctx::Texture
                                                : Ctx::Map;
   if (body == Ctx::Map) {
+    struct EntryFlag {
+      bool& flag;
+      bool saved;
+      explicit EntryFlag(bool& f) : flag(f), saved(f) { flag = true; }
+      ~EntryFlag() { flag = saved; }
+    } entry_flag(in_map_entry_);
     while (!cur().is_punct("]")) {
       if (!e.body.empty()) accept_punct(",");
       const Token& t = cur();

@@ -33,6 +33,9 @@ class Parser {
   const std::vector<Token>& toks_;
   size_t pos_ = 0;
   bool in_vector_ = false;  // a bare '>' closes the vector instead of comparing
+  // In a map entry a bare '<' begins the entry's vector: POV-Ray reads [0 <0, 1>] as a value
+  // and a vector (it takes comparisons only inside parentheses).
+  bool in_map_entry_ = false;
   int depth_ = 0;           // nesting of blocks, directives and expressions being parsed
 
   // Bounds the recursion (so deep input gives an error, not a stack overflow); the evaluator
