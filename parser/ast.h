@@ -66,6 +66,7 @@ enum class ItemKind {
   MapEntry,  // [ ... ] in a map body (word: the map): color_map/slope_map: the parts as items in
              // body; pigment/normal/texture_map: args[0] the value (has_arg), block the body
   Default,   // #default { texture | pigment | finish | normal }: block
+  Error,     // a conditional branch that did not parse: word = the diagnostic, given if it runs
 };
 
 struct Item {

@@ -168,6 +168,8 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
     case ItemKind::Default:
       eval_default(*it.block);
       break;
+    case ItemKind::Error:
+      throw SceneError(it.word);
     default:
       break;
   }

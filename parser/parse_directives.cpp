@@ -17,6 +17,14 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
     it.kind = ItemKind::Declare;
     it.local = d == "local";
     if (cur().kind != TokenKind::Word) fail_expected("an identifier after '#" + d + "'");
+    // #declare deprecated [once] ["message"] Name = ... (glass_old.inc): POV-Ray warns when
+    // Name is used; here the name is declared as usual and the note is not kept.
+    if (cur().is_word("deprecated")) {
+      advance();
+      if (cur().is_word("once")) advance();
+      if (cur().kind == TokenKind::String) advance();
+      if (cur().kind != TokenKind::Word) fail_expected("an identifier after '#" + d + " deprecated'");
+    }
     if (is_reserved(cur().text))
       throw_error(cur().loc, "'" + cur().text + "' is a reserved word and cannot be declared");
     it.word = cur().text;
@@ -85,6 +93,39 @@ std::vector<Item> Parser::directive_body(const BodyCtx& bc) {
   return body;
 }
 
+// The body of an #if, #else or #case branch. POV-Ray skips a branch it does not take without
+// reading it, so what this grammar cannot parse there (`#if (version < 3.1) ior 1.5 #end`
+// inside a finish, in textures.inc) must not stop the scene: the branch becomes one Error
+// item, reported only if the branch runs.
+std::vector<Item> Parser::conditional_body(const BodyCtx& bc) {
+  const size_t start = pos_;
+  try {
+    return directive_body(bc);
+  } catch (const SceneError& e) {
+    pos_ = start;
+    int depth = 0;  // directives opened inside the branch
+    for (;; advance()) {
+      const Token& t = cur();
+      if (t.kind == TokenKind::End) throw;
+      if (t.kind != TokenKind::Directive) continue;
+      const std::string& d = t.text;
+      if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" || d == "macro")
+        ++depth;
+      else if (depth > 0 && d == "end")
+        --depth;
+      else if (depth == 0 && (d == "end" || d == "else" || d == "elseif" || d == "case" || d == "range" || d == "break"))
+        break;
+    }
+    Item err;
+    err.kind = ItemKind::Error;
+    err.loc = toks_[start].loc;
+    err.word = e.what();
+    std::vector<Item> body;
+    body.push_back(std::move(err));
+    return body;
+  }
+}
+
 // if -> #if expr body { #elseif expr body } [#else body] #end
 //     | #ifdef '(' word ')' body [#else body] #end   (and #ifndef)
 void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
@@ -101,7 +142,7 @@ void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
     advance();
     expect_close(")", "#" + open.text + " (", paren);
   }
-  it.body = directive_body(bc);
+  it.body = conditional_body(bc);
   const Token& t = cur();
   if (t.kind == TokenKind::Directive && t.text == "elseif" && !it.defined_test) {
     const Token elseif = t;
@@ -115,7 +156,7 @@ void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
   }
   if (t.kind == TokenKind::Directive && t.text == "else") {
     advance();
-    it.else_body = directive_body(bc);
+    it.else_body = conditional_body(bc);
   }
   expect_end(open);
 }
@@ -153,7 +194,7 @@ void Parser::switch_directive(const BodyCtx& bc, Item& it, const Token& open) {
       c.args.push_back(expr());
       expect_close(")", "#range (", paren);
     }
-    c.body = directive_body(bc);
+    c.body = conditional_body(bc);
     if (cur().kind == TokenKind::Directive && cur().text == "break") {
       c.has_break = true;
       advance();

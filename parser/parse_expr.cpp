@@ -174,7 +174,7 @@ ExprPtr Parser::primary() {
   fail_expected("an expression");
 }
 
-// vector -> '<' expr { ',' expr } '>'
+// vector -> '<' expr { [','] expr } '>'
 ExprPtr Parser::vector_literal() {
   auto e = std::make_unique<Expr>();
   e->kind = ExprKind::Vector;
@@ -183,10 +183,18 @@ ExprPtr Parser::vector_literal() {
   const bool saved = in_vector_;
   in_vector_ = true;
   e->args.push_back(expr());
-  while (accept_punct(",")) e->args.push_back(expr());
+  // POV-Ray's commas between components are optional (woods.inc: `translate < -1 0 0 >`).
+  while (accept_punct(",") || starts_vector_component()) e->args.push_back(expr());
   in_vector_ = saved;
   expect_close(">", "<", e->loc);
   return e;
+}
+
+// A component written without its comma: a number, a word or '(' (not '-' or '+', which
+// continue the previous component as POV-Ray reads them too).
+bool Parser::starts_vector_component() const {
+  const Token& t = cur();
+  return t.kind == TokenKind::Number || t.kind == TokenKind::Word || t.is_punct("(");
 }
 
 // call -> word '(' [expr { ',' expr }] ')'

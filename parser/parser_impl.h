@@ -76,6 +76,7 @@ class Parser {
   ExprPtr color_expr();
   void color_modifiers(Expr& e);
   ExprPtr vector_literal();
+  bool starts_vector_component() const;
   ExprPtr call(const Token& name);
   int binary_precedence(const Token& t) const;
 
@@ -97,6 +98,7 @@ class Parser {
   void directive(const BodyCtx& bc, std::vector<Item>& out);
   void if_directive(const BodyCtx& bc, Item& it, const Token& open);
   std::vector<Item> directive_body(const BodyCtx& bc);
+  std::vector<Item> conditional_body(const BodyCtx& bc);
   void expect_end(const Token& open);
   void skip_macro(Item& it);
   void macro_call(const BodyCtx& bc, std::vector<Item>& out);
