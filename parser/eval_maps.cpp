@@ -19,17 +19,6 @@ ValueKind map_kind(const std::string& word) {
   return ValueKind::ColorMap;
 }
 
-// What an entry of each map holds, for messages.
-const char* item_name(ValueKind k) {
-  switch (k) {
-    case ValueKind::PigmentMap: return "a pigment";
-    case ValueKind::NormalMap: return "a normal";
-    case ValueKind::SlopeMap: return "a <height, slope> vector";
-    case ValueKind::TextureMap: return "a texture";
-    default: return "a colour";
-  }
-}
-
 template <class T>
 void sort_entries(BlendMap<T>& m) {
   std::stable_sort(m.entries.begin(), m.entries.end(), [](const auto& a, const auto& b) { return a.value < b.value; });
@@ -54,6 +43,8 @@ MapValue Evaluator::eval_map(const Block& b) {
     }
     if (it.kind != ItemKind::Expr) not_allowed(it, b.word);
     const Value v = eval(*it.args[0]);
+    if (v.kind == ValueKind::Float || v.kind == ValueKind::Vector || v.kind == ValueKind::Color)
+      throw_error(it.loc, "expected '[' to begin a '" + b.word + "' entry, found " + kind_name(v.kind));
     if (v.kind != kind)
       throw_error(it.loc, std::string("expected ") + kind_name(kind) + " identifier or '[' entries in '" + b.word +
                               "', found " + kind_name(v.kind));
@@ -80,7 +71,7 @@ void Evaluator::eval_map_entry(const Item& entry, const std::string& map, MapVal
   };
   const bool old_form = kind == ValueKind::ColorMap && parts.size() == 4;
   if (parts.size() != 2 && !old_form)
-    throw_error(entry.loc, "a '" + map + "' entry is [value " + item_name(kind) + "]" +
+    throw_error(entry.loc, "a '" + map + "' entry is [value " + (kind == ValueKind::SlopeMap ? "<height, slope>" : "colour") + "]" +
                                (kind == ValueKind::ColorMap ? " or [value1, value2 colour1 colour2]" : "") +
                                ", found " + std::to_string(parts.size()) + " part" + (parts.size() == 1 ? "" : "s"));
   const double value = value_of(parts[0]);

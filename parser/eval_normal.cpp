@@ -20,7 +20,7 @@ std::shared_ptr<const Normal> Evaluator::eval_normal(const Block& b, std::shared
     const std::string& w = it.word;
     auto number = [&] { return require_finite(eval_float(*it.args[0]), it.args[0]->loc, "'" + w + "'"); };
     if (it.kind == ItemKind::Expr) {
-      const Value v = eval(*it.args[0]);
+      const Value v = pb.value(it);
       if (v.kind != ValueKind::Normal)
         throw_error(it.loc, std::string("expected a normal identifier, found ") + kind_name(v.kind));
       *cur = *v.normal;

@@ -39,7 +39,7 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
   FileLoc average_loc = b.loc;
   walk(b.items, [&](const Item& it) {
     if (it.kind == ItemKind::Expr) {
-      const Value v = eval(*it.args[0]);
+      const Value v = pb.value(it);
       *cur = v.kind == ValueKind::Pigment ? *v.pigment : *Pigment::solid(to_color(v, it.loc));
       pb.start_from(cur->pattern);
       map = cur->kind == Pigment::Kind::ColorMap || cur->kind == Pigment::Kind::PigmentMap ? cur->kind

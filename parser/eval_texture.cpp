@@ -37,7 +37,7 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
   walk(b.items, [&](const Item& it) {
     const std::string& w = it.word;
     if (it.kind == ItemKind::Expr) {
-      const Value v = eval(*it.args[0]);
+      const Value v = pb.value(it);
       if (v.kind != ValueKind::Texture)
         throw_error(it.loc, std::string("expected a texture identifier, found ") + kind_name(v.kind));
       *cur = *v.texture;

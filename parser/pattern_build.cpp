@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "parser/evaluator.h"
+#include "parser/grammar.h"
 
 namespace pss {
 
@@ -60,6 +61,13 @@ bool any_pattern_keyword(const std::string& word) {
 }
 
 }  // namespace
+
+Value PatternBuild::value(const Item& it) const {
+  const Expr& e = *it.args[0];
+  if (e.kind == ExprKind::Ident && !ev_.lookup(e.text) && !is_reserved(e.text))
+    throw_error(e.loc, "unknown identifier '" + e.text + "' (nor is it a pattern)");
+  return ev_.eval(e);
+}
 
 void PatternBuild::start_from(const Pattern& p) {
   entry_ = nullptr;

@@ -13,6 +13,7 @@
 #include "core/texture/pattern.h"
 #include "parser/ast.h"
 #include "parser/pattern_registry.h"
+#include "parser/values.h"
 
 namespace pss {
 
@@ -29,6 +30,9 @@ class PatternBuild {
   // Anything else: false.
   bool take(const Item& it);
   void transform(const Transform& t) { mods_.space = mods_.space.then(t); }
+  // The value of an expression item of the body; a bare word that names nothing is reported
+  // as neither a pattern nor an identifier.
+  Value value(const Item& it) const;
 
   // The pattern keyword item written in this body (its list entries are in body), or null.
   const Item* pattern_item() const { return item_; }
