@@ -1,6 +1,5 @@
-// finish { } and interior { }. Each body starts from a given value (an identifier, the
-// object's current one or the #default) and edits it. Textures, pigments, normals and maps
-// are in eval_texture.cpp, eval_pigment.cpp, eval_normal.cpp and eval_maps.cpp.
+// finish { } and interior { }: POV-Ray's finish and interior keywords. Each body starts from
+// a given value (an identifier or the object's current one) and edits it.
 #include "parser/evaluator.h"
 #include "parser/grammar.h"
 
