@@ -5,7 +5,7 @@
 namespace pss {
 
 // directive -> #declare | #local | #undef | #if | #ifdef | #ifndef | #while | #for | #version
-//            | #include | #debug | #warning | #error | #macro
+//            | #include | #debug | #warning | #error | #macro | #default
 void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
   const Token open = cur();
   const std::string& d = open.text;
@@ -17,6 +17,14 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
     it.kind = ItemKind::Declare;
     it.local = d == "local";
     if (cur().kind != TokenKind::Word) fail_expected("an identifier after '#" + d + "'");
+    // #declare deprecated [once] ["message"] Name = ... (glass_old.inc): POV-Ray warns when
+    // Name is used; here the name is declared as usual and the note is not kept.
+    if (cur().is_word("deprecated")) {
+      advance();
+      if (cur().is_word("once")) advance();
+      if (cur().kind == TokenKind::String) advance();
+      if (cur().kind != TokenKind::Word) fail_expected("an identifier after '#" + d + " deprecated'");
+    }
     if (is_reserved(cur().text))
       throw_error(cur().loc, "'" + cur().text + "' is a reserved word and cannot be declared");
     it.word = cur().text;
@@ -65,6 +73,8 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
     it.args.push_back(expr());
   } else if (d == "macro") {
     skip_macro(it);
+  } else if (d == "default") {
+    return default_directive(open.loc, out);
   } else if (d == "switch") {
     switch_directive(bc, it, open);
   } else if (d == "end" || d == "else" || d == "elseif") {
@@ -83,6 +93,39 @@ std::vector<Item> Parser::directive_body(const BodyCtx& bc) {
   return body;
 }
 
+// The body of an #if, #else or #case branch. POV-Ray skips a branch it does not take without
+// reading it, so what this grammar cannot parse there (`#if (version < 3.1) ior 1.5 #end`
+// inside a finish, in textures.inc) must not stop the scene: the branch becomes one Error
+// item, reported only if the branch runs.
+std::vector<Item> Parser::conditional_body(const BodyCtx& bc) {
+  const size_t start = pos_;
+  try {
+    return directive_body(bc);
+  } catch (const SceneError& e) {
+    pos_ = start;
+    int depth = 0;  // directives opened inside the branch
+    for (;; advance()) {
+      const Token& t = cur();
+      if (t.kind == TokenKind::End) throw;
+      if (t.kind != TokenKind::Directive) continue;
+      const std::string& d = t.text;
+      if (d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" || d == "macro")
+        ++depth;
+      else if (depth > 0 && d == "end")
+        --depth;
+      else if (depth == 0 && (d == "end" || d == "else" || d == "elseif" || d == "case" || d == "range" || d == "break"))
+        break;
+    }
+    Item err;
+    err.kind = ItemKind::Error;
+    err.loc = toks_[start].loc;
+    err.word = e.what();
+    std::vector<Item> body;
+    body.push_back(std::move(err));
+    return body;
+  }
+}
+
 // if -> #if expr body { #elseif expr body } [#else body] #end
 //     | #ifdef '(' word ')' body [#else body] #end   (and #ifndef)
 void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
@@ -99,7 +142,7 @@ void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
     advance();
     expect_close(")", "#" + open.text + " (", paren);
   }
-  it.body = directive_body(bc);
+  it.body = conditional_body(bc);
   const Token& t = cur();
   if (t.kind == TokenKind::Directive && t.text == "elseif" && !it.defined_test) {
     const Token elseif = t;
@@ -113,7 +156,7 @@ void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
   }
   if (t.kind == TokenKind::Directive && t.text == "else") {
     advance();
-    it.else_body = directive_body(bc);
+    it.else_body = conditional_body(bc);
   }
   expect_end(open);
 }
@@ -151,7 +194,7 @@ void Parser::switch_directive(const BodyCtx& bc, Item& it, const Token& open) {
       c.args.push_back(expr());
       expect_close(")", "#range (", paren);
     }
-    c.body = directive_body(bc);
+    c.body = conditional_body(bc);
     if (cur().kind == TokenKind::Directive && cur().text == "break") {
       c.has_break = true;
       advance();
@@ -221,7 +264,8 @@ void Parser::skip_macro(Item& it) {
   }
 }
 
-// declare value -> object | texture | pigment | finish | interior block | expr
+// declare value -> object | texture {texture} | pigment | finish | interior | normal | material
+//                | map block | expr
 void Parser::declare_value(Item& it) {
   const Token& t = cur();
   if (t.kind == TokenKind::Word && next_tok().is_punct("{")) {
@@ -233,6 +277,16 @@ void Parser::declare_value(Item& it) {
       const FileLoc loc = t.loc;
       advance();
       it.block = block(w, loc, {c, c == Ctx::Shape ? w : "", w, loc});
+      // #declare T = texture { A } texture { B }: a layered texture, B over A.
+      while (c == Ctx::Texture && cur().is_word("texture") && next_tok().is_punct("{")) {
+        Item layer;
+        layer.kind = ItemKind::Block;
+        layer.loc = cur().loc;
+        layer.word = "texture";
+        advance();
+        layer.block = block("texture", layer.loc, {c, "", "texture", layer.loc});
+        it.body.push_back(std::move(layer));
+      }
       return;
     }
     if (is_reserved(w)) throw_error(t.loc, "unsupported: declaring a '" + w + "'");

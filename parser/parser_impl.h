@@ -33,6 +33,9 @@ class Parser {
   const std::vector<Token>& toks_;
   size_t pos_ = 0;
   bool in_vector_ = false;  // a bare '>' closes the vector instead of comparing
+  // In a map entry a bare '<' begins the entry's vector: POV-Ray reads [0 <0, 1>] as a value
+  // and a vector (it takes comparisons only inside parentheses).
+  bool in_map_entry_ = false;
   int depth_ = 0;           // nesting of blocks, directives and expressions being parsed
 
   // Bounds the recursion (so deep input gives an error, not a stack overflow); the evaluator
@@ -73,6 +76,7 @@ class Parser {
   ExprPtr color_expr();
   void color_modifiers(Expr& e);
   ExprPtr vector_literal();
+  bool starts_vector_component() const;
   ExprPtr call(const Token& name);
   int binary_precedence(const Token& t) const;
 
@@ -83,11 +87,18 @@ class Parser {
   Item expr_item();
   std::unique_ptr<Block> block(const std::string& word, const FileLoc& loc, const BodyCtx& bc);
   void positional_args(const BodyCtx& bc, Block& b);
-  void checker_entries(Item& it);
-  bool starts_checker_entry() const;
+  // ---- patterns and maps (parse_patterns.cpp)
+  void pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out);
+  void pattern_positional(const BodyCtx& bc, const struct PatternEntry& entry, Item& it);
+  void list_entries(const BodyCtx& bc, size_t count, Item& it);
+  bool starts_list_entry(const BodyCtx& bc) const;
+  Item entry_block(const std::string& word, Ctx ctx);
+  void map_entry(const BodyCtx& bc, std::vector<Item>& out);
+  void default_directive(const FileLoc& loc, std::vector<Item>& out);
   void directive(const BodyCtx& bc, std::vector<Item>& out);
   void if_directive(const BodyCtx& bc, Item& it, const Token& open);
   std::vector<Item> directive_body(const BodyCtx& bc);
+  std::vector<Item> conditional_body(const BodyCtx& bc);
   void expect_end(const Token& open);
   void skip_macro(Item& it);
   void macro_call(const BodyCtx& bc, std::vector<Item>& out);
