@@ -30,6 +30,10 @@ class Normal {
   // The perturbed unit normal at the point; n is the unperturbed unit normal in world space.
   Vec3 perturb(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const;
   std::shared_ptr<const Normal> transformed(const Transform& t) const;
+
+ private:
+  Vec3 perturb_by_pattern(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const;
+  Vec3 perturb_by_image(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const;
 };
 
 }  // namespace pss

@@ -16,7 +16,10 @@ int Pattern::index(const PatternPoint& at, ThreadContext& ctx) const {
 }
 
 double Pattern::value(const PatternPoint& at, ThreadContext& ctx) const {
-  const Vec3 p = pattern_point(at, ctx);
+  return value_at(pattern_point(at, ctx), at, ctx);
+}
+
+double Pattern::value_at(const Vec3& p, const PatternPoint& at, ThreadContext& ctx) const {
   return fn_->value(p, at, mods_, ctx);
 }
 

@@ -101,6 +101,9 @@ class Pattern {
 
   // The value a map looks up: [0,1] after turbulence, warps, frequency, phase and wave.
   double value(const PatternPoint& at, ThreadContext& ctx) const;
+  // The same value at a point already in pattern space (what pattern_point() returns): the
+  // slope of a normal is sampled around the warped point, as POV-Ray does.
+  double value_at(const Vec3& pattern_p, const PatternPoint& at, ThreadContext& ctx) const;
   // A list pattern's entry number at the point.
   int index(const PatternPoint& at, ThreadContext& ctx) const;
   // The point in pattern space (inverse transform, uv, classic turbulence, warps).
