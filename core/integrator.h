@@ -1,6 +1,13 @@
-// Whitted-style recursive ray tracing with POV-Ray 3.7's finish model: ambient, diffuse,
-// phong and specular highlights, shadows filtered by transparent occluders, reflection,
-// refraction with an interior stack and total internal reflection, trace level and ADC.
+// Whitted-style recursive ray tracing with POV-Ray 3.7's texture and finish model: textures
+// chosen or blended by patterns (each entry shaded in full, then blended), layered textures
+// (each layer over the ones below, filtered by the layers above it), perturbed normals,
+// ambient, diffuse (with backside diffuse and crand), phong and specular highlights,
+// iridescence, shadows filtered by transparent occluders, variable (fresnel) reflection,
+// refraction with an interior stack, total internal reflection and interior fading, trace
+// level and ADC.
+//
+// integrator.cpp: rays, textures and layers; lighting.cpp: direct light, highlights and
+// shadows; reflectivity.cpp: variable reflection, metallic reflection, interior fading.
 #pragma once
 
 #include <vector>
@@ -17,6 +24,16 @@ struct TraceResult {
   Vec3 normal = Vec3::Zero();
 };
 
+// Where a ray meets a surface: what every layer of the texture there shares.
+struct SurfacePoint {
+  const Crossing* crossing = nullptr;
+  Vec3 p = Vec3::Zero();           // the hit point
+  Vec3 d = Vec3::Zero();           // unit direction of the incoming ray
+  Vec3 raw_normal = Vec3::Zero();  // the geometric normal, turned to face the incoming ray
+  PatternPoint at;                 // where patterns are evaluated
+  double ior_ratio = 1.0;          // ior beyond the surface / ior before it (fresnel)
+};
+
 class Integrator {
  public:
   Integrator(const Scene& scene, const SceneBvh& bvh) : scene_(scene), bvh_(bvh) {}
@@ -31,16 +48,40 @@ class Integrator {
     double ior;
   };
   using InteriorStack = std::vector<Medium>;
+  // The iors on both sides of a surface for a ray crossing it, and the stack beyond it.
+  struct Interface {
+    double ior_from = 1, ior_to = 1;
+    bool leaving = false;
+    size_t medium = 0;  // leaving: the index of the medium left in the stack
+  };
+  struct Depth {       // recursion state shared by every ray of a path
+    int level;
+    double weight;
+  };
 
   RGB trace(const Ray& ray, int level, double weight, InteriorStack& stack, RenderContext& ctx,
             TraceResult* first_hit) const;
-  RGB shade(const Ray& ray, const Hit& hit, int level, double weight, InteriorStack& stack,
+  RGB shade(const Ray& ray, const Hit& hit, const Depth& depth, InteriorStack& stack,
             RenderContext& ctx) const;
+  // A texture's full shading at the point: maps and lists shade each entry and blend.
+  RGB shade_texture(const Texture& tex, const SurfacePoint& s, const Depth& depth,
+                    InteriorStack& stack, RenderContext& ctx) const;
+  // A plain or layered texture: the layers from the top down, each filtered by those above.
+  RGB shade_layers(const Texture& tex, const SurfacePoint& s, const Depth& depth,
+                   InteriorStack& stack, RenderContext& ctx) const;
+  // One layer's ambient, diffuse and highlights (lighting.cpp).
+  RGB direct_light(const Finish& f, const Color& pc, double alpha, const Vec3& n,
+                   const SurfacePoint& s, RenderContext& ctx) const;
+  // The mirror ray for a layer's normal n (corrected, as POV-Ray does, when the perturbed
+  // normal would send it into the surface), its colour raised to the finish's exponent.
+  RGB reflect(const SurfacePoint& s, const Vec3& n, double exponent, const Depth& depth,
+              InteriorStack& stack, RenderContext& ctx) const;
+  Interface interface_at(const Primitive& prim, const InteriorStack& stack) const;
   // Light arriving through the surface, already scaled by `pass` (rgb*filter + transmit)
   // except after total internal reflection, whose mirror ray POV-Ray adds unfiltered.
   // Every ray leaving the surface (here and below) carries the crossing `from` it leaves.
-  RGB transmit(const Crossing& from, const Vec3& p, const Vec3& d, const Vec3& n, const RGB& pass,
-               int level, double weight, InteriorStack& stack, RenderContext& ctx) const;
+  RGB transmit(const SurfacePoint& s, const Vec3& n, const RGB& pass, const Depth& depth,
+               InteriorStack& stack, RenderContext& ctx) const;
   // Light reaching `p` (on `from`) from the light sample at `light_pos`, filtered by what
   // lies between.
   RGB light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos,
@@ -59,5 +100,12 @@ class Integrator {
   const Scene& scene_;
   const SceneBvh& bvh_;
 };
+
+// The light a texture lets through at a point for a shadow ray (rgb*filter + transmit,
+// multiplied over layers, blended over maps).
+RGB shadow_filter(const Texture& tex, const PatternPoint& at, ThreadContext& ctx);
+// A plain texture chosen at the point for a layer (lists pick their entry, maps the entry
+// with the larger weight: POV-Ray allows no patterned texture as a layer).
+const Texture& resolve_layer(const Texture& tex, const PatternPoint& at, ThreadContext& ctx);
 
 }  // namespace pss

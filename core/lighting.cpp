@@ -1,0 +1,149 @@
+// Direct light for one texture layer, POV-Ray 3.7's model: ambient and emission, diffuse
+// (brilliance, albedo, backside diffuse, crand), phong and specular highlights with their
+// metallic tint; and the shadow rays, filtered by the transparent surfaces they cross.
+#include <algorithm>
+
+#include "core/integrator.h"
+#include "core/reflectivity.h"
+
+namespace pss {
+
+namespace {
+
+// Shadow rays ignore t <= 1e-3 (POV-Ray's SHADOW_TOLERANCE).
+constexpr double kShadowTolerance = 1e-3;
+constexpr double kEpsilon = 1e-10;  // lights at N.L below this are behind the surface
+
+// The diffuse, phong and specular amounts with POV-Ray's `albedo` normalisation: the value
+// given is what the surface reflects in total, so the lobe's peak is scaled up.
+double diffuse_scale(const Finish& f) { return f.diffuse_albedo ? (f.brilliance + 1.0) / 2.0 : 1.0; }
+double phong_scale(const Finish& f) { return f.phong_albedo ? (f.phong_size + 1.0) / 2.0 : 1.0; }
+double specular_scale(const Finish& f) {
+  if (!f.specular_albedo) return 1.0;
+  return (1.0 / f.roughness + 2.0) / (4.0 * (2.0 - std::pow(2.0, -0.5 / f.roughness)));
+}
+
+}  // namespace
+
+RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, const Vec3& n,
+                             const SurfacePoint& s, RenderContext& ctx) const {
+  const GlobalSettings& g = scene_.globals;
+  RGB color = pc.rgb * (f.ambient * g.ambient_light + f.emission) * alpha;
+  const Vec3& d = s.d;
+  const Vec3 reflected = d - 2.0 * d.dot(n) * n;
+  for (size_t li = 0; li < scene_.lights.size(); ++li) {
+    const Light& light = scene_.lights[li];
+    Vec3 to_light = light.position - s.p;
+    const double dist = to_light.norm();
+    if (dist <= 0) continue;
+    to_light /= dist;
+    const double n_dot_l = n.dot(to_light);
+    // A light behind the surface lights it only through a backside diffuse value.
+    const bool back = n_dot_l < kEpsilon;
+    if (back && f.diffuse_back == 0) continue;
+    RGB lc = light.color * light.attenuation(dist);
+    if (!light.shadowless) {
+      ++ctx.stats.shadow_rays;
+      lc *= light.is_area() ? area_light_visibility(*s.crossing, s.p, light, ctx)
+                            : light_visibility(*s.crossing, s.p, light.position, ctx);
+    }
+    if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
+    const double diffuse = (back ? f.diffuse_back : f.diffuse) * diffuse_scale(f);
+    if (diffuse > 0) {
+      const double c = std::abs(n_dot_l);
+      const double intensity = f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c;
+      double amount = diffuse * intensity * alpha;
+      if (f.crand > 0) amount -= crand_noise(s.p, int(li)) * f.crand;
+      color += pc.rgb * lc * amount;
+    }
+    if (back) continue;
+    // Highlights are not scaled by alpha (full strength on glass). Metallic tints them with
+    // the pigment colour, less so at grazing light (POV-Ray's Fresnel-like factor).
+    RGB highlight_tint = RGB::Ones();
+    if (f.metallic > 0)
+      highlight_tint += f.metallic * (1.0 - metallic_fresnel(n_dot_l)) * (pc.rgb - RGB::Ones());
+    if (f.phong > 0) {
+      const double c = reflected.dot(to_light);
+      if (c > 0) color += lc * highlight_tint * (f.phong * phong_scale(f) * std::pow(c, f.phong_size));
+    }
+    if (f.specular > 0) {
+      const Vec3 h = (to_light - d).normalized();
+      const double c = n.dot(h);
+      if (c > 0) color += lc * highlight_tint * (f.specular * specular_scale(f) * std::pow(c, 1.0 / f.roughness));
+    }
+  }
+  return color;
+}
+
+RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos,
+                                 RenderContext& ctx) const {
+  const Vec3 delta = light_pos - p;
+  const double length = delta.norm();
+  const Ray ray{p, delta / length, &from};
+  const double dist = length - kShadowTolerance;  // surfaces at the light itself do not shadow
+  RGB filter = RGB::Ones();
+  bool blocked = false;
+  const size_t mark = ctx.lists.mark();
+  CrossingList& list = ctx.lists.acquire();
+  bvh_.for_each_candidate(ray, kShadowTolerance, dist, ctx, [&](const Object& o, bool blocks_all) {
+    if (blocks_all) {
+      blocked = o.occludes(ray, kShadowTolerance, dist, ctx);
+      return !blocked;
+    }
+    // Transparent or no_shadow surfaces: walk every crossing, filtering the light at each.
+    o.intersect(ray, kShadowTolerance, dist, list, ctx);
+    for (const Crossing& c : list.crossings) {
+      if (c.prim->no_shadow) continue;
+      PatternPoint at;
+      at.p = ray.at(c.t);
+      at.ray_dir = ray.dir;
+      filter *= shadow_filter(*c.prim->texture, at, ctx);
+      if ((filter <= 0).all()) {
+        blocked = true;
+        return false;
+      }
+    }
+    return true;
+  });
+  ctx.lists.release(ctx.lists.mark() - mark);
+  return blocked ? RGB::Zero() : filter;
+}
+
+RGB Integrator::area_light_visibility(const Crossing& from, const Vec3& p, const Light& light,
+                                      RenderContext& ctx) const {
+  AreaSamples& s = ctx.scratch.get<AreaSamples>();
+  s.from = &from;
+  s.grid.assign(size_t(light.size1) * size_t(light.size2), RGB::Zero());
+  s.done.assign(s.grid.size(), 0);
+  return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, s, ctx);
+}
+
+// POV-Ray's recursive 4-corner average over the light's sample grid: sub-rectangles share
+// their edge samples, so the result is not a plain mean of the samples.
+RGB Integrator::area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2,
+                            AreaSamples& s, RenderContext& ctx) const {
+  auto sample = [&](int u, int v) -> const RGB& {
+    const size_t i = size_t(v) * size_t(light.size1) + size_t(u);
+    if (!s.done[i]) {
+      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v), ctx);
+      s.done[i] = 1;
+    }
+    return s.grid[i];
+  };
+  if (u2 - u1 > 1 || v2 - v1 > 1) {
+    const int um = (u1 + u2) / 2, vm = (v1 + v2) / 2;
+    if (u2 - u1 > 1 && v2 - v1 > 1)
+      return 0.25 * (area_subset(p, light, u1, v1, um, vm, s, ctx) +
+                     area_subset(p, light, um, v1, u2, vm, s, ctx) +
+                     area_subset(p, light, u1, vm, um, v2, s, ctx) +
+                     area_subset(p, light, um, vm, u2, v2, s, ctx));
+    if (u2 - u1 > 1)
+      return 0.5 * (area_subset(p, light, u1, v1, um, v2, s, ctx) +
+                    area_subset(p, light, um, v1, u2, v2, s, ctx));
+    return 0.5 * (area_subset(p, light, u1, v1, u2, vm, s, ctx) +
+                  area_subset(p, light, u1, vm, u2, v2, s, ctx));
+  }
+  return 0.25 * (sample(u1, v1) + sample(u2, v1) + sample(u1, v2) + sample(u2, v2));
+}
+
+}  // namespace pss
