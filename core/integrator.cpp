@@ -80,11 +80,11 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, const Depth& depth, Interi
   s.at.ray_dir = s.d;
   const Interface f = interface_at(prim, stack);
   s.ior_ratio = f.ior_to / f.ior_from;
-  RGB color = shade_texture(*prim.texture, s, depth, stack, ctx);
-  // A ray leaving an interior that fades: what the surface shows is dimmed by the distance
-  // travelled inside (POV-Ray applies it only where the ray leaves the same object).
-  if (f.leaving && prim.interior) color *= interior_fade(*prim.interior, hit.t * ray.dir.norm());
-  return color;
+  // A ray leaving an interior that fades: the light coming through the surface is dimmed
+  // by the distance travelled inside (POV-Ray: only where the ray leaves the same object,
+  // and only the transmitted light, not the surface's own colour; measured).
+  s.fade = f.leaving && prim.interior ? interior_fade(*prim.interior, hit.t * ray.dir.norm()) : RGB::Ones();
+  return shade_texture(*prim.texture, s, depth, stack, ctx);
 }
 
 RGB Integrator::shade_texture(const Texture& tex, const SurfacePoint& s, const Depth& depth,
@@ -142,7 +142,7 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
   }
   // Transmission: the light passing through is multiplied by the layers' rgb*filter + transmit.
   if (grey(filter) > g.adc_bailout)
-    color += transmit(s, top_normal, filter, {depth.level, depth.weight * filter.maxCoeff()}, stack, ctx);
+    color += s.fade * transmit(s, top_normal, filter, {depth.level, depth.weight * filter.maxCoeff()}, stack, ctx);
   return color;
 }
 
@@ -161,7 +161,7 @@ RGB Integrator::reflect(const SurfacePoint& s, const Vec3& n, double exponent, c
   ++ctx.stats.reflected_rays;
   const RGB c = trace({s.p, r, s.crossing}, depth.level, depth.weight, stack, ctx, nullptr);
   if (exponent == 1.0) return c;
-  return c.max(0.0).pow(exponent);
+  return c.max(0.0).pow(1.0 / exponent);  // POV-Ray raises to 1/exponent (measured)
 }
 
 // The ray continuing through a transparent surface: refracted when the ior changes, else

@@ -32,6 +32,7 @@ struct SurfacePoint {
   Vec3 raw_normal = Vec3::Zero();  // the geometric normal, turned to face the incoming ray
   PatternPoint at;                 // where patterns are evaluated
   double ior_ratio = 1.0;          // ior beyond the surface / ior before it (fresnel)
+  RGB fade = RGB::Ones();          // interior fading of the light coming through
 };
 
 class Integrator {

@@ -18,6 +18,14 @@ constexpr double kEpsilon = 1e-10;  // lights at N.L below this are behind the s
 // given is what the surface reflects in total, so the lobe's peak is scaled up.
 double diffuse_scale(const Finish& f) { return f.diffuse_albedo ? (f.brilliance + 1.0) / 2.0 : 1.0; }
 double phong_scale(const Finish& f) { return f.phong_albedo ? (f.phong_size + 1.0) / 2.0 : 1.0; }
+// Where the shadow ray entered the primitive it leaves at crossing i (0: it started inside).
+double entered_at(const CrossingList& list, size_t i) {
+  const Primitive* prim = list.crossings[i].prim;
+  while (i-- > 0)
+    if (list.crossings[i].prim == prim && list.crossings[i].entering) return list.crossings[i].t;
+  return 0.0;
+}
+
 double specular_scale(const Finish& f) {
   if (!f.specular_albedo) return 1.0;
   return (1.0 / f.roughness + 2.0) / (4.0 * (2.0 - std::pow(2.0, -0.5 / f.roughness)));
@@ -92,12 +100,14 @@ RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3
     }
     // Transparent or no_shadow surfaces: walk every crossing, filtering the light at each.
     o.intersect(ray, kShadowTolerance, dist, list, ctx);
-    for (const Crossing& c : list.crossings) {
+    for (size_t i = 0; i < list.crossings.size(); ++i) {
+      const Crossing& c = list.crossings[i];
       if (c.prim->no_shadow) continue;
       PatternPoint at;
       at.p = ray.at(c.t);
       at.ray_dir = ray.dir;
       filter *= shadow_filter(*c.prim->texture, at, ctx);
+      if (!c.entering && c.prim->interior) filter *= interior_fade(*c.prim->interior, c.t - entered_at(list, i));
       if ((filter <= 0).all()) {
         blocked = true;
         return false;

@@ -131,6 +131,8 @@ class Evaluator {
   std::shared_ptr<const Pigment> eval_pigment(const Block& b, std::shared_ptr<const Pigment> start);
   std::shared_ptr<const Finish> eval_finish(const Block& b, const Finish& start);
   std::shared_ptr<const Interior> eval_interior(const Block& b, const Interior& start);
+  void eval_reflection(const Block& b, Finish& f);  // eval_finish.cpp
+  void eval_irid(const Block& b, Finish& f);
   RGB eval_rgb_or_float(const Expr& e);
 
   // ---- camera, background, global settings (eval_view.cpp)

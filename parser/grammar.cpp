@@ -52,14 +52,27 @@ const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment}, {"finish", Arg:
 const Entry kPigment[] = {{"checker", Arg::Checker}};
 
 const Entry kFinish[] = {
-    {"ambient", Arg::Expr},     {"diffuse", Arg::Expr},     {"brilliance", Arg::Expr},
-    {"phong", Arg::Expr},       {"phong_size", Arg::Expr},  {"specular", Arg::Expr},
-    {"roughness", Arg::Expr},   {"reflection", Arg::ExprOrBlock, Ctx::Reflection},
-    {"metallic", Arg::OptExpr}, {"emission", Arg::Expr}};
+    {"ambient", Arg::Expr},           {"diffuse", Arg::AlbedoExprs},
+    {"brilliance", Arg::Expr},        {"phong", Arg::AlbedoExprs},
+    {"phong_size", Arg::Expr},        {"specular", Arg::AlbedoExprs},
+    {"roughness", Arg::Expr},         {"reflection", Arg::ExprOrBlock, Ctx::Reflection},
+    {"reflection_exponent", Arg::Expr}, {"metallic", Arg::OptExpr},
+    {"emission", Arg::Expr},          {"crand", Arg::Expr},
+    {"conserve_energy", Arg::None}, {"irid", Arg::Block, Ctx::Irid}};
 
-const Entry kReflection[] = {{"metallic", Arg::OptExpr}};
+// reflection { [min,] max [fresnel [b]] [falloff f] [exponent e] [metallic [m]] }
+const Entry kReflection[] = {{"fresnel", Arg::OptExpr},
+                             {"falloff", Arg::Expr},
+                             {"exponent", Arg::Expr},
+                             {"metallic", Arg::OptExpr}};
 
-const Entry kInterior[] = {{"ior", Arg::Expr}};
+// irid { amount [thickness t] [turbulence t] }
+const Entry kIrid[] = {{"thickness", Arg::Expr}, {"turbulence", Arg::Expr}};
+
+const Entry kInterior[] = {{"ior", Arg::Expr},           {"fade_distance", Arg::Expr},
+                           {"fade_power", Arg::Expr},    {"fade_color", Arg::Expr},
+                           {"fade_colour", Arg::Expr},   {"dispersion", Arg::Expr},
+                           {"dispersion_samples", Arg::Expr}, {"caustics", Arg::Expr}};
 
 template <size_t N>
 bool look(const Entry (&table)[N], const std::string& word, Rule& out) {
@@ -103,6 +116,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kReflection, word, out);
     case Ctx::Interior:
       return look(kInterior, word, out);
+    case Ctx::Irid:
+      return look(kIrid, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:
@@ -247,6 +262,7 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
+    add(kIrid);
     for (const ShapeEntry& s : all_shapes()) {
       w.insert(s.keyword);
       for (const KeywordArg& k : s.keywords) w.insert(k.word);

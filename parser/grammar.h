@@ -6,7 +6,7 @@
 namespace pss {
 
 enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, Texture, Pigment,
-                 Finish, Reflection, Interior,
+                 Finish, Reflection, Interior, Irid,
                  MacroExpr };  // a macro called inside an expression: its body yields a value
 
 // How a keyword's argument is written.
@@ -19,6 +19,7 @@ enum class Arg {
   Block,        // pigment { ... }
   ExprOrBlock,  // reflection 0.5 | reflection { ... }
   Checker,      // checker [entry [,] [entry]] with entry = colour | pigment { ... }
+  AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
 };
 
 struct Rule {

@@ -29,6 +29,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::Finish:
     case Ctx::Reflection:
     case Ctx::Interior:
+    case Ctx::Irid:
     case Ctx::MacroExpr:
       return true;
     default:
@@ -193,6 +194,14 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
       break;
     case Arg::Checker:
       checker_entries(it);
+      break;
+    case Arg::AlbedoExprs:  // diffuse [albedo] a [, b]: the second value only for diffuse
+      if (cur().is_word("albedo")) {
+        it.has_arg = true;
+        advance();
+      }
+      it.args.push_back(expr());
+      if (it.word == "diffuse" && accept_punct(",")) it.args.push_back(expr());
       break;
   }
   out.push_back(std::move(it));

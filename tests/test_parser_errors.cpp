@@ -105,10 +105,10 @@ TEST_CASE("parser errors: macros") {
 }
 
 TEST_CASE("parser errors: unsupported forms of supported keywords") {
-  CHECK(error_of("sphere { 0, 1 finish { reflection { 0.1, 0.6 } } }") ==
-        "scene.pss:1:42: error: variable reflection (a minimum and a maximum) is not supported\n"
-        "sphere { 0, 1 finish { reflection { 0.1, 0.6 } } }\n"
-        "                                         ^");
+  CHECK(error_of("sphere { 0, 1 finish { reflection { 0.1, 0.6, 0.7 } } }") ==
+        "scene.pss:1:47: error: reflection takes at most two colours (minimum, maximum)\n"
+        "sphere { 0, 1 finish { reflection { 0.1, 0.6, 0.7 } } }\n"
+        "                                              ^");
   CHECK(error_of("light_source { 0, 1 spotlight }") ==
         "scene.pss:1:21: error: unsupported keyword 'spotlight'\n"
         "light_source { 0, 1 spotlight }\n"

@@ -107,6 +107,8 @@ constexpr Gate kGates[] = {
     {"07_reflection", 0, 0},   {"08_refraction", 0, 0},        {"09_shadows", 0, 0},
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
+    // finishes and interiors (40-49)
+    {"40_variable_reflection", 0, 0}, {"41_interior_fade", 49, 2}, {"42_finish_albedo_back", 0, 0},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -207,6 +209,9 @@ TEST_CASE("render reference: 12_camera_sky_angle") { check_scene("12_camera_sky_
 TEST_CASE("render reference: 13_language") { check_scene("13_language"); }
 TEST_CASE("render reference: 14_legacy_gamma") { check_scene("14_legacy_gamma"); }
 TEST_CASE("render reference: 15_negative_light") { check_scene("15_negative_light"); }
+TEST_CASE("render reference: 40_variable_reflection") { check_scene("40_variable_reflection"); }
+TEST_CASE("render reference: 41_interior_fade") { check_scene("41_interior_fade"); }
+TEST_CASE("render reference: 42_finish_albedo_back") { check_scene("42_finish_albedo_back"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.
