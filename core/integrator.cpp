@@ -127,10 +127,11 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
     // Share of the surface's own colour; the rest of the light passes through.
     const double alpha = legacy ? 1.0 - (pc.filter * pc.rgb.maxCoeff() + pc.transmit) : 1.0 - pc.filter - pc.transmit;
     color += filter * direct_light(f, pc, alpha, n, s, ctx);
-    if (has_reflection(f)) {  // reflection adds light without taking any away
-      const RGB own = reflectivity(f, -s.d.dot(n), s.ior_ratio, pc.rgb);
-      const RGB r = own * filter;
-      const Depth child{depth.level + 1, depth.weight * reflection_weight(f, own) * filter.maxCoeff()};
+    // Reflection adds light without taking any away, and a lower layer's reflection is not
+    // filtered by the layers above it (POV-Ray, measured), unlike its own colour.
+    if (has_reflection(f)) {
+      const RGB r = reflectivity(f, -s.d.dot(n), s.ior_ratio, pc.rgb);
+      const Depth child{depth.level + 1, depth.weight * reflection_weight(f, r)};
       if (child.weight >= g.adc_bailout && (r != 0).any())
         color += r * reflect(s, n, f.reflection_exponent, child, stack, ctx);
       last_reflectivity = r;

@@ -109,6 +109,7 @@ constexpr Gate kGates[] = {
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     // finishes and interiors (40-49)
     {"40_variable_reflection", 0, 0}, {"41_interior_fade", 49, 2}, {"42_finish_albedo_back", 0, 0},
+    {"43_normals", 137, 300}, {"44_layered", 71, 8}, {"45_texture_map", 118, 799},  // open: README
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -212,6 +213,9 @@ TEST_CASE("render reference: 15_negative_light") { check_scene("15_negative_ligh
 TEST_CASE("render reference: 40_variable_reflection") { check_scene("40_variable_reflection"); }
 TEST_CASE("render reference: 41_interior_fade") { check_scene("41_interior_fade"); }
 TEST_CASE("render reference: 42_finish_albedo_back") { check_scene("42_finish_albedo_back"); }
+TEST_CASE("render reference: 43_normals") { check_scene("43_normals"); }
+TEST_CASE("render reference: 44_layered") { check_scene("44_layered"); }
+TEST_CASE("render reference: 45_texture_map") { check_scene("45_texture_map"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.

@@ -148,7 +148,7 @@ TEST_CASE("normal: POV-Ray's slope_map (Hermite, slopes per entry interval)") {
 TEST_CASE("normal: list entries, normal_map blends, average, own formulas") {
   ThreadContext ctx;
   auto flat = pattern_normal(std::make_shared<Linear>(Vec3::Zero()), 1.0);
-  auto tilted = pattern_normal(std::make_shared<Linear>(Vec3(3, 0, 0)), 1.0);
+  auto tilted = pattern_normal(std::make_shared<Linear>(Vec3(1, 0, 0)), 3.0);  // values stay in (0, 1)
   const Vec3 t = (kFacing - 0.4 * Vec3::UnitX()).normalized();
 
   Normal list;
