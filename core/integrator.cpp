@@ -26,7 +26,9 @@ const void* medium_key(const Primitive& prim) {
 TraceResult Integrator::trace_camera_ray(const Ray& ray, RenderContext& ctx) const {
   ++ctx.stats.camera_rays;
   TraceResult result;
-  InteriorStack stack;
+  // The thread's interior stack, reused from ray to ray (rays push and pop in place).
+  InteriorStack& stack = ctx.scratch.get<InteriorStack>();
+  stack.clear();
   result.color = trace(ray, 1, 1.0, stack, ctx, &result);
   return result;
 }
@@ -172,31 +174,40 @@ RGB Integrator::transmit(const SurfacePoint& s, const Vec3& n, const RGB& pass, 
                          InteriorStack& stack, RenderContext& ctx) const {
   const Primitive& prim = *s.crossing->prim;
   const Interface f = interface_at(prim, stack);
-  InteriorStack child = stack;
-  if (f.leaving) child.erase(child.begin() + std::ptrdiff_t(f.medium));
-  else child.push_back({medium_key(prim), prim.interior ? prim.interior->ior : 1.0});
   const Vec3& d = s.d;
   const double eta = f.ior_from / f.ior_to;
-  if (std::abs(eta - 1.0) < 1e-9) {
-    if (ctx.continued_depth >= kMaxContinuedRays) return RGB::Zero();
-    ++ctx.stats.refracted_rays;
-    ++ctx.continued_depth;
-    const RGB c = trace({s.p, d, s.crossing}, depth.level, depth.weight, child, ctx, nullptr);  // continued: same level
-    --ctx.continued_depth;
-    return pass * c;
-  }
+  const bool continued = std::abs(eta - 1.0) < 1e-9;
   // Heckbert's refraction formula; n faces the incoming ray.
   const double c1 = -d.dot(n);
   const double k = 1.0 - eta * eta * (1.0 - c1 * c1);
-  if (k < 0) {
+  if (!continued && k < 0) {
     // Total internal reflection: a mirror ray, added unfiltered; the ray stays inside.
     ++ctx.stats.reflected_rays;
     const Vec3 r = d + 2.0 * c1 * n;
     return trace({s.p, r, s.crossing}, depth.level + 1, depth.weight, stack, ctx, nullptr);
   }
+  if (continued && ctx.continued_depth >= kMaxContinuedRays) return RGB::Zero();
+  // The stack beyond the surface, made in place and restored after (no allocation per ray).
+  Medium left{};
+  if (f.leaving) {
+    left = stack[f.medium];
+    stack.erase(stack.begin() + std::ptrdiff_t(f.medium));
+  } else {
+    stack.push_back({medium_key(prim), prim.interior ? prim.interior->ior : 1.0});
+  }
   ++ctx.stats.refracted_rays;
-  const Vec3 t = (eta * d + (eta * c1 - std::sqrt(k)) * n).normalized();
-  return pass * trace({s.p, t, s.crossing}, depth.level + 1, depth.weight, child, ctx, nullptr);
+  RGB c;
+  if (continued) {  // straight on, at the same level
+    ++ctx.continued_depth;
+    c = trace({s.p, d, s.crossing}, depth.level, depth.weight, stack, ctx, nullptr);
+    --ctx.continued_depth;
+  } else {
+    const Vec3 t = (eta * d + (eta * c1 - std::sqrt(k)) * n).normalized();
+    c = trace({s.p, t, s.crossing}, depth.level + 1, depth.weight, stack, ctx, nullptr);
+  }
+  if (f.leaving) stack.insert(stack.begin() + std::ptrdiff_t(f.medium), left);
+  else stack.pop_back();
+  return pass * c;
 }
 
 const Texture& resolve_layer(const Texture& tex, const PatternPoint& at, ThreadContext& ctx) {
