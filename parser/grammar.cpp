@@ -97,14 +97,27 @@ const Entry kDefault[] = {{"texture", Arg::Block, Ctx::Texture}, {"pigment", Arg
                           {"finish", Arg::Block, Ctx::Finish},   {"normal", Arg::Block, Ctx::Normal}};
 
 const Entry kFinish[] = {
-    {"ambient", Arg::Expr},     {"diffuse", Arg::Expr},     {"brilliance", Arg::Expr},
-    {"phong", Arg::Expr},       {"phong_size", Arg::Expr},  {"specular", Arg::Expr},
-    {"roughness", Arg::Expr},   {"reflection", Arg::ExprOrBlock, Ctx::Reflection},
-    {"metallic", Arg::OptExpr}, {"emission", Arg::Expr}};
+    {"ambient", Arg::Expr},           {"diffuse", Arg::AlbedoExprs},
+    {"brilliance", Arg::Expr},        {"phong", Arg::AlbedoExprs},
+    {"phong_size", Arg::Expr},        {"specular", Arg::AlbedoExprs},
+    {"roughness", Arg::Expr},         {"reflection", Arg::ExprOrBlock, Ctx::Reflection},
+    {"reflection_exponent", Arg::Expr}, {"metallic", Arg::OptExpr},
+    {"emission", Arg::Expr},          {"crand", Arg::Expr},
+    {"conserve_energy", Arg::None}, {"irid", Arg::Block, Ctx::Irid}};
 
-const Entry kReflection[] = {{"metallic", Arg::OptExpr}};
+// reflection { [min,] max [fresnel [b]] [falloff f] [exponent e] [metallic [m]] }
+const Entry kReflection[] = {{"fresnel", Arg::OptExpr},
+                             {"falloff", Arg::Expr},
+                             {"exponent", Arg::Expr},
+                             {"metallic", Arg::OptExpr}};
 
-const Entry kInterior[] = {{"ior", Arg::Expr}};
+// irid { amount [thickness t] [turbulence t] }
+const Entry kIrid[] = {{"thickness", Arg::Expr}, {"turbulence", Arg::Expr}};
+
+const Entry kInterior[] = {{"ior", Arg::Expr},           {"fade_distance", Arg::Expr},
+                           {"fade_power", Arg::Expr},    {"fade_color", Arg::Expr},
+                           {"fade_colour", Arg::Expr},   {"dispersion", Arg::Expr},
+                           {"dispersion_samples", Arg::Expr}, {"caustics", Arg::Expr}};
 
 template <size_t N>
 bool look(const Entry (&table)[N], const std::string& word, Rule& out) {
@@ -182,6 +195,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kReflection, word, out);
     case Ctx::Interior:
       return look(kInterior, word, out);
+    case Ctx::Irid:
+      return look(kIrid, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:
@@ -327,6 +342,7 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
+    add(kIrid);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {

@@ -6,7 +6,7 @@
 namespace pss {
 
 enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, Texture, Pigment,
-                 Finish, Reflection, Interior,
+                 Finish, Reflection, Interior, Irid,
                  Normal, Material, Warp,
                  Map,      // color_map, pigment_map, normal_map, slope_map, texture_map: [ entries ]
                  Default,  // #default { texture | pigment | finish | normal }
@@ -21,6 +21,7 @@ enum class Arg {
   Word,         // normals estimate
   Block,        // pigment { ... }
   ExprOrBlock,  // reflection 0.5 | reflection { ... }
+  AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
   Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
   OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
   Pattern,      // a pattern of the registry (parser/pattern_registry.h): its positional

@@ -42,7 +42,10 @@ int Pattern::index(const PatternPoint& at, ThreadContext& ctx) const {
 }
 
 double Pattern::value(const PatternPoint& at, ThreadContext& ctx) const {
-  const Vec3 p = pattern_point(at, ctx);
+  return value_at(pattern_point(at, ctx), at, ctx);
+}
+
+double Pattern::value_at(const Vec3& p, const PatternPoint& at, ThreadContext& ctx) const {
   double v = fn_->value(p, at, mods_, ctx);
   if (!std::isfinite(v)) v = 0;
   if (fn_->list_size() > 0) return v;
