@@ -16,13 +16,15 @@ if(PSSRAY_SANITIZE)
 endif()
 # ThreadSanitizer (not combinable with ASan). Debian's libtbb is not built with TSan, which
 # then cannot see parallel_for hand work to its threads (about 1,500 false reports), so TSan
-# builds run the parallel loops on std::threads instead (core/parallel.h). Run by .ci/run.
+# builds run the parallel loops on std::threads instead (core/parallel.h). .ci/run builds
+# only pssray_tsan_tests (below). -O2 -g1 instead of -O3 -g: full debug info of the Eigen
+# code is most of the compile time, and line tables are all TSan's reports need.
 option(PSSRAY_TSAN "Build with ThreadSanitizer" OFF)
 if(PSSRAY_TSAN)
   if(PSSRAY_SANITIZE OR PSSRAY_FUZZ)
     message(FATAL_ERROR "PSSRAY_TSAN cannot be combined with PSSRAY_SANITIZE or PSSRAY_FUZZ")
   endif()
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -O2 -g1)
   add_link_options(-fsanitize=thread)
 endif()
 # libFuzzer targets (tests/fuzz/fuzz_*.cpp); needs clang: CC=clang CXX=clang++. See docs/robustness.md.
@@ -128,6 +130,15 @@ foreach(case_file ${PSSRAY_BAD_INPUT_CASES})
            COMMAND bash tests/bad_input/run_case.sh $<TARGET_FILE:pssray> tests/bad_input/${case_name}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# The ThreadSanitizer selection: the threaded render and the point-set ball cache filled by
+# several threads at once, nothing else, so the TSan step of .ci/run builds and runs in
+# minutes. Not registered with ctest: .ci/run runs the binary with tests/tsan.supp.
+if(PSSRAY_TSAN)
+  add_executable(pssray_tsan_tests tests/test_pss_threads.cpp tests/test_render_threads.cpp tests/test_support.cpp)
+  target_compile_options(pssray_tsan_tests PRIVATE ${PSSRAY_WARNINGS})
+  target_compile_definitions(pssray_tsan_tests PRIVATE PSSRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(pssray_tsan_tests PRIVATE pssray_doctest_main pssray_parser)
+endif()
 set(PSSRAY_DEV_MODULE "" CACHE STRING "module whose tests alone go into dev_tests")
 if(PSSRAY_DEV_MODULE)
   pssray_test_binary(dev_tests "tests/test_${PSSRAY_DEV_MODULE}_*.cpp" pssray_${PSSRAY_DEV_MODULE})

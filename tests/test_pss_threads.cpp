@@ -12,6 +12,13 @@ using namespace pss;
 
 namespace {
 
+// ThreadSanitizer makes the rays about 20 times slower: .ci/run's TSan step traces fewer.
+#ifdef PSSRAY_TSAN_BUILD
+constexpr int kRays = 500;
+#else
+constexpr int kRays = 6000;
+#endif
+
 std::unique_ptr<PointSetShape> make_ico(ProjectionKind kind) {
   PointCloud cloud = test::icosphere(5);
   PssParams p;
@@ -42,7 +49,7 @@ bool same(const Result& a, const Result& b) {
 TEST_CASE("parallel rays on a cold cache give the serial answers") {
   for (auto kind : {ProjectionKind::mls, ProjectionKind::apss}) {
     CAPTURE(static_cast<int>(kind));
-    const int n = 6000;
+    const int n = kRays;
     std::vector<Ray> rays;
     std::mt19937 rng(1);
     std::normal_distribution<double> g;

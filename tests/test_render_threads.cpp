@@ -3,18 +3,28 @@
 // cache and the work counts must not depend on which thread did what.
 #include <doctest/doctest.h>
 
+#include "core/parallel.h"
 #include "core/render.h"
 #include "parser/load_scene.h"
 #include "tests/test_support.h"
 
 namespace {
 
+// ThreadSanitizer makes this scene about 14 times slower; .ci/run's TSan step (a 3-minute
+// budget, build included) renders it at 12 x 9 in tiles of 3: still 12 tiles taken in
+// turns by both threads on a cold cache.
+#ifdef PSSRAY_TSAN_BUILD
+constexpr int kWidth = 12, kHeight = 9, kTile = 3;
+#else
+constexpr int kWidth = 40, kHeight = 30, kTile = 8;
+#endif
+
 pss::Image render_scene(const pss::Scene& scene, int threads, pss::RenderStats& stats) {
   pss::RenderOptions opt;
-  opt.width = 40;
-  opt.height = 30;
+  opt.width = kWidth;
+  opt.height = kHeight;
   opt.aa_threshold = 0.3;
-  opt.tile_size = 8;  // many tiles, so both threads take turns on them
+  opt.tile_size = kTile;  // many tiles, so both threads take turns on them
   opt.threads = threads;
   return pss::render(scene, opt, stats);
 }
