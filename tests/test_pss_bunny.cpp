@@ -125,7 +125,8 @@ TEST_CASE("bunny random rays: crossings alternate; inside() and the spans follow
   std::uniform_real_distribution<double> u(0, 1);
   ThreadContext ctx;
   std::vector<LocalCrossing> out;
-  int bad_order = 0, bad_span = 0, bad_inside = 0, with_hits = 0, probes = 0;
+  int bad_order = 0, bad_span = 0, bad_inside = 0, bad_middle = 0, with_hits = 0, probes = 0, middles = 0,
+      far_middles = 0;
   for (int i = 0; i < 2000; ++i) {
     // From a sphere around the box towards a random point of the box.
     const Vec3 o = c + r * Vec3(g(rng), g(rng), g(rng)).normalized();
@@ -140,8 +141,10 @@ TEST_CASE("bunny random rays: crossings alternate; inside() and the spans follow
     if (out.empty()) continue;
     ++with_hits;
     // Just before and just after each crossing (a quarter h, or a third of a thinner gap),
-    // where the implicit function is defined: its sign, the state the crossing list gives,
-    // and inside() must agree. Points too near the surface for a trusted sign are skipped.
+    // where the implicit function is defined: its sign and the state the crossing list gives
+    // must agree, and so must inside(). Points too near the surface for a trusted sign are
+    // skipped. (inside() itself answers by that sign within 0.75 h of the surface, so it is
+    // checked against the crossing list, an independent answer: roots along another ray.)
     for (size_t k = 0; k < out.size(); ++k) {
       const double gap_before = k == 0 ? kInfinity : out[k].t - out[k - 1].t;
       const double gap_after = k + 1 == out.size() ? kInfinity : out[k + 1].t - out[k].t;
@@ -153,24 +156,34 @@ TEST_CASE("bunny random rays: crossings alternate; inside() and the spans follow
         ++probes;
         const bool listed = side < 0 ? !out[k].entering : out[k].entering;
         if (listed != *oracle) ++bad_span;
-        if (s.inside(p) != *oracle) {
+        if (s.inside(p) != listed) {
           ++bad_inside;
-          MESSAGE("inside() is " << !*oracle << " at " << p.transpose() << ", implicit function "
+          MESSAGE("inside() is " << !listed << " at " << p.transpose() << ", implicit function "
                                  << s.projector().fit(p).offset / h << " h");
         }
       }
     }
+    // Halfway between consecutive crossings: the state the list gives there. Where the gap
+    // is wide this is far from the surface, where inside() answers by its own rays.
+    for (size_t k = 0; k + 1 < out.size(); ++k) {
+      const Vec3 p = ray.at(0.5 * (out[k].t + out[k + 1].t));
+      ++middles;
+      const LocalSurface f = s.projector().fit(p);
+      far_middles += !f.valid() || std::abs(f.offset) >= 0.75 * h;
+      if (s.inside(p) != out[k].entering) {
+        ++bad_middle;
+        MESSAGE("inside() is " << !out[k].entering << " halfway at " << p.transpose() << ", implicit function "
+                               << (f.valid() ? f.offset / h : kInfinity) << " h");
+      }
+    }
   }
-  MESSAGE("random rays with hits " << with_hits << ", implicit-function probes " << probes);
+  MESSAGE("random rays with hits " << with_hits << ", implicit-function probes " << probes << ", halfway probes "
+                                   << middles << " (" << far_middles << " beyond 0.75 h)");
   CHECK(with_hits > 500);
   CHECK(probes > 2 * with_hits);
+  CHECK(far_middles > 100);
   CHECK(bad_order == 0);
   CHECK(bad_span == 0);
-  // KNOWN BUG, found by this oracle: at 4 of the 5,428 probes inside() disagrees with both the
-  // implicit function and the crossing list of the ray through the point: 3 points 0.23-0.24 h
-  // outside the surface that inside() calls inside, 1 point 0.05 h inside it calls outside.
-  // inside() votes over three rays from the point; a ray starting that near the surface can
-  // have its real first crossing taken for its own start surface and skipped. The bound
-  // keeps it from getting worse; lower it to 0 when inside() is fixed.
-  CHECK(bad_inside <= 4);
+  CHECK(bad_inside == 0);
+  CHECK(bad_middle == 0);
 }

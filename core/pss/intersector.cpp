@@ -437,6 +437,15 @@ bool PssIntersector::intersect(const Ray& ray, double tmin, double tmax, std::ve
 bool PssIntersector::inside(const Vec3& p, ThreadContext& ctx) const {
   if ((p.array() < bounds_.lo.array()).any() || (p.array() > bounds_.hi.array()).any()) return false;
   Scratch& s = ctx.scratch.get<Scratch>();
+  // Near the surface, the surface's own definition: the sign of its implicit function (its
+  // offset from its projection). Rays cannot tell there where the cloud has holes (the
+  // bunny's open base): the implicit surface closes a hole, but its zero set there lies
+  // beyond every ball, where the intersector finds no crossing, so a ray from a point just
+  // outside can enter through the hole unseen and meet an exit first.
+  s.start_nb.radius = -1;  // gathered afresh: the fit is a function of p alone
+  const LocalSurface at = projector_.fit(p, s.start_nb);
+  ++ctx.stats.pss_projections;
+  if (at.valid() && std::abs(at.offset) < kInsideByOffset * params_.h) return at.offset < 0;
   // Three fixed directions away from the axes (axis-aligned scans hit lattice-like clouds
   // along their rows); a majority vote rides over a single ray slipping through a pinhole.
   static const Vec3 dirs[3] = {Vec3(0.5773, 0.5774, 0.5775).normalized(),

@@ -60,8 +60,11 @@ class PssIntersector {
   // that crossing's orientation are skipped: they are the start surface itself.
   bool occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const;
 
-  // Inside test by the same machinery as the spans: the state at the start of rays from p
-  // (majority of three fixed directions), i.e. whether the first crossing is an exit.
+  // Inside test. Within kInsideByOffset h of the surface (p's offset from its projection):
+  // the sign of the implicit function, as the crossings' orientations follow it. Farther
+  // away: the state at the start of rays from p (majority of three fixed directions), i.e.
+  // whether the first crossing is an exit.
+  static constexpr double kInsideByOffset = 0.75;
   bool inside(const Vec3& p, ThreadContext& ctx) const;
 
   // Balls grown by Br: nothing of the surface lies outside.
