@@ -65,8 +65,12 @@ void Parser::pattern_positional(const BodyCtx& bc, const PatternEntry& entry, It
         advance();
         it.args.push_back(std::move(e));
       } else {
-        if (!starts_expression(bc))
-          fail_expected("'" + std::string(p.name) + "' of '" + it.word + "' (an expression)");
+        if (!starts_expression(bc)) {
+          // Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + std::string(...).
+          std::string what = "'";
+          what.append(p.name).append("' of '").append(it.word).append("' (an expression)");
+          fail_expected(what);
+        }
         it.args.push_back(expr());
       }
       it.params.push_back(p.name);
