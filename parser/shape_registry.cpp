@@ -20,6 +20,7 @@ const std::vector<ShapeEntry>& all_shapes() {
       {"cylinder", {{A::Vector}, {A::Vector}, {A::Float}}, {{"open", K::Flag}}, &make_cylinder},
       {"cone", {{A::Vector}, {A::Float}, {A::Vector}, {A::Float}}, {{"open", K::Flag}}, &make_cone},
       {"torus", {{A::Float}, {A::Float}}, {}, &make_torus},
+      {"quadric", {{A::Vector}, {A::Vector}, {A::Vector}, {A::Float}}, {}, &make_quadric},
       {"disc", {{A::Vector}, {A::Vector}, {A::Float}, {A::Float, "hole_radius"}}, {}, &make_disc},
       {"point_set",
        {{A::String}},

@@ -1,6 +1,8 @@
 // Known rays with known answers for every analytic primitive, and the factories' checks.
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "core/shapes/shapes.h"
 #include "tests/shape_checks.h"
 
@@ -283,6 +285,10 @@ TEST_CASE("degenerate input throws ShapeError with a clear message") {
                        "box: corners <0, 0, 0> and <1, 0, 1> span zero size along at least one axis",
                        ShapeError);
   CHECK_THROWS_WITH_AS(make_plane(Vec3(0, 0, 0), 1), "plane: normal must not be zero", ShapeError);
+  CHECK_THROWS_WITH_AS(make_quadric(Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0), 1),
+                       "quadric: the quadratic and linear coefficients are all zero (no surface)", ShapeError);
+  CHECK_THROWS_WITH_AS(make_quadric(Vec3(1, NAN, 0), Vec3(0, 0, 0), Vec3(0, 0, 0), 1),
+                       "quadric: coefficients must be finite", ShapeError);
   CHECK_THROWS_WITH_AS(make_cylinder(Vec3(1, 2, 3), Vec3(1, 2, 3), 1, false),
                        "cylinder: base and cap are the same point <1, 2, 3>", ShapeError);
   CHECK_THROWS_WITH_AS(make_cylinder(Vec3(0, 0, 0), Vec3(0, 1, 0), -0.5, false),
@@ -307,4 +313,53 @@ TEST_CASE("degenerate input throws ShapeError with a clear message") {
   a.vectors[0] = {0, 0, 0};
   a.numbers[1] = -2;
   CHECK_THROWS_WITH_AS(make_sphere(a), "sphere: radius must be positive, got -2", ShapeError);
+}
+
+TEST_CASE("quadric: sphere, hyperboloid and cone roots, both signs of the leading coefficient") {
+  // x^2 + y^2 + z^2 - 4: the sphere of radius 2
+  auto s = make_quadric(Vec3(1, 1, 1), Vec3(0, 0, 0), Vec3(0, 0, 0), -4);
+  CHECK(std::string(s->name()) == "quadric");
+  Hits h = run(*s, ray({0, 0, -5}, {0, 0, 1}));
+  REQUIRE(h.x.size() == 2);
+  CHECK(h.x[0].t == doctest::Approx(3));
+  CHECK(h.x[1].t == doctest::Approx(7));
+  CHECK(near(unit(h.x[0]), {0, 0, -1}));
+  CHECK(s->inside(Vec3(1.9, 0, 0)));
+  CHECK_FALSE(s->inside(Vec3(2.1, 0, 0)));
+
+  // x^2 + y^2 - z^2 - 1 (one sheet): along z through the axis the ray is inside throughout
+  // (leading coefficient < 0, no root); across it at z = 2 inside for |x| < sqrt 5.
+  auto hyp = make_quadric(Vec3(1, 1, -1), Vec3(0, 0, 0), Vec3(0, 0, 0), -1);
+  h = run(*hyp, ray({0, 0, -5}, {0, 0, 1}));
+  CHECK(h.inside);
+  CHECK(h.x.empty());
+  h = run(*hyp, ray({-5, 0, 2}, {1, 0, 0}));
+  REQUIRE(h.x.size() == 2);
+  CHECK(h.x[0].t == doctest::Approx(5 - std::sqrt(5.0)));
+  CHECK(h.x[1].t == doctest::Approx(5 + std::sqrt(5.0)));
+  // Along the asymptote direction (1, 0, 1) the equation is linear: f = -1 everywhere.
+  h = run(*hyp, ray({0, 0, 0}, {1, 0, 1}));
+  CHECK(h.inside);
+  CHECK(h.x.empty());
+
+  // x^2 + y^2 - z^2 (the double cone) on the line x = 1 along z: f = 1 - z^2, inside for
+  // |z| > 1, two half-lines.
+  auto cone = make_quadric(Vec3(1, 1, -1), Vec3(0, 0, 0), Vec3(0, 0, 0), 0);
+  h = run(*cone, ray({1, 0, -5}, {0, 0, 1}));
+  CHECK(h.inside);
+  REQUIRE(h.x.size() == 2);
+  CHECK(h.x[0].t == doctest::Approx(4));
+  CHECK_FALSE(h.x[0].entering);
+  CHECK(h.x[1].t == doctest::Approx(6));
+  CHECK(h.x[1].entering);
+
+  // Mixed terms: D xy: x y - 1 < 0 between the hyperbola's branches; the ray y = x meets
+  // it at x = +-1.
+  auto xy = make_quadric(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 0, 0), -1);
+  h = run(*xy, ray({-3, -3, 0}, {1, 1, 0}));
+  REQUIRE(h.x.size() == 2);
+  CHECK(h.x[0].t == doctest::Approx(2));
+  CHECK(h.x[1].t == doctest::Approx(4));
+  CHECK_FALSE(h.inside);
+  CHECK(near(unit(h.x[1]), Vec3(1, 1, 0).normalized()));
 }

@@ -73,3 +73,11 @@ TEST_CASE("open cylinder, open cone and disc: crossings lie on the surface, norm
   check_all(*make_cone(Vec3(0, 0, 0), 1, Vec3(0, 0, 2), 0.2, true), o);
   check_all(*make_disc(Vec3(0, 1, 0), Vec3(1, 1, 0), 1.5, 0.5), o);
 }
+
+TEST_CASE("quadric: random rays") {
+  PropertyOptions o = opts(1);
+  o.region = {Vec3(-3, -3, -3), Vec3(3, 3, 3)};
+  check_all(*make_quadric(Vec3(1, 2, 0.5), Vec3(0.3, 0, -0.2), Vec3(0.1, 0, 0), -1), o);  // ellipsoid
+  check_all(*make_quadric(Vec3(1, 1, -1), Vec3(0, 0, 0), Vec3(0, 0, 0), -1), o);         // hyperboloid
+  check_all(*make_quadric(Vec3(1, 0, 1), Vec3(0, 0, 0), Vec3(0, -1, 0), 0), o);           // paraboloid
+}

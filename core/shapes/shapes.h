@@ -37,4 +37,8 @@ std::unique_ptr<Shape> make_torus(double major, double minor);
 std::unique_ptr<Shape> make_disc(const ShapeArgs& args);
 std::unique_ptr<Shape> make_disc(const Vec3& center, const Vec3& normal, double radius, double hole_radius);
 
+// quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }
+std::unique_ptr<Shape> make_quadric(const ShapeArgs& args);
+std::unique_ptr<Shape> make_quadric(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j);
+
 }  // namespace pss
