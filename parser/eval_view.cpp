@@ -93,7 +93,7 @@ Color Evaluator::eval_background(const Block& b) {
 }
 
 // global_settings -> '{' { max_trace_level n | adc_bailout f | assumed_gamma f
-//                          | ambient_light colour } '}'
+//                          | ambient_light colour | noise_generator n } '}'
 void Evaluator::eval_globals(const Block& b) {
   GlobalSettings& g = desc_.globals;
   walk(b.items, [&](const Item& it) {
@@ -111,6 +111,10 @@ void Evaluator::eval_globals(const Block& b) {
       assumed_gamma_given_ = true;
     } else if (w == "ambient_light") {
       g.ambient_light = require_finite(eval_rgb_or_float(*it.args[0]), it.args[0]->loc, "ambient_light");
+    } else if (w == "noise_generator") {
+      const double n = eval_float(*it.args[0]);
+      if (n != 1 && n != 2 && n != 3) throw_error(it.args[0]->loc, "noise_generator must be 1, 2 or 3");
+      noise_generator_ = static_cast<int>(n);
     } else {
       not_allowed(it, "global_settings");
     }

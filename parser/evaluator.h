@@ -38,6 +38,7 @@ class Evaluator {
 
   // Evaluates a main file whose text is given; returns the description.
   SceneDesc run(const std::string& text, const std::string& file_name);
+  int default_noise_generator() const { return noise_generator_; }
 
   // Finds a data or include file where the scene may read (parser/file_access.h); `what`
   // names it in the error ("include file").
@@ -69,6 +70,9 @@ class Evaluator {
   // What #default sets (POV-Ray's Default_Texture): every texture, pigment, normal and
   // finish starts from it, and a top-level object left without a texture gets it.
   std::shared_ptr<const Texture> default_texture_ = plain_black_texture();
+  // global_settings { noise_generator }: the generator of the patterns written after it that
+  // name none (POV-Ray 3.7's default is 2).
+  int noise_generator_ = 2;
   static std::shared_ptr<const Texture> plain_black_texture();
 
   const ParseOptions& options_;

@@ -57,7 +57,8 @@ const Entry kLight[] = {
 const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"adc_bailout", Arg::Expr},
                           {"assumed_gamma", Arg::Expr},
-                          {"ambient_light", Arg::Expr}};
+                          {"ambient_light", Arg::Expr},
+                          {"noise_generator", Arg::Expr}};
 
 const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"normal", Arg::Block, Ctx::Normal},

@@ -62,6 +62,10 @@ bool any_pattern_keyword(const std::string& word) {
 
 }  // namespace
 
+PatternBuild::PatternBuild(Evaluator& ev, std::string owner) : ev_(ev), owner_(std::move(owner)) {
+  mods_.noise_generator = ev.default_noise_generator();
+}
+
 Value PatternBuild::value(const Item& it) const {
   const Expr& e = *it.args[0];
   if (e.kind == ExprKind::Ident && !ev_.lookup(e.text) && !is_reserved(e.text))
@@ -74,6 +78,7 @@ void PatternBuild::start_from(const Pattern& p) {
   item_ = nullptr;
   start_ = p;
   mods_ = p.modifiers();
+  if (!p.function()) mods_.noise_generator = ev_.default_noise_generator();  // nothing to inherit
   numbers_.clear();
   words_.clear();
   given_.clear();

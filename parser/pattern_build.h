@@ -22,7 +22,7 @@ class Evaluator;
 class PatternBuild {
  public:
   // owner: the body's keyword, for messages ("pigment", "normal", "texture").
-  PatternBuild(Evaluator& ev, std::string owner) : ev_(ev), owner_(std::move(owner)) {}
+  PatternBuild(Evaluator& ev, std::string owner);
 
   // Starts over from an identifier's pattern (its function and modifiers).
   void start_from(const Pattern& p);

@@ -175,3 +175,17 @@ TEST_CASE("parser textures: quick_color is accepted and ignored") {
   CHECK(pigment_of(s, 0).kind == Pigment::Kind::List);
   CHECK(same(pigment_of(s, 0).list[0]->color, Color{RGB(0, 0, 1), 0, 0}));
 }
+
+TEST_CASE("parser textures: global_settings noise_generator is the default of the patterns after it") {
+  Scene s = load37(R"(
+plane { y, 0 pigment { bozo } }
+global_settings { noise_generator 3 }
+plane { y, 0 pigment { bozo } }
+plane { y, 0 pigment { bozo noise_generator 1 } }
+)");
+  CHECK(prim(s, 0).texture->pigment->pattern.modifiers().noise_generator == 2);
+  CHECK(prim(s, 1).texture->pigment->pattern.modifiers().noise_generator == 3);
+  CHECK(prim(s, 2).texture->pigment->pattern.modifiers().noise_generator == 1);
+  CHECK(error_of(scene37("global_settings { noise_generator 4 }")).rfind(
+            "scene.pss:3:35: error: noise_generator must be 1, 2 or 3\n", 0) == 0);
+}
