@@ -8,10 +8,16 @@ namespace pss {
 
 namespace {
 
-// POV-Ray's colour map when a continuous pattern has none: black at 0 to white at 1
-// (measured: `pigment { gradient x }` reads back as a linear grey ramp, 0 to 255).
-BlendMap<Color> default_color_map() {
+// POV-Ray's colour map when a continuous pattern has none: the pattern's own (registry
+// default_map), else black at 0 to white at 1 (measured: `pigment { gradient x }` reads back
+// as a linear grey ramp, 0 to 255).
+BlendMap<Color> default_color_map(const PatternEntry* e) {
   BlendMap<Color> m;
+  if (e && !e->default_map.empty()) {
+    for (const auto& d : e->default_map)
+      m.entries.push_back({d.value, Color{RGB(d.r, d.g, d.b), d.filter, d.transmit}});
+    return m;
+  }
   m.entries.push_back({0.0, Color{RGB::Zero(), 0, 0}});
   m.entries.push_back({1.0, Color{RGB::Ones(), 0, 0}});
   return m;
@@ -107,7 +113,7 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
   // pattern's count would leave some out).
   if (cur->kind == Pigment::Kind::List)
     while (cur->list.size() < static_cast<size_t>(cur->pattern.list_size())) cur->list.push_back(default_texture_->pigment);
-  if (cur->kind == Pigment::Kind::ColorMap && cur->colors.entries.empty()) cur->colors = default_color_map();
+  if (cur->kind == Pigment::Kind::ColorMap && cur->colors.entries.empty()) cur->colors = default_color_map(pb.entry());
   if (cur->kind == Pigment::Kind::PigmentMap && cur->pigments.entries.empty())
     throw_error(b.loc, "the pigment_map has no entries");
   return cur;

@@ -19,6 +19,10 @@ const std::vector<PatternEntry>& all_patterns() {
       {"square", {}, {}, &make_square, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}}},
       {"triangular", {}, {}, &make_triangular, {{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 0}}},
       {"brick", {}, {{"brick_size", P::Expr}, {"mortar", P::Expr}}, &make_brick, {{0.5, 0.5, 0.5}, {0.6, 0.15, 0.15}}},
+      // Continuous patterns with a colour map of their own (radial, bozo, marble, wood, agate,
+      // mandel), measured on POV-Ray 3.7 renders: `pigment { P }` paired pixel by pixel with
+      // `pigment { P color_map { [0 rgb 0] [1 rgb 1] } }` (16-bit output); every other
+      // continuous pattern (spotted too, though it shares bozo's function) renders the grey ramp.
       // Formulas of the point.
       {"gradient", {{"orientation", P::Expr}}, {}, &make_gradient},
       {"onion", {}, {}, &make_onion},
@@ -27,18 +31,21 @@ const std::vector<PatternEntry>& all_patterns() {
       {"planar", {}, {}, &make_planar},
       {"boxed", {}, {}, &make_boxed},
       {"leopard", {}, {}, &make_leopard},
-      {"radial", {}, {}, &make_radial},
+      {"radial", {}, {}, &make_radial, {}, {{0, 0, 1, 1}, {0.333, 1, 1, 0}, {0.666, 1, 0, 1}, {1, 0, 1, 1}}},
       // Noise.
-      {"bozo", {}, {}, &make_bozo},
+      {"bozo", {}, {}, &make_bozo, {},
+       {{0.4, 1, 1, 1}, {0.4, 0, 1, 0}, {0.6, 0, 1, 0}, {0.6, 0, 0, 1}, {0.8, 0, 0, 1}, {0.8, 1, 0, 0}}},
       {"spotted", {}, {}, &make_bozo},
       {"bumps", {}, {}, &make_bumps},
       {"dents", {}, {}, &make_dents},
       {"granite", {}, {}, &make_granite},
       {"wrinkles", {}, {}, &make_wrinkles},
       // Bands with their own turbulence.
-      {"marble", {}, {}, &make_marble},
-      {"wood", {}, {}, &make_wood},
-      {"agate", {}, {{"agate_turb", P::Expr}}, &make_agate},
+      {"marble", {}, {}, &make_marble, {}, {{0, 0.9, 0.8, 0.8}, {0.9, 0.9, 0.08, 0.08}, {0.9, 0, 0, 0}}},
+      {"wood", {}, {}, &make_wood, {}, {{0.6, 0.666, 0.312, 0.2}, {0.6, 0.4, 0.1333, 0.066}}},
+      {"agate", {}, {{"agate_turb", P::Expr}}, &make_agate, {},
+       {{0, 1, 1, 1}, {0.5, 0.95, 0.75, 0.5}, {0.5, 0.9, 0.7, 0.5}, {0.6, 0.9, 0.7, 0.4}, {0.6, 1, 0.7, 0.4},
+        {1, 0.6, 0.3, 0}}},
       {"spiral1", {{"arms", P::Expr}}, {}, &make_spiral1},
       {"spiral2", {{"arms", P::Expr}}, {}, &make_spiral2},
       // Cells.
@@ -48,7 +55,8 @@ const std::vector<PatternEntry>& all_patterns() {
       {"facets", {}, {{"coords", P::Expr}, {"size", P::Expr}}, &make_facets},
       // Fractals: interior/exterior TYPE, FACTOR.
       {"mandel", {{"iterations", P::Expr}},
-       {{"exponent", P::Expr}, {"interior", P::Exprs2}, {"exterior", P::Exprs2}}, &make_mandel},
+       {{"exponent", P::Expr}, {"interior", P::Exprs2}, {"exterior", P::Exprs2}}, &make_mandel, {},
+       {{0.001, 0, 0, 0}, {0.001, 0, 1, 1}, {0.012, 1, 1, 0}, {0.015, 1, 0, 1}, {0.1, 0, 1, 1}}},
       {"julia", {{"complex", P::Expr}, {"iterations", P::Expr}},
        {{"exponent", P::Expr}, {"interior", P::Exprs2}, {"exterior", P::Exprs2}}, &make_julia},
       // magnet TYPE mandel ITERATIONS | magnet TYPE julia COMPLEX, ITERATIONS

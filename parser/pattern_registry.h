@@ -28,6 +28,13 @@ struct PatternParam {
   bool optional = false;  // positional only: may be left out (optional ones come last)
 };
 
+// One entry of a continuous pattern's built-in colour map: value, rgb, filter, transmit.
+struct DefaultMapEntry {
+  double value;
+  double r, g, b;
+  double filter = 0, transmit = 0;
+};
+
 using PatternFactory = std::shared_ptr<const PatternFunction> (*)(const PatternArgs&);
 
 struct PatternEntry {
@@ -37,6 +44,9 @@ struct PatternEntry {
   PatternFactory factory;
   // A list pattern's entries when none are written (checker: blue, green), rgb triples.
   std::vector<std::vector<double>> default_list = {};
+  // A continuous pattern's colour map when a pigment gives none (radial, wood, ...); empty:
+  // the grey ramp black at 0 to white at 1.
+  std::vector<DefaultMapEntry> default_map = {};
 
   const PatternParam* find_keyword(const std::string& w) const;
 };

@@ -71,6 +71,58 @@ TEST_CASE("parser maps: the default colour map is black at 0 to white at 1 (meas
   CHECK(pigment_at(p, Vec3(0.25, 0, 0)).rgb.isApprox(RGB::Constant(0.25)));
 }
 
+TEST_CASE("parser maps: radial, bozo, marble, wood, agate and mandel have their own default maps") {
+  // Measured on POV-Ray 3.7: `pigment { P }` paired pixel by pixel with the same pattern through
+  // [0 rgb 0][1 rgb 1] (16-bit output, ambient 1, no #version). Read back: wood at x = 0.21
+  // (value 0.42) rgb <0.666, 0.312, 0.2>, at x = 0.41 (0.82) <0.4, 0.1333, 0.066>; marble at
+  // x = 0.25 (value 0.5) <0.9, 0.4, 0.4>.
+  Scene s = load37(R"(
+plane { y, 0 pigment { wood } }
+plane { y, 0 pigment { marble } }
+plane { y, 0 pigment { radial } }
+plane { y, 0 pigment { bozo } }
+plane { y, 0 pigment { agate } }
+plane { y, 0 pigment { mandel 25 } }
+plane { y, 0 pigment { spotted } }
+plane { y, 0 pigment { wood color_map { [0 rgb 0] [1 rgb 1] } } }
+)");
+  const Pigment& wood = pigment_of(s, 0);
+  CHECK(pigment_at(wood, Vec3(0.21, 0.01, 0)).rgb.isApprox(RGB(0.666, 0.312, 0.2)));
+  CHECK(pigment_at(wood, Vec3(0.41, 0.01, 0)).rgb.isApprox(RGB(0.4, 0.1333, 0.066)));
+  const Pigment& marble = pigment_of(s, 1);
+  CHECK(pigment_at(marble, Vec3(0.25, 0, 0)).rgb.isApprox(RGB(0.9, 0.4, 0.4)));
+  CHECK(pigment_at(marble, Vec3(0.75, 0, 0)).rgb.isApprox(RGB(0.9, 0.4, 0.4)));
+  const auto& radial = pigment_of(s, 2).colors;
+  REQUIRE(radial.entries.size() == 4);
+  check_entry(radial, 0, 0, RGB(0, 1, 1));
+  check_entry(radial, 1, 0.333, RGB(1, 1, 0));
+  check_entry(radial, 2, 0.666, RGB(1, 0, 1));
+  check_entry(radial, 3, 1, RGB(0, 1, 1));
+  const auto& bozo = pigment_of(s, 3).colors;
+  REQUIRE(bozo.entries.size() == 6);
+  check_entry(bozo, 0, 0.4, RGB(1, 1, 1));
+  check_entry(bozo, 1, 0.4, RGB(0, 1, 0));
+  check_entry(bozo, 3, 0.6, RGB(0, 0, 1));
+  check_entry(bozo, 5, 0.8, RGB(1, 0, 0));
+  const auto& agate = pigment_of(s, 4).colors;
+  REQUIRE(agate.entries.size() == 6);
+  check_entry(agate, 1, 0.5, RGB(0.95, 0.75, 0.5));
+  check_entry(agate, 4, 0.6, RGB(1, 0.7, 0.4));
+  check_entry(agate, 5, 1, RGB(0.6, 0.3, 0));
+  const auto& mandel = pigment_of(s, 5).colors;
+  REQUIRE(mandel.entries.size() == 5);
+  check_entry(mandel, 0, 0.001, RGB(0, 0, 0));
+  check_entry(mandel, 1, 0.001, RGB(0, 1, 1));
+  check_entry(mandel, 2, 0.012, RGB(1, 1, 0));
+  check_entry(mandel, 3, 0.015, RGB(1, 0, 1));
+  check_entry(mandel, 4, 0.1, RGB(0, 1, 1));
+  // spotted shares bozo's function but POV-Ray renders it grey; a written map wins.
+  const auto& spotted = pigment_of(s, 6).colors;
+  REQUIRE(spotted.entries.size() == 2);
+  check_entry(spotted, 1, 1, RGB::Ones());
+  CHECK(pigment_at(pigment_of(s, 7), Vec3(0.21, 0, 0)).rgb.isApprox(RGB::Constant(0.42), 1e-6));
+}
+
 TEST_CASE("parser maps: 256 entries, made by a loop") {
   Scene s = load37(R"(
 plane { y, 0 pigment { gradient x color_map { #for (i, 0, 255) [i / 255 rgb i / 255] #end } } }
