@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/texture/normal.h"
+#include "tests/texture_pattern_support.h"
 
 using namespace pss;
 
@@ -172,4 +173,43 @@ TEST_CASE("normal: list entries, normal_map blends, average, own formulas") {
 
   auto own = pattern_normal(std::make_shared<OwnFormula>(), 0.5);
   CHECK((own->perturb(kFacing, at_point(kPoint), ctx) - Vec3(0, 0.5, -1).normalized()).norm() < 1e-7);
+}
+
+// The patterns with a formula of their own (bumps, dents, wrinkles, ripples, waves, facets) get
+// the normal in pattern space and add their bump vector there; Normal::perturb brings the
+// result back by the normal transform once. So the transformed pattern's normal at p is the
+// untransformed pattern's normal at A^-1 p, fed the normal A^T n and carried back by A^-T.
+TEST_CASE("normal: own-formula patterns are transformed once (scaled <1, 1, 3>, rotated z 90)") {
+  ThreadContext ctx;
+  const Vec3 n = Vec3(0.3, -0.5, -0.8).normalized();
+  const Vec3 p(0.37, 0.61, 1.9);
+  // scale <1, 1, 3>: A = diag(1, 1, 3), A^T = A, A^-T = diag(1, 1, 1/3), A^-1 p = <x, y, z/3>.
+  const Eigen::Matrix3d stretch = Vec3(1, 1, 3).asDiagonal();
+  const Eigen::Matrix3d stretch_inv_t = Vec3(1, 1, 1.0 / 3).asDiagonal();
+  // rotate z*90 sends x to y and y to -x: A = R, A^T = A^-1 = R^T, A^-T = R.
+  Eigen::Matrix3d turn;
+  turn << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  REQUIRE((Transform::rotate(Vec3(0, 0, 90)).matrix().topLeftCorner<3, 3>() - turn).norm() < 1e-12);
+  struct Case {
+    Transform space;
+    Eigen::Matrix3d a, a_inv_t;
+    Vec3 pattern_p;
+  };
+  const Case cases[] = {{Transform::scale(Vec3(1, 1, 3)), stretch, stretch_inv_t, Vec3(0.37, 0.61, 1.9 / 3)},
+                        {Transform::rotate(Vec3(0, 0, 90)), turn, turn, Vec3(0.61, -0.37, 1.9)}};
+  for (const std::string keyword : {"bumps", "dents", "wrinkles", "ripples", "waves", "facets"}) {
+    for (const Case& c : cases) {
+      CAPTURE(keyword);
+      Normal plain, moved;
+      plain.amount = moved.amount = 0.8;
+      plain.pattern = test::make_test_pattern(keyword, {});
+      PatternModifiers m;
+      m.space = c.space;
+      moved.pattern = test::make_test_pattern(keyword, {}, m);
+      const Vec3 plain_n = plain.perturb((c.a.transpose() * n).normalized(), at_point(c.pattern_p), ctx);
+      REQUIRE((plain_n - (c.a.transpose() * n).normalized()).norm() > 1e-3);  // it does tilt
+      const Vec3 expected = (c.a_inv_t * plain_n).normalized();
+      CHECK((moved.perturb(n, at_point(p), ctx) - expected).norm() < 1e-9);
+    }
+  }
 }

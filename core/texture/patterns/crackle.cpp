@@ -75,19 +75,20 @@ class Cells final : public PatternFunction {
 
 // facets: each crackle cell a flat facet, its normal the surface normal tilted by a random
 // direction of the cell (coords: the cell size).
+// n and the tilt are in pattern space; Normal::perturb carries the result to world space.
 class Facets final : public PatternFunction {
  public:
   explicit Facets(double coords) : coords_(coords > 0 ? coords : 1) {}
   double value(const Vec3&, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     return 0;
   }
-  bool perturb_normal(const Vec3& p, const PatternModifiers& m, double amount, Vec3& n,
+  bool perturb_normal(const Vec3& p, const PatternModifiers&, double amount, Vec3& n,
                       ThreadContext&) const override {
     const Nearest near = nearest_points(p / coords_, 2);
     const Vec3 c = near.point;
     const int64_t i = cell_of(c.x()), j = cell_of(c.y()), k = cell_of(c.z());
     const Vec3 tilt(cell_random(i, j, k, 4) - 0.5, cell_random(i, j, k, 5) - 0.5, cell_random(i, j, k, 6) - 0.5);
-    const Vec3 out = n + kFacetsGain * amount * m.space.normal(tilt);
+    const Vec3 out = n + kFacetsGain * amount * tilt;
     if (out.squaredNorm() > 0) n = out.normalized();
     return true;
   }

@@ -70,6 +70,7 @@ class NoisePattern final : public PatternFunction {
   }
   // bumps: the normal tilted along the vector noise; dents: along the noise gradient,
   // weighted by noise^3 (deep dents where noise is high); wrinkles: the octave sum.
+  // n and the tilt are in pattern space; Normal::perturb carries the result to world space.
   bool perturb_normal(const Vec3& p, const PatternModifiers& m, double amount, Vec3& n,
                       ThreadContext&) const override {
     const int gen = m.noise_generator;
@@ -84,7 +85,7 @@ class NoisePattern final : public PatternFunction {
       case NoiseKind::Wrinkles: d = kWrinklesGain * wrinkles_gradient(p, gen) + Vec3::Constant(kWrinklesBias); break;
       default: return false;
     }
-    const Vec3 out = n + amount * m.space.normal(d);
+    const Vec3 out = n + amount * d;
     if (out.squaredNorm() > 0) n = out.normalized();
     return true;
   }

@@ -10,10 +10,12 @@ namespace pss {
 namespace {
 
 constexpr int kWaveCentres = 10;
-// Normal tilt per unit of bump amount, fitted to the spread of POV-Ray's lit-plane renders
-// (tests/test_texture_patterns_normals.cpp).
-constexpr double kRipplesGain = 0.59;
-constexpr double kWavesGain = 4.3;
+// Normal tilt per unit of bump amount (pattern space), fitted to the spread of POV-Ray's
+// lit-plane renders (tests/test_texture_patterns_normals.cpp, patterns scaled 0.5). Twice the
+// first fit, which was made while the tilt was wrongly carried by the pattern's normal
+// transform (x2 at scale 0.5) before Normal::perturb carried it again.
+constexpr double kRipplesGain = 1.18;
+constexpr double kWavesGain = 8.6;
 
 const std::array<Vec3, kWaveCentres>& wave_centres() {
   static const std::array<Vec3, kWaveCentres> c = [] {
@@ -37,6 +39,7 @@ class Ripples final : public PatternFunction {
   }
   // Each centre tilts the normal along its radial direction by the slope of its wave; waves
   // fade with distance (1 / (1 + d)).
+  // n and the tilt are in pattern space; Normal::perturb carries the result to world space.
   bool perturb_normal(const Vec3& p, const PatternModifiers& m, double amount, Vec3& n,
                       ThreadContext&) const override {
     Vec3 g = Vec3::Zero();
@@ -48,7 +51,7 @@ class Ripples final : public PatternFunction {
       const double slope = waves_ ? -std::sin(phase) / (1 + d) : std::cos(phase);
       g += r / d * slope;
     }
-    const Vec3 out = n + amount * (waves_ ? kWavesGain : kRipplesGain) * m.space.normal(g / kWaveCentres);
+    const Vec3 out = n + amount * (waves_ ? kWavesGain : kRipplesGain) * (g / kWaveCentres);
     if (out.squaredNorm() > 0) n = out.normalized();
     return true;
   }
