@@ -68,6 +68,18 @@ std::vector<double> read_reference(const std::string& name) {
   return v;
 }
 
+std::vector<RGB> read_colour_reference(const std::string& name) {
+  const std::string path = source_path("tests/reference/patterns/" + name + ".png");
+  int w = 0, h = 0, channels = 0;
+  stbi_us* data = stbi_load_16(path.c_str(), &w, &h, &channels, 3);
+  if (!data) throw std::runtime_error("cannot read " + path);
+  std::vector<RGB> v(size_t(w) * size_t(h));
+  for (size_t k = 0; k < v.size(); ++k) v[k] = RGB(data[3 * k], data[3 * k + 1], data[3 * k + 2]) / 65535.0;
+  stbi_image_free(data);
+  if (w != kSize || h != kSize) throw std::runtime_error(path + " is not 64x64");
+  return v;
+}
+
 std::vector<double> evaluate_on_reference_plane(const Pattern& p) {
   ThreadContext ctx;
   std::vector<double> v;

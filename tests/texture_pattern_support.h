@@ -45,6 +45,8 @@ Vec3 reference_pixel_point(int i, int j);
 
 // A reference image's values (0..1, row-major from the top-left, 64x64).
 std::vector<double> read_reference(const std::string& name);
+// A colour reference's pixels (linear 0..1 per channel, row-major from the top-left, 64x64).
+std::vector<RGB> read_colour_reference(const std::string& name);
 
 // Our pattern's values at the reference's pixel centres; a list pattern's entry k of n is
 // k / (n - 1), as the references write them.

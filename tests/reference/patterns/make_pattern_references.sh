@@ -8,6 +8,8 @@
 # pattern gets the grey map [0 rgb 0] [1 rgb 1]; list patterns write their grey entries).
 # Each case of normal_cases.txt: name, then the normal body, on a white plane lit obliquely.
 # Each case of sphere_cases.txt: name, then the pigment body, on a sphere of radius 2.
+# Each case of colour_cases.txt: name, then the pigment body, rendered in colour (16-bit RGB),
+# for the patterns' default colour maps.
 # Needs Debian's povray 3.7. Usage: tests/reference/patterns/make_pattern_references.sh
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -39,7 +41,9 @@ camera { orthographic location <0, 0, -1> direction z right 4*x up 4*y }
 plane { z, 0 texture { pigment { $body } finish { ambient 1 diffuse 0 } } }
 POV
   fi
-  if ! povray -D -V +FN Grayscale_Output=on +W64 +H64 -A +WT1 +I"$tmp/$name.pov" +O"$here/$name.png" \
+  grey=Grayscale_Output=on
+  [ "$kind" = colour ] && grey=+FN16
+  if ! povray -D -V +FN $grey +W64 +H64 -A +WT1 +I"$tmp/$name.pov" +O"$here/$name.png" \
       >"$tmp/$name.log" 2>&1; then
     cat "$tmp/$name.log" >&2
     echo "make_pattern_references: povray failed on $name" >&2
@@ -61,3 +65,7 @@ while IFS='|' read -r name body; do
   body=$(printf '%s' "$body" | sed "s/MAP/$MAP/")
   render "$name" "$body" sphere
 done <"$here/sphere_cases.txt"
+while IFS='|' read -r name body; do
+  case $name in ''|'#'*) continue ;; esac
+  render "$name" "$body" colour
+done <"$here/colour_cases.txt"
