@@ -113,7 +113,8 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
   // pattern's count would leave some out).
   if (cur->kind == Pigment::Kind::List)
     while (cur->list.size() < static_cast<size_t>(cur->pattern.list_size())) cur->list.push_back(default_texture_->pigment);
-  if (cur->kind == Pigment::Kind::ColorMap && cur->colors.entries.empty()) cur->colors = default_color_map(pb.entry());
+  if (cur->kind == Pigment::Kind::ColorMap && cur->colors.entries.empty())
+    cur->colors = default_color_map(pb.entry());
   if (cur->kind == Pigment::Kind::PigmentMap && cur->pigments.entries.empty())
     throw_error(b.loc, "the pigment_map has no entries");
   return cur;

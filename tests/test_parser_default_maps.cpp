@@ -17,7 +17,8 @@ struct ColourComparison {
   int differing = 0;
 };
 
-ColourComparison compare_with_povray(const std::string& scene, const std::string& reference, double tolerance) {
+ColourComparison compare_with_povray(const std::string& scene, const std::string& reference,
+                                     double tolerance) {
   const Scene s = load37(scene);
   REQUIRE(prim(s).texture);
   const Pigment& pigment = *prim(s).texture->pigment;
