@@ -110,6 +110,8 @@ constexpr Gate kGates[] = {
     // finishes and interiors (40-49)
     {"40_variable_reflection", 0, 0}, {"41_interior_fade", 49, 2}, {"42_finish_albedo_back", 0, 0},
     {"43_normals", 137, 300}, {"44_layered", 71, 8}, {"45_texture_map", 118, 799},  // open: README
+    // shapes (46-)
+    {"46_quadric", 0, 0},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -216,6 +218,7 @@ TEST_CASE("render reference: 42_finish_albedo_back") { check_scene("42_finish_al
 TEST_CASE("render reference: 43_normals") { check_scene("43_normals"); }
 TEST_CASE("render reference: 44_layered") { check_scene("44_layered"); }
 TEST_CASE("render reference: 45_texture_map") { check_scene("45_texture_map"); }
+TEST_CASE("render reference: 46_quadric") { check_scene("46_quadric"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.
