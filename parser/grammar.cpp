@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 #include "parser/shape_registry.h"
 
 namespace pss {

@@ -24,7 +24,7 @@ enum class Arg {
   AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
   Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
   OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
-  Pattern,      // a pattern of the registry (parser/pattern_registry.h): its positional
+  Pattern,      // a pattern of the registry (parser/texture/pattern_registry.h): its positional
                 // parameters, then a list pattern's entries (colours | pigment/normal/texture
                 // blocks, per the body), then in a normal the optional bump amount
 };

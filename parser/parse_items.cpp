@@ -2,7 +2,7 @@
 // appear at top level and inside any body.
 #include "parser/parser.h"
 #include "parser/parser_impl.h"
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 #include "parser/shape_registry.h"
 
 namespace pss {

@@ -1,4 +1,4 @@
-// The patterns' own default colour maps (parser/pattern_registry.cpp) against POV-Ray 3.7's
+// The patterns' own default colour maps (parser/texture/pattern_registry.cpp) against POV-Ray 3.7's
 // colour renders of `pigment { P }` without a map (tests/reference/patterns/colour_cases.txt).
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 // Pigment patterns from the pattern registry, their list entries, the shared modifiers and
 // warps, colour maps, pigment maps and average.
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 #include "tests/parser_test_util.h"
 
 using namespace pss;

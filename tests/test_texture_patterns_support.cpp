@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/thread_context.h"
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 #include "tests/test_support.h"
 
 #define STB_IMAGE_STATIC

@@ -2,7 +2,7 @@
 // pattern's texture entries, average; layers (texture { A } texture { B }); material { };
 // #default; and how an object's texture is edited by pigment/normal/finish.
 #include "parser/evaluator.h"
-#include "parser/pattern_build.h"
+#include "parser/texture/pattern_build.h"
 
 namespace pss {
 

@@ -2,7 +2,7 @@
 // colour map, a pigment map, or a list pattern's entries; average; the shared pattern
 // modifiers; transforms, which move what the body has given so far (map entries too).
 #include "parser/evaluator.h"
-#include "parser/pattern_build.h"
+#include "parser/texture/pattern_build.h"
 
 namespace pss {
 

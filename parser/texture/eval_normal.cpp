@@ -2,7 +2,7 @@
 // pattern with normal entries, a normal_map, average, slope_map, accuracy, no_bump_scale, the
 // shared pattern modifiers and transforms.
 #include "parser/evaluator.h"
-#include "parser/pattern_build.h"
+#include "parser/texture/pattern_build.h"
 
 namespace pss {
 

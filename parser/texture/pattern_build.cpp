@@ -1,4 +1,4 @@
-#include "parser/pattern_build.h"
+#include "parser/texture/pattern_build.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "parser/evaluator.h"
-#include "parser/pattern_build.h"
+#include "parser/texture/pattern_build.h"
 
 namespace pss {
 

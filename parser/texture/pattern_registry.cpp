@@ -1,4 +1,4 @@
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 
 #include "core/texture/patterns/patterns.h"
 

@@ -12,7 +12,7 @@
 
 #include "core/texture/pattern.h"
 #include "parser/ast.h"
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 #include "parser/values.h"
 
 namespace pss {

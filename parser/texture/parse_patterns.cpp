@@ -1,8 +1,8 @@
 // Patterns, list entries, map entries and #default. A pattern keyword's syntax comes from
-// the pattern registry (parser/pattern_registry.h), so a pattern added there parses here
+// the pattern registry (parser/texture/pattern_registry.h), so a pattern added there parses here
 // with no change.
 #include "parser/parser_impl.h"
-#include "parser/pattern_registry.h"
+#include "parser/texture/pattern_registry.h"
 
 namespace pss {
 
