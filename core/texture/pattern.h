@@ -77,7 +77,7 @@ struct PatternModifiers {
 };
 
 // One pattern's own computation, made by a factory of the pattern registry
-// (parser/pattern_registry.cpp) from the pattern's own parameters.
+// (parser/texture/pattern_registry.cpp) from the pattern's own parameters.
 class PatternFunction {
  public:
   virtual ~PatternFunction() = default;

@@ -1,5 +1,5 @@
 // What a pattern's factory reads from the scene: the pattern's own parameters, already
-// evaluated, by the names its registry entry (parser/pattern_registry.cpp) gives them.
+// evaluated, by the names its registry entry (parser/texture/pattern_registry.cpp) gives them.
 // Implemented by the parser's evaluator; a factory throws PatternError (message only; the
 // evaluator adds file:line:col) on bad values.
 #pragma once

@@ -1,5 +1,5 @@
 // The factories of every pattern (one file per pattern family in this folder), registered in
-// parser/pattern_registry.cpp. Each reads its parameters by the names its registry entry
+// parser/texture/pattern_registry.cpp. Each reads its parameters by the names its registry entry
 // gives them and throws PatternError on bad values.
 #pragma once
 
