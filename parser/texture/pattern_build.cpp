@@ -14,8 +14,9 @@ namespace {
 class GivenPatternArgs final : public PatternArgs {
  public:
   GivenPatternArgs(Evaluator& ev, const FileLoc& loc, const std::map<std::string, std::vector<double>>& numbers,
-                   const std::map<std::string, std::string>& words, const std::set<std::string>& given)
-      : ev_(ev), loc_(loc), numbers_(numbers), words_(words), given_(given) {}
+                   const std::map<std::string, std::string>& words, const std::map<std::string, FileLoc>& word_locs,
+                   const std::set<std::string>& given)
+      : ev_(ev), loc_(loc), numbers_(numbers), words_(words), word_locs_(word_locs), given_(given) {}
 
   bool has(const std::string& name) const override { return given_.count(name) > 0; }
   double number(const std::string& name, double fallback) const override {
@@ -40,7 +41,13 @@ class GivenPatternArgs final : public PatternArgs {
   std::string resolve_path(const std::string& path) const override {
     const std::filesystem::path folder = std::filesystem::path(loc_.file_name()).parent_path();
     const FileLookup found = ev_.find_file(path, folder.empty() ? std::string(".") : folder.string(), "file");
-    if (found.path.empty()) throw_error(loc_, found.error);
+    if (found.path.empty()) {
+      FileLoc at = loc_;  // the string that names the file, when it is one of the parameters
+      for (const auto& [name, word] : words_)
+        if (word == path)
+          if (auto l = word_locs_.find(name); l != word_locs_.end()) at = l->second;
+      throw_error(at, found.error);
+    }
     return found.path;
   }
   void warn(const std::string& message) const override { ev_.warn(loc_, message); }
@@ -50,6 +57,7 @@ class GivenPatternArgs final : public PatternArgs {
   FileLoc loc_;
   const std::map<std::string, std::vector<double>>& numbers_;
   const std::map<std::string, std::string>& words_;
+  const std::map<std::string, FileLoc>& word_locs_;
   const std::set<std::string>& given_;
 };
 
@@ -81,6 +89,7 @@ void PatternBuild::start_from(const Pattern& p) {
   if (!p.function()) mods_.noise_generator = ev_.default_noise_generator();  // nothing to inherit
   numbers_.clear();
   words_.clear();
+  word_locs_.clear();
   given_.clear();
 }
 
@@ -97,6 +106,7 @@ void PatternBuild::set_param(const std::string& name, const Expr& e, bool append
       break;
     case ValueKind::String:
       words_[name] = v.s;
+      word_locs_[name] = e.loc;
       break;
     default:
       throw_error(e.loc, "'" + name + "' needs a number, a vector or a string, found " + kind_name(v.kind));
@@ -112,6 +122,7 @@ bool PatternBuild::take(const Item& it) {
     start_ = Pattern();
     numbers_.clear();
     words_.clear();
+    word_locs_.clear();
     given_.clear();
     for (size_t i = 0; i < it.args.size(); ++i)
       set_param(it.params[i], *it.args[i], i > 0 && it.params[i] == it.params[i - 1]);
@@ -185,7 +196,7 @@ Pattern PatternBuild::build() const {
     return p;
   }
   try {
-    GivenPatternArgs args(ev_, item_->loc, numbers_, words_, given_);
+    GivenPatternArgs args(ev_, item_->loc, numbers_, words_, word_locs_, given_);
     return Pattern(entry_->factory(args), mods_);
   } catch (const PatternError& e) {
     throw_error(item_->loc, std::string(entry_->keyword) + ": " + e.what());

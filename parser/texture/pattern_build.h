@@ -53,6 +53,7 @@ class PatternBuild {
   // The parameters, evaluated: numbers flattened, words, and which were given.
   std::map<std::string, std::vector<double>> numbers_;
   std::map<std::string, std::string> words_;
+  std::map<std::string, FileLoc> word_locs_;  // where each string was written (file errors point there)
   std::set<std::string> given_;
 
   void set_param(const std::string& name, const Expr& e, bool append);
