@@ -42,6 +42,14 @@ inline Primitive& prim(const Scene& s, size_t i = 0) {
   return *p;
 }
 
+// The pigment of a scene's i-th primitive (which must have one).
+inline const Pigment& pigment_of(const Scene& s, size_t i) {
+  const Primitive& p = prim(s, i);
+  REQUIRE(p.texture);
+  REQUIRE(p.texture->pigment);
+  return *p.texture->pigment;
+}
+
 inline CsgNode& csg(const Scene& s, size_t i = 0) {
   REQUIRE(i < s.objects.size());
   auto* c = dynamic_cast<CsgNode*>(s.objects[i].get());

@@ -8,13 +8,6 @@ using namespace pss::test;
 
 namespace {
 
-const Pigment& pigment_of(const Scene& s, size_t i) {
-  const Primitive& p = prim(s, i);
-  REQUIRE(p.texture);
-  REQUIRE(p.texture->pigment);
-  return *p.texture->pigment;
-}
-
 Scene plane_with(const std::string& pigment_body, const std::string& decls = "") {
   return load37(decls + "\nplane { y, 0 pigment { " + pigment_body + " } }\n");
 }

@@ -7,13 +7,6 @@ using namespace pss::test;
 
 namespace {
 
-const Pigment& pigment_of(const Scene& s, size_t i) {
-  const Primitive& p = prim(s, i);
-  REQUIRE(p.texture);
-  REQUIRE(p.texture->pigment);
-  return *p.texture->pigment;
-}
-
 void check_entry(const BlendMap<Color>& m, size_t i, double value, const RGB& rgb, double filter = 0, double transmit = 0) {
   REQUIRE(i < m.entries.size());
   CHECK(m.entries[i].value == doctest::Approx(value));
