@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/math.h"
 
@@ -22,6 +23,8 @@ class ShapeArgs {
   virtual double number(int index) const = 0;
   virtual Vec3 vector(int index) const = 0;
   virtual std::string string(int index) const = 0;
+  // A `<A1, A2, ...>` list of any length (poly's coefficients).
+  virtual std::vector<double> coefficients(int index) const = 0;
   // Keyword flags (e.g. "open") and keyword values (e.g. "feature_size 0.004").
   virtual bool flag(const std::string& keyword) const = 0;
   virtual std::optional<double> keyword_number(const std::string& keyword) const = 0;

@@ -22,6 +22,7 @@ class EvaluatedShapeArgs final : public ShapeArgs {
     return {v.v[0], v.v[1], v.v[2]};
   }
   std::string string(int i) const override { return at(i, ValueKind::String).s; }
+  std::vector<double> coefficients(int i) const override { return at(i, ValueKind::Vector).v; }
   bool flag(const std::string& k) const override { return v_.flags.count(k) > 0; }
   std::optional<double> keyword_number(const std::string& k) const override {
     auto it = v_.numbers.find(k);

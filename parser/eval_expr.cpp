@@ -81,6 +81,14 @@ Vec3 Evaluator::to_vec3(const Value& v, const FileLoc& loc) {
   throw_error(loc, std::string("expected a vector, found ") + kind_name(v.kind));
 }
 
+Value Evaluator::eval_coefficients(const Expr& e) {
+  Value v = eval(e);
+  if (v.kind != ValueKind::Vector) throw_error(e.loc, std::string("expected a coefficient vector <A1, A2, ...>, found ") + kind_name(v.kind));
+  for (double c : v.v)
+    if (!std::isfinite(c)) throw_error(e.loc, "coefficients must be finite");
+  return v;
+}
+
 Color Evaluator::to_color(const Value& v, const FileLoc& loc) {
   Color c;
   if (v.kind == ValueKind::Float) {  // POV-Ray: `color 0.5` sets all five components

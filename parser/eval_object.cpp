@@ -145,6 +145,9 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
       case ArgType::String:
         args->positional.push_back(Value::string(eval_string(e)));
         break;
+      case ArgType::Coefficients:
+        args->positional.push_back(eval_coefficients(e));
+        break;
     }
     args->positional_locs.push_back(e.loc);
   }

@@ -242,7 +242,7 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
     const ShapeEntry* entry = find_shape(bc.shape);
-    static const char* type_names[] = {"a float", "a vector", "a string"};
+    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector"};
     for (size_t i = 0; i < entry->positional.size(); ++i) {
       const PositionalArg& a = entry->positional[i];
       const bool optional = a.optional_keyword[0] != '\0';

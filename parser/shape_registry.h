@@ -11,7 +11,8 @@
 
 namespace pss {
 
-enum class ArgType { Float, Vector, String };
+// Coefficients: a `<...>` list of any length (poly, cubic, quartic).
+enum class ArgType { Float, Vector, String, Coefficients };
 enum class KeywordType { Flag, Float, Word };
 
 struct PositionalArg {

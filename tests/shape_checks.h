@@ -39,6 +39,8 @@ class TestArgs final : public ShapeArgs {
   double number(int i) const override { return numbers.at(i); }
   Vec3 vector(int i) const override { return vectors.at(i); }
   std::string string(int) const override { throw ShapeError("no string"); }
+  std::map<int, std::vector<double>> lists;
+  std::vector<double> coefficients(int i) const override { return lists.at(i); }
   bool flag(const std::string& k) const override {
     for (const auto& f : flags)
       if (f == k) return true;

@@ -114,3 +114,23 @@ TEST_CASE("parser objects: lights inside CSG move with it") {
   REQUIRE(s.objects.size() == 1);
   CHECK(csg(s, 0).children().size() == 1);
 }
+
+TEST_CASE("parser objects: cubic, quartic and poly take a coefficient vector of their order") {
+  Scene s = load37(R"(
+#declare C = <1, 0, 0, 0, 1, 0, 0, 1, 0, -1>;
+poly { 2, C }
+cubic { <1,0,0,0, 0,0,0,0,0,0, 1,0,0,0,0,0, 1,0,0,-1> sturm }
+quartic { <1,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0,0, 1,0,0,0,0,0,0,0,0,0, 1,0,0,0,-1> }
+)");
+  REQUIRE(s.objects.size() == 3);
+  CHECK(prim(s, 0).inside(Vec3(0.5, 0.5, 0.5)));
+  CHECK_FALSE(prim(s, 0).inside(Vec3(0.6, 0.6, 0.6)));
+  CHECK(prim(s, 1).inside(Vec3(0.7, 0.7, 0.7)));   // x^3 + y^3 + z^3 < 1
+  CHECK_FALSE(prim(s, 2).inside(Vec3(0.9, 0.9, 0)));  // x^4 + y^4 + z^4 > 1
+  CHECK(error_of(scene37("quartic { <1, 2, 3> }")) ==
+        "scene.pss:3:1: error: quartic: order 4 needs 35 coefficients, got 3");
+  CHECK(error_of(scene37("poly { 40, <1, 2, 3> }")) ==
+        "scene.pss:3:1: error: poly: order must be a whole number from 2 to 35, got 40");
+  CHECK(error_of(scene37("cubic { 1 }")) ==
+        "scene.pss:3:9: error: expected a coefficient vector <A1, A2, ...>, found a float");
+}

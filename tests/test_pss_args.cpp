@@ -23,6 +23,7 @@ class FakeArgs : public ShapeArgs {
 
   double number(int) const override { throw ShapeError("no number"); }
   Vec3 vector(int) const override { throw ShapeError("no vector"); }
+  std::vector<double> coefficients(int) const override { throw ShapeError("no list"); }
   std::string string(int index) const override {
     if (index != 0) throw ShapeError("no string");
     return file;

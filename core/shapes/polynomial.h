@@ -1,5 +1,4 @@
-// Real roots of low-degree polynomials on an interval, for the torus (and any later quartic
-// or cubic surface). Internal to core/shapes.
+// Real roots of polynomials on an interval, for the torus and poly / cubic / quartic. Internal to core/shapes.
 //
 // Method: derivative cascade. The roots of p' split [lo, hi] into intervals on which p is
 // monotonic; each interval whose ends have different signs holds exactly one root, found by
@@ -12,7 +11,8 @@
 
 namespace pss::shapes_detail {
 
-inline constexpr int kMaxDegree = 4;
+// poly allows order 35, as POV-Ray does.
+inline constexpr int kMaxDegree = 35;
 
 // Evaluates c[0] + c[1] x + ... + c[degree] x^degree.
 double poly_eval(const double* c, int degree, double x);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/shape.h"
 #include "core/shape_args.h"
@@ -40,5 +41,13 @@ std::unique_ptr<Shape> make_disc(const Vec3& center, const Vec3& normal, double 
 // quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }
 std::unique_ptr<Shape> make_quadric(const ShapeArgs& args);
 std::unique_ptr<Shape> make_quadric(const Vec3& abc, const Vec3& def, const Vec3& ghi, double j);
+
+// poly { order, <A1 ... An> } (n = (order+1)(order+2)(order+3)/6 coefficients, POV-Ray's term
+// order), cubic { <A1 ... A20> }, quartic { <A1 ... A35> }
+std::unique_ptr<Shape> make_poly(const ShapeArgs& args);
+std::unique_ptr<Shape> make_cubic(const ShapeArgs& args);
+std::unique_ptr<Shape> make_quartic(const ShapeArgs& args);
+std::unique_ptr<Shape> make_poly(int order, const std::vector<double>& coefficients, const char* keyword);
+int poly_term_count(int order);
 
 }  // namespace pss
