@@ -31,6 +31,9 @@ struct Crossing {
   // The normal as the kernel returned it, in the primitive's object space (before the
   // inverse flag), for a ray that leaves this crossing (Ray::leaves).
   Vec3 local_normal = Vec3::Zero();
+  // False: only a change of the inside state, with nothing to see or shade there - the
+  // boundary of a clipping object (clipped_by, csg/clipped.h).
+  bool surface = true;
 };
 
 struct CrossingList {

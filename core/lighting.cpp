@@ -102,7 +102,7 @@ RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3
     o.intersect(ray, kShadowTolerance, dist, list, ctx);
     for (size_t i = 0; i < list.crossings.size(); ++i) {
       const Crossing& c = list.crossings[i];
-      if (c.prim->no_shadow) continue;
+      if (!c.surface || c.prim->no_shadow) continue;
       PatternPoint at;
       at.p = ray.at(c.t);
       at.ray_dir = ray.dir;

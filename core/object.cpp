@@ -6,7 +6,8 @@ bool Object::occludes(const Ray& ray, double tmin, double tmax, RenderContext& c
   const size_t mark = ctx.lists.mark();
   CrossingList& list = ctx.lists.acquire();
   intersect(ray, tmin, tmax, list, ctx);
-  const bool hit = !list.crossings.empty();
+  bool hit = false;
+  for (const Crossing& c : list.crossings) hit = hit || c.surface;
   ctx.lists.release(ctx.lists.mark() - mark);
   return hit;
 }

@@ -75,10 +75,14 @@ Hit SceneBvh::closest(const Ray& ray, double tmin, double tmax, RenderContext& c
   CrossingList& list = ctx.lists.acquire();
   auto test = [&](const Object& o) {
     o.intersect(ray, tmin, best.t, list, ctx);
-    if (!list.crossings.empty() && list.crossings.front().t < best.t) {
-      best.crossing = list.crossings.front();
-      best.t = best.crossing.t;
-      found = true;
+    for (const Crossing& c : list.crossings) {
+      if (!c.surface) continue;  // a clipping object's boundary
+      if (c.t < best.t) {
+        best.crossing = c;
+        best.t = c.t;
+        found = true;
+      }
+      break;
     }
     return true;
   };

@@ -22,6 +22,7 @@ class Transform {
   // this followed by next (apply this first, then next).
   Transform then(const Transform& next) const { return {next.m_ * m_, inv_ * next.inv_}; }
   bool is_identity() const { return m_.isIdentity(0.0); }
+  Transform inverse() const { return {inv_, m_}; }
 
   Vec3 point(const Vec3& p) const { return (m_ * p.homogeneous()).head<3>(); }
   Vec3 vector(const Vec3& v) const { return m_.topLeftCorner<3, 3>() * v; }

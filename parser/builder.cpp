@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "csg/clipped.h"
 #include "csg/csg_node.h"
 
 namespace pss {
@@ -121,7 +122,7 @@ class Builder {
         prim->no_shadow = mine.no_shadow;
         prim->hollow = mine.hollow;
         if (d.inverse) prim->invert();
-        out.push_back(std::move(prim));
+        out.push_back(clipped_and_bounded(d, world, std::move(prim)));
         return;
       }
       case ObjectDesc::Kind::Csg: {
@@ -131,13 +132,29 @@ class Builder {
         std::unique_ptr<Object> node = d.difference ? make_difference(std::move(children))
                                                     : std::make_unique<CsgNode>(d.op, std::move(children));
         if (d.inverse) node->invert();
-        out.push_back(std::move(node));
+        out.push_back(clipped_and_bounded(d, world, std::move(node)));
         return;
       }
     }
   }
 
  private:
+  // clipped_by / bounded_by wrap the built object; their objects are placed by the object's
+  // own world transform (they carry the inverse of what it had when they were given).
+  std::unique_ptr<Object> clipped_and_bounded(const ObjectDesc& d, const Transform& world,
+                                              std::unique_ptr<Object> o) {
+    auto build_all = [&](const std::vector<std::shared_ptr<const ObjectDesc>>& descs) {
+      std::vector<std::unique_ptr<Object>> built;
+      for (const auto& c : descs) build(*c, world, Inherited{}, built);
+      return built;
+    };
+    if (!d.clipped_by.empty()) o = std::make_unique<ClippedObject>(std::move(o), build_all(d.clipped_by));
+    const bool bound_applies = d.kind != ObjectDesc::Kind::Shape || d.shape->takes_bounded_by;
+    if (!d.bounded_by.empty() && bound_applies)
+      o = std::make_unique<BoundedObject>(std::move(o), build_all(d.bounded_by));
+    return o;
+  }
+
   Scene& scene_;
   const FileFinder& find_;
   std::shared_ptr<const Texture> default_texture_;

@@ -76,9 +76,38 @@ void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string
     d.hollow = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
   } else if (w == "inverse") {
     d.inverse = !d.inverse;
+  } else if (w == "clipped_by" || w == "bounded_by") {
+    clip_or_bound(d, it);
   } else {
     not_allowed(it, owner);
   }
+}
+
+// clipped_by { objects } | bounded_by { objects }; `clipped_by { bounded_by }` and
+// `bounded_by { clipped_by }` reuse the other's objects.
+void Evaluator::clip_or_bound(ObjectDesc& d, const Item& it) {
+  const bool clip = it.word == "clipped_by";
+  std::vector<std::shared_ptr<const ObjectDesc>>& list = clip ? d.clipped_by : d.bounded_by;
+  list.clear();
+  const Transform undo = d.xf.inverse();
+  walk(it.block->items, [&](const Item& sub) {
+    if (sub.kind == ItemKind::Keyword) {  // the other modifier's objects
+      list = clip ? d.bounded_by : d.clipped_by;
+      return;
+    }
+    if (!(sub.kind == ItemKind::Block && is_object_keyword(sub.word)) || sub.word == "light_source")
+      throw_error(sub.loc, "'" + it.word + "' holds objects, found '" + sub.word + "'");
+    std::shared_ptr<ObjectDesc> o = eval_object(*sub.block);
+    o->xf = o->xf.then(undo);
+    if (o->depth >= kMaxCsgDepth)
+      throw_error(sub.loc, "CSG nested deeper than " + std::to_string(kMaxCsgDepth) + " levels");
+    d.depth = std::max(d.depth, o->depth + 1);
+    d.parts += o->parts;
+    list.push_back(std::move(o));
+  });
+  if (list.empty()) throw_error(it.loc, "'" + it.word + "' needs at least one object");
+  if (!clip && d.kind == ObjectDesc::Kind::Shape && !d.shape->takes_bounded_by)
+    warn(it.loc, std::string("unnecessary bounding object removed (as POV-Ray does for a ") + d.shape->keyword + ")");
 }
 
 // POV-Ray layers every texture given to an object over the one it has (several texture { }

@@ -142,6 +142,7 @@ class Evaluator {
   void add_child(ObjectDesc& parent, std::shared_ptr<const ObjectDesc> child, const FileLoc& loc);
   void object_modifier(ObjectDesc& d, const Item& it, const std::string& owner);
   void apply_transform(ObjectDesc& d, const Transform& t);
+  void clip_or_bound(ObjectDesc& d, const Item& it);
   void add_texture_layer(ObjectDesc& d, std::shared_ptr<const Texture> t);
   Transform eval_transform(const Item& it);
   std::shared_ptr<ObjectDesc> eval_light(const Block& b);

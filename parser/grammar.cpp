@@ -33,7 +33,11 @@ const Entry kModifiers[] = {
     {"normal", Arg::Block, Ctx::Normal},     {"material", Arg::Block, Ctx::Material},
     {"interior_texture", Arg::Block, Ctx::Texture},
     {"no_shadow", Arg::None},                {"hollow", Arg::OptExpr},
-    {"inverse", Arg::None}};
+    {"inverse", Arg::None},                  {"clipped_by", Arg::Block, Ctx::Clip},
+    {"bounded_by", Arg::Block, Ctx::Clip}};
+
+// Inside clipped_by / bounded_by, besides objects: the other one's objects.
+const Entry kClip[] = {{"clipped_by", Arg::None}, {"bounded_by", Arg::None}};
 
 // The blocks a #declare (or a macro's value) may hold besides objects.
 const Entry kDeclarable[] = {
@@ -198,6 +202,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kInterior, word, out);
     case Ctx::Irid:
       return look(kIrid, word, out);
+    case Ctx::Clip:
+      return look(kClip, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:

@@ -10,6 +10,7 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Normal, Material, Warp,
                  Map,      // color_map, pigment_map, normal_map, slope_map, texture_map: [ entries ]
                  Default,  // #default { texture | pigment | finish | normal }
+                 Clip,     // clipped_by { objects | bounded_by }, bounded_by { objects | clipped_by }
                  MacroExpr };  // a macro called inside an expression: its body yields a value
 
 // How a keyword's argument is written.

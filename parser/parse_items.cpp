@@ -17,7 +17,7 @@ bool ends_item_list(const Token& t) {
 }
 
 bool allows_objects(Ctx c) {
-  return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr;
+  return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr || c == Ctx::Clip;
 }
 
 bool allows_expressions(Ctx c) {

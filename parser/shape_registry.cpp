@@ -21,9 +21,9 @@ const std::vector<ShapeEntry>& all_shapes() {
       {"cone", {{A::Vector}, {A::Float}, {A::Vector}, {A::Float}}, {{"open", K::Flag}}, &make_cone},
       {"torus", {{A::Float}, {A::Float}}, {}, &make_torus},
       {"quadric", {{A::Vector}, {A::Vector}, {A::Vector}, {A::Float}}, {}, &make_quadric},
-      {"cubic", {{A::Coefficients}}, {{"sturm", K::Flag}}, &make_cubic},
-      {"quartic", {{A::Coefficients}}, {{"sturm", K::Flag}}, &make_quartic},
-      {"poly", {{A::Float}, {A::Coefficients}}, {{"sturm", K::Flag}}, &make_poly},
+      {"cubic", {{A::Coefficients}}, {{"sturm", K::Flag}}, &make_cubic, true},
+      {"quartic", {{A::Coefficients}}, {{"sturm", K::Flag}}, &make_quartic, true},
+      {"poly", {{A::Float}, {A::Coefficients}}, {{"sturm", K::Flag}}, &make_poly, true},
       {"disc", {{A::Vector}, {A::Vector}, {A::Float}, {A::Float, "hole_radius"}}, {}, &make_disc},
       {"point_set",
        {{A::String}},
@@ -33,7 +33,8 @@ const std::vector<ShapeEntry>& all_shapes() {
         {"normals", K::Word},
         {"projection", K::Word},
         {"weight", K::Word}},
-       &make_point_set},
+       &make_point_set,
+       true},
   };
   return entries;
 }

@@ -34,6 +34,10 @@ struct ShapeEntry {
   std::vector<PositionalArg> positional;
   std::vector<KeywordArg> keywords;
   ShapeFactory factory;
+  // Whether bounded_by applies. POV-Ray 3.7 removes it from the simple primitives ("Unnecessary
+  // bounding object removed": sphere, box, cylinder, cone, torus, plane, disc, quadric,
+  // measured) and keeps it on polynomials, CSG and the rest.
+  bool takes_bounded_by = false;
 
   const KeywordArg* find_keyword(const std::string& w) const;
 };

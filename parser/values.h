@@ -118,6 +118,9 @@ struct ObjectDesc {
   bool no_shadow = false;
   bool hollow = false;
   bool inverse = false;
+  // clipped_by / bounded_by objects, each already carrying the inverse of xf as it was when the
+  // modifier was read, so only the transforms written after it move them with the object.
+  std::vector<std::shared_ptr<const ObjectDesc>> clipped_by, bounded_by;
 
   // What the evaluator's limits count: how deep CSG nests in it (1 for a primitive or a light),
   // and how many render objects the builder will make of it (itself and everything it holds,

@@ -125,12 +125,35 @@ quartic { <1,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0,0, 1,0,0,0,0,0,0,0,0,0, 1,0,0,
   REQUIRE(s.objects.size() == 3);
   CHECK(prim(s, 0).inside(Vec3(0.5, 0.5, 0.5)));
   CHECK_FALSE(prim(s, 0).inside(Vec3(0.6, 0.6, 0.6)));
-  CHECK(prim(s, 1).inside(Vec3(0.7, 0.7, 0.7)));   // x^3 + y^3 + z^3 < 1
+  CHECK(prim(s, 1).inside(Vec3(0.6, 0.6, 0.6)));   // x^3 + y^3 + z^3 < 1
+  CHECK_FALSE(prim(s, 1).inside(Vec3(0.7, 0.7, 0.7)));
   CHECK_FALSE(prim(s, 2).inside(Vec3(0.9, 0.9, 0)));  // x^4 + y^4 + z^4 > 1
-  CHECK(error_of(scene37("quartic { <1, 2, 3> }")) ==
+  auto first_line = [](const std::string& e) { return e.substr(0, e.find('\n')); };
+  CHECK(first_line(error_of(scene37("quartic { <1, 2, 3> }"))) ==
         "scene.pss:3:1: error: quartic: order 4 needs 35 coefficients, got 3");
-  CHECK(error_of(scene37("poly { 40, <1, 2, 3> }")) ==
+  CHECK(first_line(error_of(scene37("poly { 40, <1, 2, 3> }"))) ==
         "scene.pss:3:1: error: poly: order must be a whole number from 2 to 35, got 40");
-  CHECK(error_of(scene37("cubic { 1 }")) ==
+  CHECK(first_line(error_of(scene37("cubic { 1 }"))) ==
         "scene.pss:3:9: error: expected a coefficient vector <A1, A2, ...>, found a float");
+}
+
+TEST_CASE("parser objects: clipped_by and bounded_by") {
+  // Transforms before clipped_by move only the object; those after move both.
+  Scene s = load37(R"(
+sphere { 0, 1 translate <5, 0, 0> clipped_by { plane { y, 0 } } translate <0, 10, 0> }
+union { sphere { 0, 1 } sphere { x, 1 } bounded_by { box { -1, <2, 0.5, 1> } } clipped_by { bounded_by } }
+)");
+  REQUIRE(s.objects.size() == 2);
+  CHECK(s.objects[0]->inside(Vec3(5, 9.5, 0)));
+  CHECK_FALSE(s.objects[0]->inside(Vec3(5, 10.5, 0)));
+  CHECK(s.objects[1]->inside(Vec3(0.5, 0.2, 0)));
+  CHECK_FALSE(s.objects[1]->inside(Vec3(0.5, 0.7, 0)));  // clipped by the bound
+  auto first_line = [](const std::string& e) { return e.substr(0, e.find('\n')); };
+  CHECK(first_line(error_of(scene37("sphere { 0, 1 clipped_by { light_source { 0, 1 } } }"))) ==
+        "scene.pss:3:28: error: 'clipped_by' holds objects, found 'light_source'");
+  CHECK(first_line(error_of(scene37("sphere { 0, 1 clipped_by { } }"))) ==
+        "scene.pss:3:15: error: 'clipped_by' needs at least one object");
+  Scene w = load37("sphere { 0, 1 bounded_by { box { -1, 1 } } }");
+  REQUIRE(w.warnings.size() == 1);
+  CHECK(w.warnings[0].find("t.pss:3:15: warning: unnecessary bounding object removed (as POV-Ray does for a sphere)") == 0);
 }

@@ -1,0 +1,106 @@
+// clipped_by and bounded_by (csg/clipped.h) on analytic shapes: which crossings remain and
+// whether they are surfaces, inside tests, CSG over a clipped object, and bounded_by's cull.
+#include <doctest/doctest.h>
+
+#include <vector>
+
+#include "core/shapes/shapes.h"
+#include "csg/clipped.h"
+#include "csg/csg_node.h"
+
+using namespace pss;
+
+namespace {
+
+std::unique_ptr<Object> prim(std::unique_ptr<Shape> s) { return std::make_unique<Primitive>(std::move(s)); }
+
+// The unit sphere clipped by plane { y, 0 } (inside: y < 0): its lower half, open at the top.
+std::unique_ptr<Object> lower_half_sphere() {
+  std::vector<std::unique_ptr<Object>> clips;
+  clips.push_back(prim(make_plane(Vec3(0, 1, 0), 0)));
+  return std::make_unique<ClippedObject>(prim(make_sphere(Vec3::Zero(), 1)), std::move(clips));
+}
+
+struct X {
+  double t;
+  bool entering, surface;
+};
+
+std::vector<X> cross(const Object& o, const Ray& r, double tmin = 0, double tmax = kInfinity) {
+  RenderContext ctx;
+  CrossingList l;
+  o.intersect(r, tmin, tmax, l, ctx);
+  std::vector<X> v;
+  for (const Crossing& c : l.crossings) v.push_back({c.t, c.entering, c.surface});
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("clipped_by: the object's crossings inside the clip remain, the clip adds no surface") {
+  auto half = lower_half_sphere();
+  // Below the cut: both sphere crossings, at x = -sqrt(0.75) and +sqrt(0.75).
+  auto v = cross(*half, Ray{Vec3(-2, -0.5, 0), Vec3(1, 0, 0)});
+  REQUIRE(v.size() == 2);
+  CHECK(v[0].t == doctest::Approx(2 - std::sqrt(0.75)));
+  CHECK((v[0].entering && v[0].surface && !v[1].entering && v[1].surface));
+  // Above the cut: nothing.
+  CHECK(cross(*half, Ray{Vec3(-2, 0.5, 0), Vec3(1, 0, 0)}).empty());
+  // Upward through the middle: the sphere's entry at y = -1, then the cut at y = 0 where the
+  // solid ends without a surface; the sphere's exit at y = 1 is gone.
+  v = cross(*half, Ray{Vec3(0, -2, 0), Vec3(0, 1, 0)});
+  REQUIRE(v.size() == 2);
+  CHECK(v[0].t == doctest::Approx(1));
+  CHECK((v[0].entering && v[0].surface));
+  CHECK(v[1].t == doctest::Approx(2));
+  CHECK((!v[1].entering && !v[1].surface));
+  // Downward from above: the first surface is the inside of the bowl at y = -1.
+  v = cross(*half, Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)});
+  REQUIRE(v.size() == 2);
+  CHECK((!v[0].surface && v[0].t == doctest::Approx(2)));
+  CHECK((v[1].surface && !v[1].entering && v[1].t == doctest::Approx(3)));
+  CHECK(half->inside(Vec3(0, -0.5, 0)));
+  CHECK_FALSE(half->inside(Vec3(0, 0.5, 0)));
+  CHECK(half->bounds().hi.y() == doctest::Approx(1));  // the plane's bounds are infinite
+}
+
+TEST_CASE("clipped_by: an enclosing intersection sees the solid end at the clip") {
+  // intersection { clipped half sphere, box { <-2,-0.5,-2>, <2,2,2> } } along +y at x = 0:
+  // the solid is -0.5 < y < 0; the top at y = 0 is the clip's (no surface), the bottom the box's.
+  std::vector<std::unique_ptr<Object>> kids;
+  kids.push_back(lower_half_sphere());
+  kids.push_back(prim(make_box(Vec3(-2, -0.5, -2), Vec3(2, 2, 2))));
+  CsgNode node(CsgOp::Intersection, std::move(kids));
+  const auto v = cross(node, Ray{Vec3(0, -2, 0), Vec3(0, 1, 0)});
+  REQUIRE(v.size() == 2);
+  CHECK((v[0].t == doctest::Approx(1.5) && v[0].entering && v[0].surface));
+  CHECK((v[1].t == doctest::Approx(2) && !v[1].entering && !v[1].surface));
+  CHECK_FALSE(node.inside(Vec3(0, 0.5, 0)));
+  CHECK(node.inside(Vec3(0, -0.25, 0)));
+}
+
+TEST_CASE("clipped_by: shadow queries see only surfaces") {
+  auto half = lower_half_sphere();
+  RenderContext ctx;
+  // Through the open top and out through the bowl: a surface at y = -1.
+  CHECK(half->occludes(Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)}, 0, 10, ctx));
+  // Ending before the bowl: only the clip's boundary lies on the segment.
+  CHECK_FALSE(half->occludes(Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)}, 0, 2.5, ctx));
+}
+
+TEST_CASE("bounded_by: rays that miss the bound skip the object, rays that meet it see all of it") {
+  std::vector<std::unique_ptr<Object>> bound;
+  bound.push_back(prim(make_sphere(Vec3::Zero(), 0.9)));
+  BoundedObject b(prim(make_box(Vec3(-1, -1, -1), Vec3(1, 1, 1))), std::move(bound));
+  // Meets the bounding sphere: the box's own crossings at x = -1 and 1, beyond the sphere.
+  auto v = cross(b, Ray{Vec3(-3, 0, 0), Vec3(1, 0, 0)});
+  REQUIRE(v.size() == 2);
+  CHECK(v[0].t == doctest::Approx(2));
+  CHECK(v[1].t == doctest::Approx(4));
+  // Through a corner of the box outside the sphere: nothing.
+  CHECK(cross(b, Ray{Vec3(-3, 0.95, 0.95), Vec3(1, 0, 0)}).empty());
+  RenderContext ctx;
+  CHECK_FALSE(b.occludes(Ray{Vec3(-3, 0.95, 0.95), Vec3(1, 0, 0)}, 0, 10, ctx));
+  CHECK(b.occludes(Ray{Vec3(-3, 0, 0), Vec3(1, 0, 0)}, 0, 10, ctx));
+  CHECK(b.bounds().hi.x() == doctest::Approx(0.9));
+}
