@@ -11,7 +11,9 @@ endif()
 
 option(PSSRAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(PSSRAY_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: half the compile time of -O3 under ASan (measured: 91 s -> 45 s for the MLS
+  # projection), and ASan's checks are the same.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # ThreadSanitizer (not combinable with ASan). Debian's libtbb is not built with TSan, which
@@ -57,6 +59,18 @@ find_package(PCL 1.13 REQUIRED QUIET COMPONENTS common io kdtree search features
 
 set(PSSRAY_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# Precompiled headers: Eigen alone costs ~2.8 s of every translation unit's ~4 s (measured on
+# a pattern file), so precompiling it roughly halves a clean build. tools/build.sh (the README's
+# commands, CI) turns it on. Off by default because ccache does not cache PCH builds unless
+# told to (sloppiness pch_defines,time_macros), and hand builds use ccache.
+option(PSSRAY_PCH "Precompile the standard library and Eigen headers" OFF)
+set(PSSRAY_PCH_HEADERS <algorithm> <cmath> <map> <memory> <string> <vector> <Eigen/Core> <Eigen/Geometry>)
+function(pssray_precompile target)
+  if(PSSRAY_PCH)
+    target_precompile_headers(${target} PRIVATE ${PSSRAY_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
+
 # ---------------------------------------------------------------- libraries
 # One library per folder; a new source file in a folder needs no CMake change.
 function(pssray_library name glob)
@@ -67,6 +81,7 @@ function(pssray_library name glob)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${PSSRAY_WARNINGS})
+  pssray_precompile(${name})
 endfunction()
 
 # core holds the texture system (core/texture/, patterns in core/texture/patterns/): the
@@ -112,6 +127,7 @@ function(pssray_test_binary name glob)
   target_compile_definitions(${name} PRIVATE PSSRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # Tests read back PNG and EXR files.
   target_link_libraries(${name} PRIVATE pssray_doctest_main ${ARGN} OpenEXR::OpenEXR PkgConfig::STB)
+  pssray_precompile(${name} <doctest/doctest.h>)
 endfunction()
 pssray_test_binary(pssray_tests "tests/test_*_*.cpp" pssray_parser)
 target_compile_definitions(pssray_tests PRIVATE PSSRAY_BINARY="$<TARGET_FILE:pssray>")
@@ -138,6 +154,7 @@ if(PSSRAY_TSAN)
   target_compile_options(pssray_tsan_tests PRIVATE ${PSSRAY_WARNINGS})
   target_compile_definitions(pssray_tsan_tests PRIVATE PSSRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(pssray_tsan_tests PRIVATE pssray_doctest_main pssray_parser)
+  pssray_precompile(pssray_tsan_tests <doctest/doctest.h>)
 endif()
 set(PSSRAY_DEV_MODULE "" CACHE STRING "module whose tests alone go into dev_tests")
 if(PSSRAY_DEV_MODULE)
@@ -167,7 +184,12 @@ foreach(src ${PSSRAY_FUZZ_SOURCES})
 endforeach()
 
 # ---------------------------------------------------------------- benchmarks
-file(GLOB PSSRAY_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.cpp)
+# Off in the sanitizer builds of .ci/run, which need only what ctest runs.
+option(PSSRAY_BENCH "Build the benchmark programs in bench/" ON)
+set(PSSRAY_BENCH_SOURCES "")
+if(PSSRAY_BENCH)
+  file(GLOB PSSRAY_BENCH_SOURCES CONFIGURE_DEPENDS bench/bench_*.cpp)
+endif()
 foreach(src ${PSSRAY_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -3,5 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+# PSSRAY_PCH: precompiled headers roughly halve a clean build (see CMakeLists.txt).
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DPSSRAY_PCH=ON "$@" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
