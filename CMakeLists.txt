@@ -71,7 +71,7 @@ endfunction()
 
 # core holds the texture system (core/texture/, patterns in core/texture/patterns/): the
 # integrator evaluates it.
-pssray_library(pssray_core "core/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp")
+pssray_library(pssray_core "core/*.cpp;core/function/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp")
 target_link_libraries(pssray_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
 pssray_library(pssray_shapes "core/shapes/*.cpp")
@@ -89,7 +89,7 @@ target_link_libraries(pssray_pss PUBLIC pssray_pointcloud pssray_core PRIVATE em
 pssray_library(pssray_csg "csg/*.cpp")
 target_link_libraries(pssray_csg PUBLIC pssray_core)
 
-pssray_library(pssray_parser "parser/*.cpp;parser/texture/*.cpp")
+pssray_library(pssray_parser "parser/*.cpp;parser/function/*.cpp;parser/texture/*.cpp")
 target_link_libraries(pssray_parser PUBLIC pssray_csg pssray_shapes pssray_pss pssray_core)
 
 # ---------------------------------------------------------------- the command

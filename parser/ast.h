@@ -13,6 +13,7 @@ namespace pss {
 
 struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
+struct Block;
 
 enum class ExprKind {
   Number,    // number
@@ -25,6 +26,7 @@ enum class ExprKind {
   Call,      // name(args...)
   Member,    // args[0].name
   Color,     // [color] [args[0] = base] then modifiers: mod_words[i] args[i+1]
+  Function,  // function [(mod_words: parameters)] { args[0] } | { block: pattern/pigment { } }
 };
 
 struct Expr {
@@ -42,10 +44,9 @@ struct Expr {
   std::string text;  // String contents, Ident/Call/Member name, operator
   std::vector<ExprPtr> args;
   bool has_base = false;                // Color
-  std::vector<std::string> mod_words;   // Color: rgb, rgbf, red, filter, ...
+  std::vector<std::string> mod_words;   // Color: rgb, rgbf, red, filter, ...; Function: parameters
+  std::shared_ptr<const Block> block;   // Function: its pattern { } or pigment { } body
 };
-
-struct Block;
 
 enum class ItemKind {
   Expr,      // a bare expression (identifier, colour, vector) inside a body

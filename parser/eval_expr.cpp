@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "parser/evaluator.h"
+#include "parser/function/compile_function.h"
 #include "parser/grammar.h"
 
 namespace pss {
@@ -163,6 +164,8 @@ Value Evaluator::eval(const Expr& e) {
     }
     case ExprKind::Color:
       return eval_color_expr(e);
+    case ExprKind::Function:
+      return FunctionCompiler::compile(*this, e);
   }
   throw_error(e.loc, "cannot evaluate this expression");
 }
@@ -302,6 +305,7 @@ Value Evaluator::eval_call(const Expr& e) {
   if (is_reserved(n)) throw_error(e.loc, "unsupported function '" + n + "'");
   if (const Value* m = lookup(n)) {
     if (m->kind == ValueKind::Macro) return macro_value(e, *m->macro);
+    if (m->kind == ValueKind::Function) return FunctionCompiler::call(*this, *m, e);
     throw_error(e.loc, "'" + n + "' is " + kind_name(m->kind) + ", not a macro");
   }
   throw_error(e.loc, "unknown function or macro '" + n + "'");

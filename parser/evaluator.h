@@ -66,6 +66,9 @@ class Evaluator {
 
  private:
   friend class PatternBuild;  // walks warp { } bodies
+  friend class FunctionCompiler;  // parser/function/: looks names up, evaluates pattern and pigment bodies
+  // Where functions run while parsing (calls in scene expressions, constant folding).
+  ThreadContext function_ctx_;
   using ItemFn = std::function<void(const Item&)>;
 
   // What #default sets (POV-Ray's Default_Texture): every texture, pigment, normal and

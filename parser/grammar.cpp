@@ -144,6 +144,7 @@ bool look_pattern(const std::string& word, Rule& out) {
         case PatternParamKind::Expr: out = {Arg::Expr, Ctx::Top}; break;
         case PatternParamKind::Exprs2: out = {Arg::Exprs2, Ctx::Top}; break;
         case PatternParamKind::Word: out = {Arg::Word, Ctx::Top}; break;
+        case PatternParamKind::Function: out = {Arg::Expr, Ctx::Top}; break;  // no pattern keyword is one yet
       }
       return true;
     }
@@ -330,7 +331,9 @@ bool is_expression_keyword(const std::string& w) {
       "clock", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
       "sqrt", "pow", "abs", "min", "max", "floor", "ceil", "int", "mod", "div", "exp", "log",
       "ln", "radians", "degrees", "vlength", "vnormalize", "vcross", "vdot", "vrotate", "select",
-      "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height"};
+      "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height",
+      // user functions (parser/function/) and the built-ins only their bodies know
+      "function", "internal", "prod", "sum", "acosh", "asinh", "atanh"};
   return words.count(w) > 0 || is_color_keyword(w);
 }
 

@@ -289,7 +289,7 @@ void Parser::declare_value(Item& it) {
       }
       return;
     }
-    if (is_reserved(w)) throw_error(t.loc, "unsupported: declaring a '" + w + "'");
+    if (is_reserved(w) && !is_expression_keyword(w)) throw_error(t.loc, "unsupported: declaring a '" + w + "'");
   }
   it.args.push_back(expr());
 }

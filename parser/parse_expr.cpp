@@ -64,7 +64,7 @@ int Parser::binary_precedence(const Token& t) const {
   if (t.kind != TokenKind::Punct) return 0;
   const std::string& s = t.text;
   if (s == "|") return 1;
-  if (s == "&") return 1;
+  if (s == "&") return in_function_ ? 2 : 1;
   if (s == ">" && in_vector_) return 0;
   if (s == "<" && in_map_entry_) return 0;
   if (s == "=" || s == "!=" || s == "<" || s == "<=" || s == ">" || s == ">=") return 3;
@@ -154,6 +154,11 @@ ExprPtr Parser::primary() {
       break;
     case TokenKind::Word: {
       if (is_color_keyword(t.text)) return color_expr();
+      if (t.text == "function" && (next_tok().is_punct("{") || next_tok().is_punct("("))) {
+        const FileLoc loc = t.loc;
+        advance();
+        return function_rest(loc);
+      }
       if (next_tok().is_punct("(") && (is_expression_keyword(t.text) || !is_reserved(t.text))) {
         const Token& name = t;
         advance();

@@ -37,6 +37,9 @@ class Parser {
   // and a vector (it takes comparisons only inside parentheses).
   bool in_map_entry_ = false;
   int depth_ = 0;           // nesting of blocks, directives and expressions being parsed
+  // Inside a function body: POV-Ray's function grammar binds & tighter than | (measured:
+  // `x | y & z` at 1, 0, 0 is 1), where scene expressions give them one level.
+  bool in_function_ = false;
 
   // Bounds the recursion (so deep input gives an error, not a stack overflow); the evaluator
   // and builder follow the tree, so this bounds them too.
@@ -78,6 +81,9 @@ class Parser {
   ExprPtr vector_literal();
   bool starts_vector_component() const;
   ExprPtr call(const Token& name);
+  // ---- functions (parser/function/parse_function.cpp)
+  // function [(params)] { body }, from what follows the keyword `function` (at `loc`).
+  ExprPtr function_rest(const FileLoc& loc);
   int binary_precedence(const Token& t) const;
 
   // ---- bodies and directives (parse_items.cpp)

@@ -21,6 +21,7 @@ const char* kind_name(ValueKind k) {
     case ValueKind::NormalMap: return "a normal map";
     case ValueKind::SlopeMap: return "a slope map";
     case ValueKind::TextureMap: return "a texture map";
+    case ValueKind::Function: return "a function";
   }
   return "a value";
 }

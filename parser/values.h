@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/function/function.h"
 #include "core/light.h"
 #include "core/texture/texture.h"
 #include "core/transform.h"
@@ -21,7 +22,8 @@ namespace pss {
 struct ObjectDesc;
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
-                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap };
+                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
+                       Function };
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {
@@ -57,6 +59,7 @@ struct Value {
   std::shared_ptr<const Normal> normal;
   std::shared_ptr<const MaterialDesc> material;
   std::shared_ptr<const MapValue> map;  // ColorMap .. TextureMap
+  std::shared_ptr<const Function> function;  // Function (parser/function/)
 
   static Value of(ValueKind k) {
     Value v;

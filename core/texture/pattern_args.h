@@ -4,6 +4,7 @@
 // evaluator adds file:line:col) on bad values.
 #pragma once
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,8 @@
 #include "core/math.h"
 
 namespace pss {
+
+class Function;
 
 struct PatternError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -29,6 +32,12 @@ class PatternArgs {
   // {1, 0.5}, `form <1, 0, 0>` is {1, 0, 0}); empty when not given.
   virtual std::vector<double> numbers(const std::string& name) const = 0;
   virtual std::string word(const std::string& name) const = 0;  // "" when not given
+  // A user function given for a parameter (the function pattern's `function { }`); null when
+  // not given.
+  virtual std::shared_ptr<const Function> function(const std::string& name) const {
+    (void)name;
+    return nullptr;
+  }
   // Resolves a data file (density_file) the way the scene language does.
   virtual std::string resolve_path(const std::string& path) const = 0;
   virtual void warn(const std::string& message) const = 0;

@@ -55,7 +55,10 @@ void Parser::pattern_positional(const BodyCtx& bc, const PatternEntry& entry, It
     const int count = p.kind == PatternParamKind::Exprs2 ? 2 : p.kind == PatternParamKind::Flag ? 0 : 1;
     for (int k = 0; k < count; ++k) {
       if (k > 0) accept_punct(",");
-      if (p.kind == PatternParamKind::Word) {
+      if (p.kind == PatternParamKind::Function) {
+        if (!cur().is_punct("{") && !cur().is_punct("(")) fail_expected("'{' after 'function'");
+        it.args.push_back(function_rest(it.loc));
+      } else if (p.kind == PatternParamKind::Word) {
         if (cur().kind != TokenKind::Word && cur().kind != TokenKind::String)
           fail_expected("a word for '" + std::string(p.name) + "' of '" + it.word + "'");
         auto e = std::make_unique<Expr>();

@@ -15,8 +15,10 @@ class GivenPatternArgs final : public PatternArgs {
  public:
   GivenPatternArgs(Evaluator& ev, const FileLoc& loc, const std::map<std::string, std::vector<double>>& numbers,
                    const std::map<std::string, std::string>& words, const std::map<std::string, FileLoc>& word_locs,
-                   const std::set<std::string>& given)
-      : ev_(ev), loc_(loc), numbers_(numbers), words_(words), word_locs_(word_locs), given_(given) {}
+                   const std::set<std::string>& given,
+                   const std::map<std::string, std::shared_ptr<const Function>>& functions)
+      : ev_(ev), loc_(loc), numbers_(numbers), words_(words), word_locs_(word_locs), given_(given),
+        functions_(functions) {}
 
   bool has(const std::string& name) const override { return given_.count(name) > 0; }
   double number(const std::string& name, double fallback) const override {
@@ -51,6 +53,10 @@ class GivenPatternArgs final : public PatternArgs {
     return found.path;
   }
   void warn(const std::string& message) const override { ev_.warn(loc_, message); }
+  std::shared_ptr<const Function> function(const std::string& name) const override {
+    auto it = functions_.find(name);
+    return it == functions_.end() ? nullptr : it->second;
+  }
 
  private:
   Evaluator& ev_;
@@ -59,6 +65,7 @@ class GivenPatternArgs final : public PatternArgs {
   const std::map<std::string, std::string>& words_;
   const std::map<std::string, FileLoc>& word_locs_;
   const std::set<std::string>& given_;
+  const std::map<std::string, std::shared_ptr<const Function>>& functions_;
 };
 
 // Whether some registered pattern takes `word` as its own keyword.
@@ -91,6 +98,7 @@ void PatternBuild::start_from(const Pattern& p) {
   words_.clear();
   word_locs_.clear();
   given_.clear();
+  functions_.clear();
 }
 
 void PatternBuild::set_param(const std::string& name, const Expr& e, bool append) {
@@ -108,8 +116,11 @@ void PatternBuild::set_param(const std::string& name, const Expr& e, bool append
       words_[name] = v.s;
       word_locs_[name] = e.loc;
       break;
+    case ValueKind::Function:
+      functions_[name] = v.function;
+      break;
     default:
-      throw_error(e.loc, "'" + name + "' needs a number, a vector or a string, found " + kind_name(v.kind));
+      throw_error(e.loc, "'" + name + "' needs a number, a vector, a string or a function, found " + kind_name(v.kind));
   }
 }
 
@@ -124,6 +135,7 @@ bool PatternBuild::take(const Item& it) {
     words_.clear();
     word_locs_.clear();
     given_.clear();
+    functions_.clear();
     for (size_t i = 0; i < it.args.size(); ++i)
       set_param(it.params[i], *it.args[i], i > 0 && it.params[i] == it.params[i - 1]);
     return true;
@@ -196,7 +208,7 @@ Pattern PatternBuild::build() const {
     return p;
   }
   try {
-    GivenPatternArgs args(ev_, item_->loc, numbers_, words_, word_locs_, given_);
+    GivenPatternArgs args(ev_, item_->loc, numbers_, words_, word_locs_, given_, functions_);
     return Pattern(entry_->factory(args), mods_);
   } catch (const PatternError& e) {
     throw_error(item_->loc, std::string(entry_->keyword) + ": " + e.what());

@@ -55,6 +55,7 @@ class PatternBuild {
   std::map<std::string, std::string> words_;
   std::map<std::string, FileLoc> word_locs_;  // where each string was written (file errors point there)
   std::set<std::string> given_;
+  std::map<std::string, std::shared_ptr<const Function>> functions_;  // the function pattern's
 
   void set_param(const std::string& name, const Expr& e, bool append);
   bool take_modifier(const Item& it);

@@ -73,6 +73,8 @@ const std::vector<PatternEntry>& all_patterns() {
       {"aoi", {}, {}, &make_aoi},
       // density_file df3 "file" [interpolate N]: `file` is a string, read with word().
       {"density_file", {{"format", P::Word}, {"file", P::Expr}}, {{"interpolate", P::Expr}}, &make_density_file},
+      // function { expression of x, y, z } (parser/function/).
+      {"function", {{"function", P::Function}}, {}, &make_function_pattern},
   };
   return entries;
 }

@@ -20,6 +20,7 @@ enum class PatternParamKind {
   Expr,     // mortar 0.5 | brick_size <1, 2, 3> | gradient's <0, 1, 0>
   Exprs2,   // interior 1, 0.5 (two comma-separated expressions)
   Word,     // a bare word
+  Function, // { body } of a user function (the function pattern: `function { x * y }`)
 };
 
 struct PatternParam {

@@ -23,5 +23,6 @@ PatternMaker make_mandel, make_julia, make_magnet;                             /
 PatternMaker make_ripples, make_waves, make_quilted;                           // waves.cpp
 PatternMaker make_slope, make_aoi;                                             // surface.cpp
 PatternMaker make_density_file;                                                // density_file.cpp
+PatternMaker make_function_pattern;                                            // function.cpp
 
 }  // namespace pss

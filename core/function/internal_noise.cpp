@@ -1,0 +1,84 @@
+// The internal functions made of noise: f_noise3d, f_noise_generator and the multifractals
+// f_ridged_mf and f_hetero_mf (functions.inc documents their parameters). Noise is ours
+// (core/texture/noise.h): statistically POV-Ray's, not bit for bit.
+#include <algorithm>
+#include <cmath>
+
+#include "core/function/internal.h"
+#include "core/texture/noise.h"
+
+namespace pss::fn {
+
+namespace {
+
+Vec3 point(const double* p) { return {p[0], p[1], p[2]}; }
+
+// functions.inc's generator parameter: POV-Ray keeps its two low bits (0 behaves as its
+// default here, 2).
+int generator(double g) {
+  const int n = static_cast<int>(g) & 3;
+  return n == 0 ? 2 : n;
+}
+
+double f_noise3d(const double* p, const InternalEnv& env) { return noise::noise(point(p), env.noise_generator); }
+
+double f_noise_generator(const double* p, const InternalEnv&) { return noise::noise(point(p), generator(p[3])); }
+
+// Signed noise in [-1, 1].
+double signed_noise(const Vec3& v, int gen) { return noise::noise(v, gen) * 2 - 1; }
+
+// Ridged multifractal: p3 H, p4 lacunarity, p5 octaves, p6 offset, p7 gain, p8 generator.
+double f_ridged_mf(const double* p, const InternalEnv&) {
+  const int gen = generator(p[8]);
+  const double step = std::pow(p[4], -p[3]);  // each octave's weight factor: lacunarity^-H
+  Vec3 v = point(p);
+  auto ridge = [&](const Vec3& at) {
+    const double s = p[6] - std::fabs(signed_noise(at, gen));
+    return s * s;
+  };
+  double signal = ridge(v);
+  double result = signal, weight_of_octave = 1;
+  for (int i = 1; i < p[5]; ++i) {
+    v *= p[4];
+    weight_of_octave *= step;
+    const double weight = std::clamp(signal * p[7], 0.0, 1.0);
+    signal = ridge(v) * weight;
+    result += signal * weight_of_octave;
+  }
+  return result;
+}
+
+// Heterogeneous multifractal: p3 H, p4 lacunarity, p5 octaves (a fraction adds a partial
+// octave), p6 offset, p7 scaling exponent (whole), p8 generator.
+double f_hetero_mf(const double* p, const InternalEnv&) {
+  const int gen = generator(p[8]);
+  const double step = std::pow(p[4], -p[3]);
+  Vec3 v = point(p);
+  double signal = signed_noise(v, gen) + p[6];
+  double weight = step;
+  v *= p[4];
+  for (int i = 1; i < p[5]; ++i) {
+    double inc = (signed_noise(v, gen) + p[6]) * weight;
+    for (int k = static_cast<int>(p[7]); k > 0; --k) inc *= signal;
+    signal += inc;
+    v *= p[4];
+    weight *= step;
+  }
+  const double fraction = p[5] - std::trunc(p[5]);
+  if (fraction != 0) signal += fraction * (signed_noise(v, gen) + p[6]) * weight * signal;
+  return signal;
+}
+
+}  // namespace
+
+InternalFn internal_noise(int index) {
+  switch (index) {
+    case 29: return f_hetero_mf;
+    case 59: return f_ridged_mf;
+    case 76: return f_noise3d;
+    case 78: return f_noise_generator;
+    default: return nullptr;
+  }
+}
+
+}  // namespace pss::fn
