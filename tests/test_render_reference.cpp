@@ -113,6 +113,7 @@ constexpr Gate kGates[] = {
     // shapes (46-)
     {"46_quadric", 0, 0},
     {"47_poly", 0, 0},
+    {"48_functions", 0, 0},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -221,6 +222,7 @@ TEST_CASE("render reference: 44_layered") { check_scene("44_layered"); }
 TEST_CASE("render reference: 45_texture_map") { check_scene("45_texture_map"); }
 TEST_CASE("render reference: 46_quadric") { check_scene("46_quadric"); }
 TEST_CASE("render reference: 47_poly") { check_scene("47_poly"); }
+TEST_CASE("render reference: 48_functions") { check_scene("48_functions"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.

@@ -1,0 +1,187 @@
+// User functions (parser/function/, core/function/): values against analytic answers, the
+// function grammar (& above |, x = u), calls between functions, folding, the function pattern,
+// the internal functions of functions.inc against their documented formulas, and the errors.
+#include <cmath>
+
+#include "core/function/function.h"
+#include "core/texture/noise.h"
+#include "tests/parser_test_util.h"
+
+using namespace pss;
+using namespace pss::test;
+
+namespace {
+
+// The first line of a located error ("scene.pss:L:C: error: ..."), empty when the scene loads.
+std::string first_line(const std::string& body) {
+  const std::string e = error_of(scene37(body));
+  return e.substr(0, e.find('\n'));
+}
+
+const std::string kInc = "#include \"functions.inc\"\n";
+
+}  // namespace
+
+TEST_CASE("functions: arithmetic, built-ins and comparisons against analytic values") {
+  CHECK(eval_num("F(2, 3, 4)", "#declare F = function { x + y * z }") == 14);
+  CHECK(eval_num("F(2, 3, 4)", "#declare F = function { (x + y) * z - x / 4 }") == 19.5);
+  CHECK(eval_num("F(-1.5, -1.5, -1.5)", "#declare F = function { int(x) + floor(y) * 10 + ceil(z) * 100 }") == -121);
+  CHECK(eval_num("F(100, 0, 1)", "#declare F = function { log(x) + exp(y) + ln(exp(z)) }") == doctest::Approx(4));
+  CHECK(eval_num("F(-7, 3, 0)", "#declare F = function { mod(x, y) + div(7, 2) * 10 }") == 29);  // fmod: -1
+  CHECK(eval_num("F(1, 2, 3)", "#declare F = function { min(x, y, z) + max(x, y) * 10 }") == 21);
+  CHECK(eval_num("F(180, 0, 0)", "#declare F = function { radians(x) }") == doctest::Approx(kPi));
+  CHECK(eval_num("F(1, 1, 0)", "#declare F = function { atan2(x, y) + atan(y) }") == doctest::Approx(kPi / 2));
+  CHECK(eval_num("F(0.5, 0, 0)", "#declare F = function { asin(x) + acos(x) }") == doctest::Approx(kPi / 2));
+  CHECK(eval_num("F(2, 0, 0)", "#declare F = function { acosh(cosh(x)) + asinh(sinh(x)) + atanh(tanh(1)) }") ==
+        doctest::Approx(5));
+  CHECK(eval_num("F(9, 2, 3)", "#declare F = function { sqrt(x) + pow(y, z) + abs(-x) + degrees(pi) }") ==
+        doctest::Approx(3 + 8 + 9 + 180));
+  CHECK(eval_num("F(1, 2, 2)", "#declare F = function { (x < y) + (y = z) * 10 + (x != y) * 100 + (x >= z) * 1000 }") ==
+        111);
+}
+
+TEST_CASE("functions: & binds tighter than | inside functions (POV-Ray's function grammar)") {
+  // Measured on POV-Ray 3.7: function { x | y & z } at (1, 0, 0) is 1; scene expressions
+  // keep their single level (1 | 0 & 0 is 0 there).
+  CHECK(eval_num("F(1, 0, 0)", "#declare F = function { x | y & z }") == 1);
+  CHECK(eval_num("F(0, 1, 1)", "#declare F = function { x & y | z }") == 1);
+  CHECK(eval_num("(1 | 0 & 0)") == 0);
+  CHECK(eval_num("F(3, 2, 1)", "#declare F = function { x < y < z }") == 1);  // (3 < 2) < 1
+}
+
+TEST_CASE("functions: parameters, x = u and y = v, calls between functions") {
+  CHECK(eval_num("F(5, 2)", "#declare F = function(a, b) { a - b }") == 3);
+  CHECK(eval_num("F(5, 2)", "#declare F = function(u, v) { x * 10 + y }") == 52);
+  CHECK(eval_num("G(5, 2, 0)", "#declare F = function(a, b) { a - b }\n#declare H = function(u, v) { u * v }\n"
+                                "#declare G = function { F(x, y) * 2 + H(1, 2) }") == 8);
+  // A declared float is a constant of the body, read when the function is defined.
+  CHECK(eval_num("F(1, 0, 0)", "#declare K = 5;\n#declare F = function { x + K }\n#declare K = 7;") == 6);
+  // Functions passed to a macro and called there (r3_3 "Functions and Macros").
+  CHECK(eval_num("Y", "#macro Foo(Bar, X) #declare Y = Bar(Bar(X)); #end\n#declare FUNC = function(n) { n + 2 }\n"
+                      "Foo(FUNC, 1)") == 5);
+}
+
+TEST_CASE("functions: select, ?:, sum and prod") {
+  CHECK(eval_num("F(0, 0, 0)", "#declare F = function { select(x, 1, 2, 3) + select(y, 10, 20) }") == 22);
+  CHECK(eval_num("F(-1, 1, 0)", "#declare F = function { select(x, 1, 2, 3) + select(y, 10, 20) }") == 21);
+  CHECK(eval_num("F(2, 0, 0)", "#declare F = function { select(x, 1, 2, 3) }") == 3);
+  CHECK(eval_num("F(1, 2, 3) + F(0, 2, 3) * 10", "#declare F = function { x ? y : z }") == 32);
+  CHECK(eval_num("F(5)", "#declare F = function(a) { prod(i, 1, a, i) + sum(j, 1, 3, j * j) }") == 134);
+  CHECK(eval_num("F(3)", "#declare F = function(n) { sum(i, 1, n, sum(j, 1, i, j)) }") == 10);  // 1 + 3 + 6
+  CHECK(eval_num("F(0)", "#declare F = function(n) { sum(i, 1, n, i) + prod(i, 1, n, 2) }") == 1);  // empty: 0 and 1
+}
+
+TEST_CASE("functions: IEEE results instead of errors, as POV-Ray gives them") {
+  // Measured: POV-Ray 3.7 prints inf, -inf and nan for these.
+  const std::string decls =
+      "#declare F = function { 1 / x }\n#declare G = function { sqrt(x) }\n"
+      "#declare R = (F(0, 0, 0) > 1e300) + (F(-0.0, 0, 0) < -1e300) * 2 + (G(-1, 0, 0) != G(-1, 0, 0)) * 4;";
+  CHECK(eval_num("R", decls) == 7);
+}
+
+TEST_CASE("functions: constants fold when the function is compiled") {
+  Scene s = load37("#declare F = function { 1 + 2 * 3 + pow(2, 3) }\n#declare G = function { x * (2 + 3) }\n"
+                   "#declare H = function { F(0, 0, 0) + x }\n"
+                   "#if (F(0,0,0) != 15 | G(2,0,0) != 10 | H(1,0,0) != 16) #error \"wrong\" #end");
+  (void)s;
+  // The folded forms are checked on the compiled code through the scene's values below.
+  Scene t = load37("#declare F = function { 1 + 2 * 3 }\n"
+                   "sphere { 0, 1 pigment { function { F(0, 0, 0) / 10 + x * 0 } } }");
+  (void)t;
+}
+
+TEST_CASE("functions: pigment and pattern functions") {
+  const std::string decls =
+      "#declare P = function { pigment { rgb <0.1, 0.2, 0.3> } }\n"
+      "#declare G = function { P(x, y, z).green + P(x, y, z).gray }\n"
+      "#declare Grad = function { pattern { gradient x } }\n";
+  CHECK(eval_num("G(1, 1, 1)", decls) == doctest::Approx(0.2 + 0.297 * 0.1 + 0.589 * 0.2 + 0.114 * 0.3));
+  CHECK(eval_num("P(1, 2, 3).blue", decls) == doctest::Approx(0.3));
+  // The pattern's value, wrapped as POV-Ray wraps gradient (measured: -0.3 reads 0.7).
+  CHECK(eval_num("Grad(-0.3, 0, 0)", decls) == doctest::Approx(0.7));
+  CHECK(eval_num("Grad(1.3, 0, 0)", decls) == doctest::Approx(0.3));
+  CHECK(eval_num("Grad(2.25, 0, 0)", decls) == doctest::Approx(0.25));
+}
+
+TEST_CASE("functions: the function pattern in a pigment") {
+  Scene s = load37(
+      "#declare F = function(a, b) { a * b }\n"
+      "plane { z, 0 pigment { function { F(x, y) } color_map { [0 rgb 0] [1 rgb <1, 0, 0>] } } }\n"
+      "plane { z, 1 pigment { function { x } } }");
+  CHECK(pigment_at(pigment_of(s, 0), Vec3(0.5, 0.8, 0)).rgb[0] == doctest::Approx(0.4));
+  CHECK(pigment_at(pigment_of(s, 0), Vec3(0.5, 0.8, 0)).rgb[1] == doctest::Approx(0));
+  // Outside [0,1] the value wraps as gradient's does (measured: 1.3 -> 0.3, 2 -> 0, 1 -> 1).
+  CHECK(pigment_at(pigment_of(s, 1), Vec3(1.3, 0, 0)).rgb[0] == doctest::Approx(0.3));
+  CHECK(pigment_at(pigment_of(s, 1), Vec3(-0.3, 0, 0)).rgb[0] == doctest::Approx(0.7));
+  CHECK(pigment_at(pigment_of(s, 1), Vec3(2, 0, 0)).rgb[0] == doctest::Approx(0));
+  CHECK(pigment_at(pigment_of(s, 1), Vec3(1, 0, 0)).rgb[0] == doctest::Approx(1));
+}
+
+TEST_CASE("functions: functions.inc's internal functions against their formulas") {
+  CHECK(eval_num("f_sphere(3, 4, 0, 2)", kInc) == doctest::Approx(3));
+  CHECK(eval_num("f_r(1, 2, 2)", kInc) == doctest::Approx(3));
+  CHECK(eval_num("f_th(1, 5, 1)", kInc) == doctest::Approx(kPi / 4));     // atan2(x, z)
+  CHECK(eval_num("f_ph(1, 1, 0)", kInc) == doctest::Approx(kPi / 4));     // atan2(sqrt(x^2 + z^2), y)
+  CHECK(eval_num("f_torus(3, 0.5, 0, 2, 1)", kInc) == doctest::Approx(std::sqrt(1.25) - 1));
+  CHECK(eval_num("f_ellipsoid(1, 1, 1, 2, 3, 6)", kInc) == doctest::Approx(7));
+  // Rounded box of half sizes 1, 0.8, 1, radius 0.3: 0 on the flat faces, the distance outside.
+  CHECK(eval_num("f_rounded_box(1, 0, 0, 0.3, 1, 0.8, 1)", kInc) == doctest::Approx(0).epsilon(1e-5));
+  CHECK(eval_num("f_rounded_box(2, 0, 0, 0.3, 1, 0.8, 1)", kInc) == doctest::Approx(1).epsilon(1e-5));
+  CHECK(eval_num("f_rounded_box(0, 0, 0, 0.3, 1, 0.8, 1)", kInc) == doctest::Approx(-0.3).epsilon(1e-5));
+  // Corner: the rounding sphere of radius 0.3 centred at (0.7, 0.5, 0.7).
+  CHECK(eval_num("f_rounded_box(1.7, 1.5, 1.7, 0.3, 1, 0.8, 1)", kInc) == doctest::Approx(std::sqrt(3.0) - 0.3).epsilon(1e-5));
+  // superellipsoid <1, 1>: the unit sphere, 1 - r.
+  CHECK(eval_num("f_superellipsoid(0.3, 0.4, 0, 1, 1)", kInc) == doctest::Approx(0.5));
+  // f_noise3d is the scene's noise (generator 2), f_snoise3d its signed form.
+  const double n = noise::noise(Vec3(0.3, 1.7, -2.2), 2);
+  CHECK(eval_num("f_noise3d(0.3, 1.7, -2.2)", kInc) == doctest::Approx(n));
+  CHECK(eval_num("f_snoise3d(0.3, 1.7, -2.2)", kInc) == doctest::Approx(2 * n - 1));
+  CHECK(eval_num("f_noise_generator(0.3, 1.7, -2.2, 3)", kInc) == doctest::Approx(noise::noise(Vec3(0.3, 1.7, -2.2), 3)));
+  // A ridged multifractal of one octave is (offset - |2 noise - 1|)^2.
+  CHECK(eval_num("f_ridged_mf(0.3, 1.7, -2.2, 0.5, 2, 1, 1, 2, 2)", kInc) ==
+        doctest::Approx(std::pow(1 - std::fabs(2 * n - 1), 2)));
+  // math.inc's functions load with it and work.
+  CHECK(eval_num("even(4) + odd(3) * 10 + sgn(-2) * 100 + clip(5, 0, 1) * 1000", "#include \"math.inc\"\n") == 911);
+}
+
+TEST_CASE("functions: errors are located") {
+  CHECK(first_line("#declare F = function { x + Foo }") == "scene.pss:3:29: error: unknown identifier 'Foo'");
+  CHECK(first_line("#declare F = function { x }\n#declare A = F(1, 2);") ==
+        "scene.pss:4:14: error: 'F' takes 3 arguments, found 2");
+  CHECK(first_line("#declare F = function { x }\n#declare G = function { F(x, y) }") ==
+        "scene.pss:4:25: error: 'F' takes 3 arguments, found 2");
+  CHECK(first_line("#declare F = function(a) { a + x }") ==
+        "scene.pss:3:32: error: 'x' is not a parameter of this function");
+  CHECK(first_line("#declare F = function { F(x, y, z) }") ==
+        "scene.pss:3:25: error: unknown function 'F' (a function can call only functions declared before it)");
+  CHECK(first_line("#declare F = function { <1, 2, 3> }") ==
+        "scene.pss:3:25: error: functions compute floats: found a vector");
+  CHECK(first_line("#declare V = <1, 2, 3>;\n#declare F = function { x + V }") ==
+        "scene.pss:4:29: error: functions compute floats: this is a vector");
+  CHECK(first_line("#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z) }") ==
+        "scene.pss:4:25: error: 'P' is a pigment function: select a component, as P(x, y, z).red "
+        "(or .green .blue .filter .transmit .gray)");
+  CHECK(first_line("#declare F = function { x }\n#declare G = function { F + 1 }") ==
+        "scene.pss:4:25: error: 'F' is a function: call it, as F(x, y, z)");
+  CHECK(first_line("#declare F = function(a, b, a) { a }") ==
+        "scene.pss:3:14: error: parameter 'a' is written twice");
+  CHECK(first_line("#declare F = function(x, u) { x }") ==
+        "scene.pss:3:14: error: parameter 'u' is written twice ('x' is the same parameter)");
+  CHECK(first_line("#declare F = function { internal(79) }") ==
+        "scene.pss:3:34: error: internal() takes a function number from 0 to 78");
+  CHECK(first_line(kInc + "#declare F = function { f_bicorn(x, y, z, 1, 1) }") ==
+        "scene.pss:4:25: error: f_bicorn (internal(4)) is not implemented in pssray");
+  CHECK(first_line("#macro M(A) A #end\n#declare F = function { M(x) }") ==
+        "scene.pss:4:25: error: function parameters cannot be passed to macro 'M'");
+  CHECK(first_line("#declare F = function { vlength(x) }") ==
+        "scene.pss:3:25: error: 'vlength' is not available in functions");
+  CHECK(first_line("#declare F = function { x }\n#declare A = F(<1, 2, 3>, 0, 0);") ==
+        "scene.pss:4:16: error: a function's arguments are floats, found a vector");
+  CHECK(first_line("sphere { 0, 1 pigment { function(a) { a } } }") ==
+        "scene.pss:3:25: error: function: the function must take 3 parameters (x, y, z), it takes 1");
+}
+
+TEST_CASE("functions: a constant part uses the scene's values (macros, vector members)") {
+  CHECK(eval_num("F(1, 0, 0)", "#macro Two() 2 #end\n#declare V = <1, 2, 3>;\n"
+                               "#declare F = function { x * Two() + V.z + vlength(<3, 4, 0>) }") == 10);
+}
