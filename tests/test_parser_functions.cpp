@@ -79,15 +79,22 @@ TEST_CASE("functions: IEEE results instead of errors, as POV-Ray gives them") {
   CHECK(eval_num("R", decls) == 7);
 }
 
-TEST_CASE("functions: constants fold when the function is compiled") {
-  Scene s = load37("#declare F = function { 1 + 2 * 3 + pow(2, 3) }\n#declare G = function { x * (2 + 3) }\n"
-                   "#declare H = function { F(0, 0, 0) + x }\n"
-                   "#if (F(0,0,0) != 15 | G(2,0,0) != 10 | H(1,0,0) != 16) #error \"wrong\" #end");
-  (void)s;
-  // The folded forms are checked on the compiled code through the scene's values below.
-  Scene t = load37("#declare F = function { 1 + 2 * 3 }\n"
-                   "sphere { 0, 1 pigment { function { F(0, 0, 0) / 10 + x * 0 } } }");
-  (void)t;
+TEST_CASE("functions: functions inside patterns inside functions") {
+  // Each level runs on the same thread's stack: the inner calls start above the outer frame.
+  const std::string decls =
+      "#declare F = function(a, b, c) { a * 0.1 + b * 0.01 + c * 0.001 }\n"
+      "#declare P = function { pattern { function { F(x, y, z) + F(1, 1, 1) * 0 } } }\n"
+      "#declare G = function { P(x, y, z) * 10 + F(z, y, x) }\n"
+      "#declare Q = function { pigment { function { G(x, y, z) / 20 } color_map { [0 rgb 0] [1 rgb 1] } } }\n";
+  CHECK(eval_num("G(1, 2, 3)", decls) == doctest::Approx((0.1 + 0.02 + 0.003) * 10 + 0.3 + 0.02 + 0.001));
+  CHECK(eval_num("Q(1, 2, 3).red", decls) == doctest::Approx(((0.1 + 0.02 + 0.003) * 10 + 0.321) / 20));
+  // A chain of functions each calling the previous twice.
+  std::string chain = "#declare F0 = function(a) { a + 1 }\n";
+  for (int i = 1; i <= 12; ++i)
+    chain += "#declare F" + std::to_string(i) + " = function(a) { F" + std::to_string(i - 1) + "(a) + F" +
+             std::to_string(i - 1) + "(a * 0) }\n";
+  // F_n(a) = F_{n-1}(a) + F_{n-1}(0): F_n(0) = 2^n, F_n(a) = a + 2^n.
+  CHECK(eval_num("F12(3)", chain) == doctest::Approx(3 + 4096));
 }
 
 TEST_CASE("functions: pigment and pattern functions") {
