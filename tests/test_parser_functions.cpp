@@ -147,6 +147,14 @@ TEST_CASE("functions: functions.inc's internal functions against their formulas"
   // A ridged multifractal of one octave is (offset - |2 noise - 1|)^2.
   CHECK(eval_num("f_ridged_mf(0.3, 1.7, -2.2, 0.5, 2, 1, 1, 2, 2)", kInc) ==
         doctest::Approx(std::pow(1 - std::fabs(2 * n - 1), 2)));
+  // Algebraic surfaces: strength times the polynomial, clamped to [-10, 10].
+  CHECK(eval_num("f_heart(0, 0, 0, 1) + f_heart(0, 0, 0, 100) * 10", kInc) == doctest::Approx(101));
+  CHECK(eval_num("f_paraboloid(1, 3, 1, 0.5)", kInc) == doctest::Approx(0.5));      // -(x^2 - y + z^2)
+  CHECK(eval_num("f_witch_of_agnesi(0.5, 1, 0, 1, 2)", kInc) == doctest::Approx(-0.25));  // -(a(y-1) + (x^2+z^2) y)
+  // A 2d curve revolved (SOR switch 1): at <3, 0, 4> it reads the distance 5 from the y axis.
+  CHECK(eval_num("f_devils_curve_2d(3, 0, 4, 1, 5, 1, 1, 0, 0)", kInc) == doctest::Approx(0));
+  CHECK(eval_num("f_devils_curve_2d(3, 0, 4, 0.001, 4, 1, 1, 0, 0)", kInc) == doctest::Approx(-0.001 * 25 * 9));
+  CHECK(eval_num("f_devils_curve_2d(3, 0, 4, 0.001, 4, 1, 0, 0, 0)", kInc) == doctest::Approx(-0.001 * 9 * (9 - 16)));
   // math.inc's functions load with it and work.
   CHECK(eval_num("even(4) + odd(3) * 10 + sgn(-2) * 100 + clip(5, 0, 1) * 1000", "#include \"math.inc\"\n") == 911);
 }
@@ -176,8 +184,8 @@ TEST_CASE("functions: errors are located") {
         "scene.pss:3:14: error: parameter 'u' is written twice ('x' is the same parameter)");
   CHECK(first_line("#declare F = function { internal(79) }") ==
         "scene.pss:3:34: error: internal() takes a function number from 0 to 78");
-  CHECK(first_line(kInc + "#declare F = function { f_bicorn(x, y, z, 1, 1) }") ==
-        "scene.pss:4:25: error: f_bicorn (internal(4)) is not implemented in pssray");
+  CHECK(first_line(kInc + "#declare F = function { f_dupin_cyclid(x, y, z, 1, 2, 1, 0, 0, 1) }") ==
+        "scene.pss:4:25: error: f_dupin_cyclid (internal(16)) is not implemented in pssray");
   CHECK(first_line("#macro M(A) A #end\n#declare F = function { M(x) }") ==
         "scene.pss:4:25: error: function parameters cannot be passed to macro 'M'");
   CHECK(first_line("#declare F = function { vlength(x) }") ==

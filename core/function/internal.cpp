@@ -36,6 +36,7 @@ const InternalEntry* build_table() {
   static InternalEntry table[kInternalCount];
   for (int i = 0; i < kInternalCount; ++i) {
     InternalFn f = internal_surface(i);
+    if (!f) f = internal_algebraic(i);
     if (!f) f = internal_noise(i);
     table[i] = {kNames[i].name, kNames[i].extras + 3, f};
   }

@@ -21,8 +21,10 @@ struct InternalEntry {
 constexpr int kInternalCount = 79;
 const InternalEntry& internal_entry(int index);
 
-// The implementations, by family (internal_surfaces.cpp, internal_noise.cpp).
+// The implementations, by family (internal_surfaces.cpp, internal_algebraic.cpp,
+// internal_noise.cpp).
 InternalFn internal_surface(int index);
+InternalFn internal_algebraic(int index);
 InternalFn internal_noise(int index);
 
 }  // namespace pss::fn
