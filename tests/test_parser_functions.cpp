@@ -69,6 +69,10 @@ TEST_CASE("functions: select, ?:, sum and prod") {
   CHECK(eval_num("F(5)", "#declare F = function(a) { prod(i, 1, a, i) + sum(j, 1, 3, j * j) }") == 134);
   CHECK(eval_num("F(3)", "#declare F = function(n) { sum(i, 1, n, sum(j, 1, i, j)) }") == 10);  // 1 + 3 + 6
   CHECK(eval_num("F(0)", "#declare F = function(n) { sum(i, 1, n, i) + prod(i, 1, n, 2) }") == 1);  // empty: 0 and 1
+  CHECK(eval_num("F(2.5)", "#declare F = function(n) { sum(i, 0.5, n, i) }") == 4.5);  // 0.5 + 1.5 + 2.5
+  // Beyond 2^53, i + 1 == i: the terms are counted, not compared, so this ends (1e8 terms at most).
+  CHECK(eval_num("F(1)", "#declare F = function(a) { sum(i, 1e17, 1e17 + 3, a) }") == 1);  // 1e17 + 3 is 1e17
+  CHECK(eval_num("F(1)", "#declare F = function(a) { sum(i, 1e300, 1e300, a) }") == 1);
 }
 
 TEST_CASE("functions: IEEE results instead of errors, as POV-Ray gives them") {

@@ -224,22 +224,35 @@ void FunctionBody::select(const Expr& e) {
   b_.bind(done);
 }
 
-// sum(i, from, to, a) and prod(...): a over i = from, from + 1, ... while i <= to.
+// sum(i, from, to, a) and prod(...): a over i = from, from + 1, ... while i <= to, that is
+// floor(to - from) + 1 terms. The loop counts the terms down instead of comparing i: beyond 2^53
+// i + 1 == i, and POV-Ray's comparison would never end. At most kMaxTerms terms, so that no
+// call can hang the parser or a render (a NaN bound gives none, as i <= NaN is false).
 void FunctionBody::iterate(const Expr& e, bool product) {
+  constexpr double kMaxTerms = 1e8;
   want_count(e, 4, 4);
   const Expr& var = *e.args[0];
   if (var.kind != ExprKind::Ident) throw_error(var.loc, "'" + e.text + "' needs a variable name first");
-  const int i = b_.add_local(), last = b_.add_local();
+  const int i = b_.add_local(), left = b_.add_local();
   expr(*e.args[1]);
   b_.store(i);
   expr(*e.args[2]);
-  b_.store(last);
+  b_.load(i);
+  b_.op(Op::Sub);
+  b_.op(Op::Floor);
+  b_.constant(1);
+  b_.op(Op::Add);
+  b_.constant(0);
+  b_.op(Op::Max);
+  b_.constant(kMaxTerms);
+  b_.op(Op::Min);
+  b_.store(left);
   b_.constant(product ? 1 : 0);  // the running result stays on the stack
   const auto loop = b_.new_label(), done = b_.new_label();
   b_.bind(loop);
-  b_.load(i);
-  b_.load(last);
-  b_.op(Op::Le);
+  b_.load(left);
+  b_.constant(0);
+  b_.op(Op::Gt);
   b_.jump_if_zero(done);
   names_.push_back({canonical(var.text), i});
   expr(*e.args[3]);
@@ -249,6 +262,10 @@ void FunctionBody::iterate(const Expr& e, bool product) {
   b_.constant(1);
   b_.op(Op::Add);
   b_.store(i);
+  b_.load(left);
+  b_.constant(1);
+  b_.op(Op::Sub);
+  b_.store(left);
   b_.jump(loop);
   b_.bind(done);
 }
