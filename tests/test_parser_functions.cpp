@@ -2,10 +2,13 @@
 // function grammar (& above |, x = u), calls between functions, folding, the function pattern,
 // the internal functions of functions.inc against their documented formulas, and the errors.
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "core/function/function.h"
 #include "core/texture/noise.h"
 #include "tests/parser_test_util.h"
+#include "tests/test_support.h"
 
 using namespace pss;
 using namespace pss::test;
@@ -159,8 +162,35 @@ TEST_CASE("functions: functions.inc's internal functions against their formulas"
   CHECK(eval_num("f_devils_curve_2d(3, 0, 4, 1, 5, 1, 1, 0, 0)", kInc) == doctest::Approx(0));
   CHECK(eval_num("f_devils_curve_2d(3, 0, 4, 0.001, 4, 1, 1, 0, 0)", kInc) == doctest::Approx(-0.001 * 25 * 9));
   CHECK(eval_num("f_devils_curve_2d(3, 0, 4, 0.001, 4, 1, 0, 0, 0)", kInc) == doctest::Approx(-0.001 * 9 * (9 - 16)));
+  // Gaussian blobs: threshold less strength times the components (f_blob2 at a centre, far away).
+  CHECK(eval_num("f_blob2(0, 0, 0, 100, 1, 2, 0.5)", kInc) == doctest::Approx(0.5 - 2));
+  CHECK(eval_num("f_blob2(50, 50, 50, 1, 1, 2, 0.5)", kInc) == doctest::Approx(0.5));
+  CHECK(eval_num("f_poly4(3, 2, 4, 1, 2, 0, 0, 0)", kInc) == doctest::Approx(5 - 5));  // radius 1 + 2y at y = 2
+  CHECK(eval_num("f_spikes_2d(0, 0.5, 0, 1, 1, 1, 0)", kInc) == doctest::Approx(-0.5));  // -(P0 - y) at the origin
+  // Counts in parameters are bounded: a huge octave count does not run away.
+  CHECK(std::isfinite(eval_num("f_ridged_mf(0.3, 1.7, -2.2, 0.5, 2, 1e12, 1, 2, 2)", kInc)));
+  CHECK(std::isfinite(eval_num("f_polytubes(1, 1, 1, 1e15, 1, 0, 0, 0, 0)", kInc)));
   // math.inc's functions load with it and work.
   CHECK(eval_num("even(4) + odd(3) * 10 + sgn(-2) * 100 + clip(5, 0, 1) * 1000", "#include \"math.inc\"\n") == 911);
+}
+
+TEST_CASE("functions: internal functions give POV-Ray 3.7's values") {
+  // tests/reference/functions/internal_values.txt: POV-Ray's values (9 decimals), recorded by
+  // make_internal_values.sh there. The scene checks each and names the first that differs.
+  std::ifstream in(pss::test::source_path("tests/reference/functions/internal_values.txt"));
+  REQUIRE(in);
+  std::string scene = kInc, line;
+  int count = 0;
+  while (std::getline(in, line)) {
+    const size_t a = line.find('|'), b = line.rfind('|');
+    const std::string name = line.substr(0, a), args = line.substr(a + 1, b - a - 1), value = line.substr(b + 1);
+    const std::string call = name + "(" + args + ")";
+    scene += "#if (abs(" + call + " - " + value + ") > 1e-6 * max(1, abs(" + value + ")))\n  #error concat(\"" +
+             call + " = \", str(" + call + ", 0, 9), \", POV-Ray " + value + "\")\n#end\n";
+    ++count;
+  }
+  CHECK(count == 170);
+  CHECK(error_of(scene37(scene)) == "");
 }
 
 TEST_CASE("functions: errors are located") {
@@ -188,8 +218,8 @@ TEST_CASE("functions: errors are located") {
         "scene.pss:3:14: error: parameter 'u' is written twice ('x' is the same parameter)");
   CHECK(first_line("#declare F = function { internal(79) }") ==
         "scene.pss:3:34: error: internal() takes a function number from 0 to 78");
-  CHECK(first_line(kInc + "#declare F = function { f_dupin_cyclid(x, y, z, 1, 2, 1, 0, 0, 1) }") ==
-        "scene.pss:4:25: error: f_dupin_cyclid (internal(16)) is not implemented in pssray");
+  CHECK(first_line("#declare P = function { internal(77) }\n#declare F = function { P(x, y, z) }") ==
+        "scene.pss:4:25: error: f_pattern (internal(77)) is not implemented in pssray");
   CHECK(first_line("#macro M(A) A #end\n#declare F = function { M(x) }") ==
         "scene.pss:4:25: error: function parameters cannot be passed to macro 'M'");
   CHECK(first_line("#declare F = function { vlength(x) }") ==

@@ -17,6 +17,14 @@ struct InternalEntry {
   InternalFn fn;     // null: not implemented here
 };
 
+// A parameter used as a count: truncated and clamped to lo..hi (NaN gives lo), so that no
+// argument makes a loop run away or the conversion undefined.
+inline int whole(double v, int lo, int hi) {
+  if (!(v >= lo)) return lo;
+  if (v >= hi) return hi;
+  return static_cast<int>(v);
+}
+
 // POV-Ray's numbering is the index: internal(0) .. internal(78).
 constexpr int kInternalCount = 79;
 const InternalEntry& internal_entry(int index);

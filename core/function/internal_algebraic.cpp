@@ -210,6 +210,59 @@ double f_witch_of_agnesi_2d(const double* p, const InternalEnv&) {
   return field(p[3], -(p[4] * p[4] * q.y + q.x * q.x * q.y - p[5]));
 }
 
+double f_boy_surface(const double* p, const InternalEnv&) {
+  const Sq s(p);
+  const double X = p[0], Y = p[1], Z = p[2], w = 1 - Z, ph = s.x + s.y, r2 = std::sqrt(2.0);
+  const double r = p[4] * (64 * w * w * w * s.z * Z - 48 * w * w * s.z * (3 * s.x + 3 * s.y + 2 * s.z) +
+                           12 * w * Z * (27 * ph * ph - 24 * s.z * ph + 36 * r2 * Y * Z * (s.y - 3 * s.x) + 4 * s.z * s.z) +
+                           (9 * s.x + 9 * s.y - 2 * s.z) *
+                               (-81 * ph * ph - 72 * s.z * ph + 108 * r2 * X * Z * (s.x - 3 * s.y) + 4 * s.z * s.z));
+  return field(p[3], r);
+}
+// Dupin cyclid: P1 major, P2 minor radius, P3, P4 displacement, P5 radius of inversion.
+double f_dupin_cyclid(const double* p, const InternalEnv&) {
+  const Sq s(p);
+  const double X = p[0], Y = p[1];
+  const double k2 = p[8] * p[8], b2 = p[5] * p[5], d2 = p[7] * p[7];
+  const double q1 = b2 - d2 - (p[6] + p[4]) * (p[6] + p[4]);
+  const double q2 = b2 - d2 - (p[6] - p[4]) * (p[6] - p[4]);
+  const double c2 = p[6] * p[6], a2 = p[4] * p[4];
+  const double r = -(q1 * q2 * (s.x * s.x + s.y * s.y + s.z * s.z) + 2 * (q1 * q2 * (s.x * s.y + s.x * s.z + s.y * s.z)) +
+                     2 * k2 * ((-d2 - c2 + b2 + a2) * (2 * X * p[6] + 2 * Y * p[7] - k2) - 4 * p[7] * b2 * Y) *
+                         (s.x + s.y + s.z) +
+                     4 * k2 * k2 * (p[6] * X + p[7] * Y) * (-k2 + p[7] * Y + p[6] * X) + 4 * k2 * k2 * a2 * s.y +
+                     k2 * k2 * k2 * k2);
+  return field(p[3], r);
+}
+double f_enneper(const double* p, const InternalEnv&) {
+  const Sq s(p);
+  // The divisions keep |z| >= 0.2 (functions.inc's surface has a pole at z = 0); z^2 is the point's.
+  const double z = std::fabs(p[2]) < 0.2 ? 0.2 : p[2], z2 = s.z;
+  // Enneper's surface has constant terms 2/3, -(x^2 + y^2 + 8/9 z^2)/4 and 2/9 here; POV-Ray 3.7
+  // computes them as 0 (measured at two points to 6 digits: its integer divisions), and we match it.
+  const double a = (s.y - s.x) / (2 * z) + 2 * z2 / 9;
+  const double b = (s.y - s.x) / (4 * z);
+  return field(p[3], -(a * a * a - 6 * b * b));
+}
+double torus_quartic(const double* p, double sz) {  // f_hyperbolic_torus: z enters with sign sz
+  const Sq s(p);
+  const double a = p[4] * p[4], b = p[5] * p[5];
+  return -(s.x * s.x + 2 * s.x * s.y + 2 * sz * s.x * s.z - 2 * (a + b) * s.x + s.y * s.y + 2 * sz * s.y * s.z +
+           2 * (a - b) * s.y + s.z * s.z - 2 * sz * (a + b) * s.z + (a - b) * (a - b));
+}
+double f_hyperbolic_torus(const double* p, const InternalEnv&) { return field(p[3], torus_quartic(p, -1)); }
+double f_klein_bottle(const double* p, const InternalEnv&) {
+  const Sq s(p);
+  const double r2 = s.x + s.y + s.z, a = r2 + 2 * p[1] - 1, b = r2 - 2 * p[1] - 1;
+  return field(p[3], -(a * (b * b - 8 * s.z) + 16 * p[0] * p[2] * b));
+}
+double f_parabolic_torus(const double* p, const InternalEnv&) {
+  const Sq s(p);
+  const double a = p[4] * p[4], b = p[5] * p[5], Z = p[2];
+  return field(p[3], -(s.x * s.x + 2 * s.x * s.y - 2 * s.x * Z - (a + b) * s.x + s.y * s.y - 2 * s.y * Z +
+                       (a - b) * s.y + s.z + (a + b) * Z + (a - b) * (a - b)));
+}
+
 }  // namespace
 
 InternalFn internal_algebraic(int index) {
@@ -220,18 +273,23 @@ InternalFn internal_algebraic(int index) {
     case 3: return f_algbr_cyl4;
     case 4: return f_bicorn;
     case 5: return f_bifolia;
+    case 8: return f_boy_surface;
     case 11: return f_crossed_trough;
     case 12: return f_cubic_saddle;
     case 13: return f_cushion;
     case 14: return f_devils_curve;
     case 15: return f_devils_curve_2d;
+    case 16: return f_dupin_cyclid;
+    case 18: return f_enneper;
     case 20: return f_folium_surface;
     case 21: return f_folium_surface_2d;
     case 22: return f_glob;
     case 23: return f_heart;
     case 30: return f_hunt_surface;
+    case 31: return f_hyperbolic_torus;
     case 33: return f_kampyle_of_eudoxus;
     case 34: return f_kampyle_of_eudoxus_2d;
+    case 35: return f_klein_bottle;
     case 36: return f_kummer_surface_v1;
     case 37: return f_kummer_surface_v2;
     case 38: return f_lemniscate_of_gerono;
@@ -241,6 +299,7 @@ InternalFn internal_algebraic(int index) {
     case 43: return f_odd;
     case 44: return f_ovals_of_cassini;
     case 45: return f_paraboloid;
+    case 46: return f_parabolic_torus;
     case 48: return f_pillow;
     case 49: return f_piriform;
     case 50: return f_piriform_2d;

@@ -16,7 +16,7 @@ Vec3 point(const double* p) { return {p[0], p[1], p[2]}; }
 // functions.inc's generator parameter: POV-Ray keeps its two low bits (0 behaves as its
 // default here, 2).
 int generator(double g) {
-  const int n = static_cast<int>(g) & 3;
+  const int n = whole(g, 0, 1 << 30) & 3;
   return n == 0 ? 2 : n;
 }
 
@@ -38,7 +38,8 @@ double f_ridged_mf(const double* p, const InternalEnv&) {
   };
   double signal = ridge(v);
   double result = signal, weight_of_octave = 1;
-  for (int i = 1; i < p[5]; ++i) {
+  const int octaves = whole(std::ceil(p[5]), 1, 64);  // POV-Ray: i < octaves, its fraction counting as one more
+  for (int i = 1; i < octaves; ++i) {
     v *= p[4];
     weight_of_octave *= step;
     const double weight = std::clamp(signal * p[7], 0.0, 1.0);
@@ -57,16 +58,41 @@ double f_hetero_mf(const double* p, const InternalEnv&) {
   double signal = signed_noise(v, gen) + p[6];
   double weight = step;
   v *= p[4];
-  for (int i = 1; i < p[5]; ++i) {
+  const int octaves = whole(std::ceil(p[5]), 1, 64), power = whole(p[7], 0, 64);
+  for (int i = 1; i < octaves; ++i) {
     double inc = (signed_noise(v, gen) + p[6]) * weight;
-    for (int k = static_cast<int>(p[7]); k > 0; --k) inc *= signal;
+    for (int k = power; k > 0; --k) inc *= signal;
     signal += inc;
     v *= p[4];
     weight *= step;
   }
-  const double fraction = p[5] - std::trunc(p[5]);
+  const double fraction = octaves < 64 ? p[5] - std::trunc(p[5]) : 0;
   if (fraction != 0) signal += fraction * (signed_noise(v, gen) + p[6]) * weight * signal;
   return signal;
+}
+
+// Ridged noise: p3 lambda, p4 octaves (a fraction adds a partial octave), p5 omega, p6 offset,
+// p7 ridge, p8 generator; normalised by the octaves' total weight.
+double f_ridge(const double* p, const InternalEnv&) {
+  const int gen = generator(p[8]);
+  const Vec3 e = point(p);
+  const double ridge = p[7], off = p[6];
+  const double rscale = 1 / std::max(ridge, 1 - ridge), scale = 1 / std::max(off, 1 - off);
+  auto octave = [&](const Vec3& v) { return std::fabs(noise::noise(v, gen) - ridge) * rscale - off; };
+  const int octaves = whole(p[4], 0, 64);
+  double value = octave(e), total = 1, l = p[3], o = p[5];
+  for (int i = 2; i <= octaves; ++i) {
+    value += o * octave(e * l);
+    total += o;
+    l *= p[3];
+    o *= p[5];
+  }
+  const double fraction = octaves < 64 ? p[4] - octaves : 0;
+  if (fraction != 0) {
+    value += o * octave(e * l) * fraction;
+    total += o * fraction;
+  }
+  return value * scale / total;
 }
 
 }  // namespace
@@ -74,6 +100,7 @@ double f_hetero_mf(const double* p, const InternalEnv&) {
 InternalFn internal_noise(int index) {
   switch (index) {
     case 29: return f_hetero_mf;
+    case 58: return f_ridge;
     case 59: return f_ridged_mf;
     case 76: return f_noise3d;
     case 78: return f_noise_generator;
