@@ -1,8 +1,9 @@
 // Times user functions (core/function/) the way patterns call them: a scene's
 // `pigment { function { ... } }` is parsed and its pattern function evaluated at random
-// points, on one thread. Prints evaluations per second and ns per evaluation per function.
+// points, on one thread. Prints evaluations per second and ns per evaluation per function, in
+// this thread's CPU time (the machine is often shared: wall time would count other processes).
 // Usage: bench_functions [evaluations per function, default 5000000]
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -28,6 +29,12 @@ const Case kCases[] = {
     {"f_rounded_box - 0.3 f_noise3d", "f_rounded_box(x, y, z, 0.3, 1.5, 1.5, 1.5) - f_noise3d(x * 3, y * 3, z * 3) * 0.3"},
 };
 
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,9 +58,9 @@ int main(int argc, char** argv) {
     ThreadContext ctx;
     PatternPoint at;
     double sink = 0;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_seconds();
     for (long i = 0; i < n; ++i) sink += f.value(points[static_cast<size_t>(i) & 4095], at, mods, ctx);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = thread_seconds() - t0;
     std::printf("%-40s %8.2f M evaluations/s  %6.1f ns each  (checksum %.6g)\n", c.name, n / s / 1e6, s / n * 1e9, sink);
   }
   return 0;

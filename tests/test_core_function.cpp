@@ -72,5 +72,26 @@ TEST_CASE("function VM: calls nest and fold") {
   CHECK(f->eval(&a, ctx) == 30);
   int calls = 0;
   for (const fn::Instr& in : f->code()) calls += in.op == Op::Call;
+  CHECK(calls == 0);  // the small callee is copied in
+
+  // A large callee stays a call; it runs on the frame above the caller's operands.
+  FunctionBuilder big(1, ctx);
+  big.load(0);
+  for (int i = 0; i < 40; ++i) {
+    big.constant(1);
+    big.op(Op::Add);
+    big.load(0);
+    big.op(Op::Max);
+  }
+  auto add40 = big.finish();
+  FunctionBuilder caller(1, ctx);
+  caller.constant(100);
+  caller.load(0);
+  caller.call(add40);
+  caller.op(Op::Sub);
+  auto g = caller.finish();
+  calls = 0;
+  for (const fn::Instr& in : g->code()) calls += in.op == Op::Call;
   CHECK(calls == 1);
+  CHECK(g->eval(&a, ctx) == 100 - (4 + 40));
 }

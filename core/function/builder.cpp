@@ -130,12 +130,49 @@ void FunctionBuilder::call(std::shared_ptr<const Function> f) {
   std::vector<double> args(static_cast<size_t>(n));
   nesting_ = std::max(nesting_, f->nesting() + 1);
   if (constant_inputs(n, args.data())) return replace_inputs(n, f->eval(args.data(), ctx_));
+  // A small callee's code is copied in (its frame becomes locals of this one): no call at all.
+  constexpr size_t kInlineSize = 32;
+  if (f->code_.size() <= kInlineSize) return inline_call(*f);
   note_call(static_cast<size_t>(n), f->need_);
   Instr in;
   in.op = Op::Call;
   in.a = static_cast<int32_t>(fn_->callees_.size());
   fn_->callees_.push_back(std::move(f));
   emit(in, n, 1);
+}
+
+void FunctionBuilder::inline_call(const Function& f) {
+  const int base = fn_->frame_;
+  fn_->frame_ += f.frame_;
+  for (int i = f.params_ - 1; i >= 0; --i) store(base + i);  // the last argument is on top
+  const int start_depth = depth_;
+  max_depth_ = std::max(max_depth_, start_depth + f.operands_);
+  // Its own calls need their stack from where its operands begin here.
+  callee_need_ = std::max(callee_need_, static_cast<size_t>(start_depth) + (f.need_ - static_cast<size_t>(f.frame_)));
+  for (size_t k = 0; k + 1 < f.code_.size(); ++k) {  // all but its Return; jumps are relative
+    Instr in = f.code_[k];
+    switch (in.op) {
+      case Op::Load:
+      case Op::Store: in.a += base; break;
+      case Op::Call:
+        in.a = static_cast<int32_t>(fn_->callees_.size());
+        fn_->callees_.push_back(f.callees_[static_cast<size_t>(f.code_[k].a)]);
+        break;
+      case Op::Pattern:
+        in.a = static_cast<int32_t>(fn_->patterns_.size());
+        fn_->patterns_.push_back(f.patterns_[static_cast<size_t>(f.code_[k].a)]);
+        break;
+      case Op::Pigment:
+        in.a = static_cast<int32_t>(fn_->pigments_.size());
+        fn_->pigments_.push_back(f.pigments_[static_cast<size_t>(f.code_[k].a)]);
+        break;
+      default: break;
+    }
+    fn_->code_.push_back(in);
+  }
+  depth_ = start_depth + 1;
+  max_depth_ = std::max(max_depth_, depth_);
+  fold_floor_ = fn_->code_.size();  // its jump targets are not labels here: fold nothing across them
 }
 
 void FunctionBuilder::internal(int index, int noise_generator) {
@@ -207,6 +244,7 @@ std::shared_ptr<const Function> FunctionBuilder::finish() {
     for (int use : l.uses) code[static_cast<size_t>(use)].a = l.at - use;
   const size_t frame = static_cast<size_t>(fn_->frame_);
   fn_->need_ = frame + std::max(static_cast<size_t>(max_depth_), callee_need_);
+  fn_->operands_ = max_depth_;
   fn_->nesting_ = nesting_;
   return fn_;
 }

@@ -64,6 +64,7 @@ class FunctionBuilder {
   bool constant_inputs(int n, double* out) const;
   void replace_inputs(int n, double value);
   void note_call(size_t inputs, size_t need);
+  void inline_call(const Function& f);
 };
 
 }  // namespace pss

@@ -70,6 +70,7 @@ class Function {
   int params_ = 0;
   int frame_ = 0;    // parameters and locals
   size_t need_ = 0;  // stack slots a call needs, callees included
+  int operands_ = 0;  // the deepest its own operand stack gets
   int nesting_ = 1;
   std::vector<fn::Instr> code_;
   std::vector<std::shared_ptr<const Function>> callees_;
