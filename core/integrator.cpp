@@ -80,6 +80,7 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, const Depth& depth, Interi
   s.at.p = s.p;
   s.at.normal = s.raw_normal;
   s.at.ray_dir = s.d;
+  s.at.has_uv = prim.uv_at(s.p, hit.crossing.surface_id, s.at.u, s.at.v);
   const Interface f = interface_at(prim, stack);
   s.ior_ratio = f.ior_to / f.ior_from;
   // A ray leaving an interior that fades: the light coming through the surface is dimmed

@@ -54,4 +54,14 @@ struct AABB {
   }
 };
 
+// The angle of <x, z> around the y axis from +x towards +z, in [0, 1) turns (0 at the
+// axis itself): POV-Ray's u of spherical, cylindrical and torus image maps and uv mappings.
+inline double angle_around_y(double x, double z) {
+  const double len = std::sqrt(x * x + z * z);
+  if (!(len > 0)) return 0;
+  double theta = z == 0 ? (x > 0 ? 0 : kPi) : std::acos(std::clamp(x / len, -1.0, 1.0));
+  if (z < 0) theta = 2 * kPi - theta;
+  return theta / (2 * kPi);
+}
+
 }  // namespace pss

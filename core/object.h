@@ -87,6 +87,11 @@ class Primitive final : public Object {
     update_bounds();
   }
   bool inverted() const { return inverted_; }
+  // The shape's uv coordinates at a world point of its surface (uv_mapping); false when the
+  // shape has none.
+  bool uv_at(const Vec3& world_p, int surface_id, double& u, double& v) const {
+    return shape_->uv(xf_.inv_point(world_p), surface_id, u, v);
+  }
 
  private:
   std::shared_ptr<const Shape> shape_;

@@ -53,6 +53,13 @@ class Shape {
 
   virtual const char* name() const = 0;
 
+  // uv_mapping: the surface coordinates of an object-space point of the surface (surface_id
+  // as the crossing reported it), POV-Ray's UVCoord. False where the shape has none.
+  virtual bool uv(const Vec3& p, int surface_id, double& u, double& v) const {
+    (void)p, (void)surface_id, (void)u, (void)v;
+    return false;
+  }
+
  private:
   struct OccludedScratch {
     std::vector<LocalCrossing> crossings;

@@ -32,6 +32,9 @@ struct SceneDesc {
 
 class PatternBuild;
 
+// What an image block is for (Evaluator::eval_image): the keywords it takes and its gamma.
+enum class ImageUse { ImageMap, BumpMap, ImagePattern };
+
 class Evaluator {
  public:
   explicit Evaluator(const ParseOptions& options) : options_(options) {}
@@ -164,6 +167,10 @@ class Evaluator {
   std::shared_ptr<Texture> editable_top(ObjectDesc& d);
   std::shared_ptr<const Finish> eval_finish(const Block& b, const Finish& start);
   std::shared_ptr<const Interior> eval_interior(const Block& b, const Interior& start);
+  // image_map, bump_map, image_pattern { } (eval_image.cpp): the file found and read (once per
+  // scene), its gamma decided, the body's modifiers; bump_size goes to *bump_size.
+  std::shared_ptr<const ImageMap> eval_image(const Block& b, ImageUse use, double* bump_size = nullptr);
+  std::map<std::string, std::shared_ptr<const ImageFileData>> image_files_;  // by resolved path
   void eval_reflection(const Block& b, Finish& f);  // eval_finish.cpp
   void eval_irid(const Block& b, Finish& f);
   RGB eval_rgb_or_float(const Expr& e);

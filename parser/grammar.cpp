@@ -73,15 +73,26 @@ const Entry kPatternModifiers[] = {
     {"lambda", Arg::Expr},       {"frequency", Arg::Expr},     {"phase", Arg::Expr},
     {"ramp_wave", Arg::None},    {"triangle_wave", Arg::None}, {"sine_wave", Arg::None},
     {"scallop_wave", Arg::None}, {"cubic_wave", Arg::None},    {"poly_wave", Arg::OptExpr},
-    {"noise_generator", Arg::Expr}, {"warp", Arg::Block, Ctx::Warp}};
+    {"noise_generator", Arg::Expr}, {"warp", Arg::Block, Ctx::Warp},
+    {"uv_mapping", Arg::None},   {"image_pattern", Arg::Block, Ctx::Image}};
 
 const Entry kPigment[] = {{"color_map", Arg::Block, Ctx::Map},  {"colour_map", Arg::Block, Ctx::Map},
                           {"pigment_map", Arg::Block, Ctx::Map}, {"quick_color", Arg::Expr},
-                          {"quick_colour", Arg::Expr},           {"average", Arg::None}};
+                          {"quick_colour", Arg::Expr},           {"average", Arg::None},
+                          {"image_map", Arg::Block, Ctx::Image}};
 
 const Entry kNormal[] = {{"normal_map", Arg::Block, Ctx::Map}, {"slope_map", Arg::Block, Ctx::Map},
                          {"bump_size", Arg::Expr},             {"accuracy", Arg::Expr},
-                         {"no_bump_scale", Arg::OptExpr},      {"average", Arg::None}};
+                         {"no_bump_scale", Arg::OptExpr},      {"average", Arg::None},
+                         {"bump_map", Arg::Block, Ctx::Image}};
+
+// The body of image_map, bump_map and image_pattern after the file (the type keyword, the
+// file name, gamma and premultiplied are read before these: Parser::positional_args).
+const Entry kImage[] = {{"map_type", Arg::Expr},     {"once", Arg::None},
+                        {"interpolate", Arg::Expr},  {"use_color", Arg::None},
+                        {"use_colour", Arg::None},   {"use_index", Arg::None},
+                        {"use_alpha", Arg::None},    {"bump_size", Arg::Expr},
+                        {"filter", Arg::PaletteAmount}, {"transmit", Arg::PaletteAmount}};
 
 const Entry kMaterial[] = {{"texture", Arg::Block, Ctx::Texture}, {"interior", Arg::Block, Ctx::Interior},
                            {"interior_texture", Arg::Block, Ctx::Texture}};
@@ -190,6 +201,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kWarp, word, out);
     case Ctx::Default:
       return look(kDefault, word, out);
+    case Ctx::Image:
+      return look(kImage, word, out);
     case Ctx::Finish:
       return look(kFinish, word, out);
     case Ctx::Reflection:
@@ -343,7 +356,8 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
-    add(kIrid);
+    add(kIrid), add(kImage);
+    w.insert("gamma"), w.insert("premultiplied");
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {

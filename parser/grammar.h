@@ -10,6 +10,7 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Normal, Material, Warp,
                  Map,      // color_map, pigment_map, normal_map, slope_map, texture_map: [ entries ]
                  Default,  // #default { texture | pigment | finish | normal }
+                 Image,    // image_map, bump_map, image_pattern: [type] "file" [gamma g] mods
                  MacroExpr };  // a macro called inside an expression: its body yields a value
 
 // How a keyword's argument is written.
@@ -24,6 +25,7 @@ enum class Arg {
   AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
   Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
   OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
+  PaletteAmount,  // filter all a | filter index, a (image_map; has_arg: the index form)
   Pattern,      // a pattern of the registry (parser/texture/pattern_registry.h): its positional
                 // parameters, then a list pattern's entries (colours | pigment/normal/texture
                 // blocks, per the body), then in a normal the optional bump amount

@@ -1,5 +1,6 @@
 // Bodies and directives. Every body is a list of items; directives are items too, so they may
 // appear at top level and inside any body.
+#include "core/texture/image_file.h"
 #include "parser/parser.h"
 #include "parser/parser_impl.h"
 #include "parser/texture/pattern_registry.h"
@@ -189,6 +190,16 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
         it.args.push_back(expr());
       }
       break;
+    case Arg::PaletteAmount:  // filter all a | filter index, a
+      if (cur().is_word("all")) {
+        advance();
+      } else {
+        it.has_arg = true;
+        it.args.push_back(expr());
+        accept_punct(",");
+      }
+      it.args.push_back(expr());
+      break;
     case Arg::Pattern:
       return pattern_item(bc, std::move(it), out);
     case Arg::Word: {
@@ -205,6 +216,18 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
     case Arg::Block:
       it.kind = ItemKind::Block;
       it.block = block(it.word, it.loc, inner);
+      // normal { image_pattern { } 0.5 }: the bump amount, as after any pattern.
+      if (it.word == "image_pattern" && bc.ctx == Ctx::Normal && (starts_expression(bc) || cur().is_punct(","))) {
+        accept_punct(",");
+        Item amount;
+        amount.kind = ItemKind::Keyword;
+        amount.loc = cur().loc;
+        amount.word = "bump_size";
+        amount.args.push_back(expr());
+        out.push_back(std::move(it));
+        out.push_back(std::move(amount));
+        return;
+      }
       break;
     case Arg::ExprOrBlock:
       if (cur().is_punct("{")) {
@@ -266,9 +289,47 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
     if (!starts_expression(bc)) fail_expected("the position of 'light_source'");
     b.positional.push_back(expr());
     accept_punct(",");
+  } else if (bc.ctx == Ctx::Image) {
+    image_file_args(b);
   } else if (bc.ctx == Ctx::ObjectRef) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());
+  }
+}
+
+// image file -> [type] file-name { gamma (number | srgb) | premultiplied bool }, as Keyword
+// items (the type keyword without arguments, gamma with an Ident "srgb" or its expression)
+// and the file name as the block's positional argument.
+void Parser::image_file_args(Block& b) {
+  ImageFormat format;
+  const BodyCtx bc{Ctx::Image, "", b.word, b.loc};
+  if (cur().kind == TokenKind::Word && image_format_keyword(cur().text, format)) {
+    Item type;
+    type.kind = ItemKind::Keyword;
+    type.loc = cur().loc;
+    type.word = cur().text;
+    advance();
+    b.items.push_back(std::move(type));
+  }
+  if (!starts_expression(bc)) fail_expected("the image file name (a string) in '" + b.word + "'");
+  b.positional.push_back(expr());
+  while (cur().is_word("gamma") || cur().is_word("premultiplied")) {
+    Item it;
+    it.kind = ItemKind::Keyword;
+    it.loc = cur().loc;
+    it.word = cur().text;
+    advance();
+    if (it.word == "gamma" && cur().is_word("srgb")) {
+      auto e = std::make_unique<Expr>();
+      e->kind = ExprKind::Ident;
+      e->loc = cur().loc;
+      e->text = "srgb";
+      advance();
+      it.args.push_back(std::move(e));
+    } else {
+      it.args.push_back(expr());
+    }
+    b.items.push_back(std::move(it));
   }
 }
 

@@ -87,6 +87,7 @@ class Parser {
   Item expr_item();
   std::unique_ptr<Block> block(const std::string& word, const FileLoc& loc, const BodyCtx& bc);
   void positional_args(const BodyCtx& bc, Block& b);
+  void image_file_args(Block& b);
   // ---- patterns and maps (parse_patterns.cpp)
   void pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out);
   void pattern_positional(const BodyCtx& bc, const struct PatternEntry& entry, Item& it);

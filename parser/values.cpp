@@ -26,11 +26,11 @@ const char* kind_name(ValueKind k) {
 }
 
 std::shared_ptr<const Pigment> transformed(const std::shared_ptr<const Pigment>& p, const Transform& t) {
-  return p->transformed(t);
+  return p->transformed(t, true);
 }
 
 std::shared_ptr<const Texture> transformed(const std::shared_ptr<const Texture>& tex, const Transform& t) {
-  return tex->transformed(t);
+  return tex->transformed(t, true);
 }
 
 }  // namespace pss

@@ -126,7 +126,8 @@ struct ObjectDesc {
   long long parts = 1;
 };
 
-// Pigments and textures moved by a transform (pattern entries move with their parent).
+// Pigments and textures moved by an object's transform (pattern entries move with their
+// parent; uv-mapped patterns stay on the surface).
 std::shared_ptr<const Pigment> transformed(const std::shared_ptr<const Pigment>& p, const Transform& t);
 std::shared_ptr<const Texture> transformed(const std::shared_ptr<const Texture>& tex, const Transform& t);
 

@@ -51,6 +51,22 @@ class Box final : public Shape {
 
   const char* name() const override { return "box"; }
 
+  // POV-Ray's box uv: the six faces unfolded into a cross over the unit square, four faces
+  // side by side in the middle third (-x, +z... as the image wraps around y) and -y, +y below
+  // and above; no face is mirrored seen from outside.
+  bool uv(const Vec3& p, int face, double& u, double& v) const override {
+    const Vec3 q = ((p - lo_).array() / (hi_ - lo_).array()).matrix();
+    switch (face) {
+      case 0: u = q.z() / 4, v = (1 + q.y()) / 3; break;          // -x
+      case 1: u = 0.75 - q.z() / 4, v = (1 + q.y()) / 3; break;   // +x
+      case 2: u = 0.25 + q.x() / 4, v = q.z() / 3; break;         // -y
+      case 3: u = 0.25 + q.x() / 4, v = 1 - q.z() / 3; break;     // +y
+      case 4: u = 1 - q.x() / 4, v = (1 + q.y()) / 3; break;      // -z
+      default: u = 0.25 + q.x() / 4, v = (1 + q.y()) / 3; break;  // +z
+    }
+    return true;
+  }
+
  private:
   Vec3 lo_, hi_;
 };

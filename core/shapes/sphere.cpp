@@ -39,6 +39,17 @@ class Sphere final : public Shape {
 
   const char* name() const override { return "sphere"; }
 
+  // POV-Ray's spherical uv: v from the -y pole (0) to the +y pole (1), u around y from +x
+  // towards +z.
+  bool uv(const Vec3& p, int, double& u, double& v) const override {
+    const Vec3 d = p - c_;
+    const double len = d.norm();
+    if (len == 0) return false;
+    v = 0.5 + std::asin(std::clamp(d.y() / len, -1.0, 1.0)) / kPi;
+    u = angle_around_y(d.x(), d.z());
+    return true;
+  }
+
  private:
   Vec3 c_;
   double r_, r2_;

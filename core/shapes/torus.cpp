@@ -83,6 +83,14 @@ class Torus final : public Shape {
 
   const char* name() const override { return "torus"; }
 
+  // POV-Ray's torus uv: u around the y axis from +x, v around the tube.
+  bool uv(const Vec3& p, int, double& u, double& v) const override {
+    const double rho = std::sqrt(p.x() * p.x() + p.z() * p.z());
+    u = angle_around_y(p.x(), p.z());
+    v = angle_around_y(rho - R_, p.y());
+    return true;
+  }
+
  private:
   double R_, r_, R2_, r2_, L_;
 

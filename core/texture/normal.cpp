@@ -105,27 +105,49 @@ Vec3 Normal::perturb_by_pattern(const Vec3& n, const PatternPoint& at, ThreadCon
   return to_world(space, np);
 }
 
-// bump_map: the image's grey level is a height field over the image plane (pattern x to
-// the right, y up); its slope, taken one pixel apart, tilts the normal like a pattern's.
+// bump_map, as POV-Ray 3.7 computes it: the heights (bump_size * the pixel's value) at the
+// point and at the pixels one up-left and one up-right of it make a triangle in a frame whose
+// y is the normal (in pattern space) and whose x is normal x (pattern) y; the triangle's
+// normal is the new normal. So the tilt depends on the height step per pixel, not on the
+// image's size or scale. Off the image (once) the normal is left as it is.
 Vec3 Normal::perturb_by_image(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const {
-  if (!image || image->width <= 0 || image->height <= 0 || amount == 0) return n;
+  if (!image || amount == 0) return n;
+  double x, y;
+  if (!image->image_coords(pattern.pattern_point(at, ctx), x, y)) return n;
   const Transform& space = pattern.modifiers().space;
-  Vec3 np = to_pattern_space(space, n, no_bump_scale);
-  const Vec3 p = pattern.pattern_point(at, ctx);
-  const double du = 1.0 / image->width, dv = 1.0 / image->height;
-  const double h = image->gray(p);
-  const double dhdu = (image->gray(p + Vec3(du, 0, 0)) - h) / du;
-  const double dhdv = (image->gray(p + Vec3(0, dv, 0)) - h) / dv;
-  // Same scale as a pattern's smooth slope: -(2/15) amount grad(h).
-  np += (kSlopeScale * 4.0 / 3.0 * amount) * Vec3(dhdu, dhdv, 0);
-  return to_world(space, np);
+  const Vec3 np = to_pattern_space(space, n, no_bump_scale);
+  const double w = image->width(), h = image->height();
+  auto wrap = [](double c, double size) { return c < 0 ? c + size : c >= size ? c - size : c; };
+  const double yu = wrap(y + 1, h);
+  const Vec3 p1(0, amount * image->value_at(x, y), 0);
+  const Vec3 p2(-1, amount * image->value_at(wrap(x - 1, w), yu), 1);
+  const Vec3 p3(1, amount * image->value_at(wrap(x + 1, w), yu), 1);
+  const Vec3 bump = (p3 - p2).cross(p1 - p2).normalized();
+  const Vec3 yp = np;
+  Vec3 xp = yp.cross(Vec3(0, 1, 0));
+  double len = xp.norm();
+  if (len < 1e-10) {  // the normal is along y: POV-Ray's fixed frame
+    xp = Vec3(1, 0, 0);
+    len = 1;
+  }
+  xp /= len;
+  const Vec3 zp = xp.cross(yp).normalized();
+  return to_world(space, bump.x() * xp + bump.y() * yp + bump.z() * zp);
 }
 
-std::shared_ptr<const Normal> Normal::transformed(const Transform& t) const {
+std::shared_ptr<const Normal> Normal::uv_mapped() const {
   auto out = std::make_shared<Normal>(*this);
-  out->pattern.modifiers().space = pattern.modifiers().space.then(t);
-  for (auto& e : out->normals.entries) e.item = e.item->transformed(t);
-  for (auto& e : out->list) e = e->transformed(t);
+  out->pattern.modifiers().uv_mapping = true;
+  for (auto& e : out->normals.entries) e.item = e.item->uv_mapped();
+  for (auto& e : out->list) e = e->uv_mapped();
+  return out;
+}
+
+std::shared_ptr<const Normal> Normal::transformed(const Transform& t, bool by_object) const {
+  auto out = std::make_shared<Normal>(*this);
+  if (!(by_object && pattern.modifiers().uv_mapping)) out->pattern.modifiers().space = pattern.modifiers().space.then(t);
+  for (auto& e : out->normals.entries) e.item = e.item->transformed(t, by_object);
+  for (auto& e : out->list) e = e->transformed(t, by_object);
   return out;
 }
 

@@ -29,7 +29,9 @@ class Normal {
 
   // The perturbed unit normal at the point; n is the unperturbed unit normal in world space.
   Vec3 perturb(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const;
-  std::shared_ptr<const Normal> transformed(const Transform& t) const;
+  std::shared_ptr<const Normal> uv_mapped() const;  // as Pigment::uv_mapped
+  // by_object: as Pigment::transformed.
+  std::shared_ptr<const Normal> transformed(const Transform& t, bool by_object = false) const;
 
  private:
   Vec3 perturb_by_pattern(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const;

@@ -27,7 +27,7 @@ double shape_wave(double v, WaveType wave, double exponent) {
 }  // namespace
 
 Vec3 Pattern::pattern_point(const PatternPoint& at, ThreadContext&) const {
-  Vec3 p = at.has_uv ? Vec3(at.u, at.v, 0) : at.p;
+  Vec3 p = mods_.uv_mapping && at.has_uv ? Vec3(at.u, at.v, 0) : at.p;
   p = mods_.space.inv_point(p);
   for (auto w = mods_.warps.rbegin(); w != mods_.warps.rend(); ++w) p = apply_warp(*w, p, mods_.noise_generator);
   if (fn_ && !fn_->handles_turbulence()) p = noise::turbulate(p, mods_.turbulence, mods_.noise_generator);

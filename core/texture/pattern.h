@@ -20,7 +20,7 @@ struct PatternPoint {
   Vec3 p = Vec3::Zero();        // world space
   Vec3 normal = Vec3::Zero();   // shading normal, unperturbed (slope, aoi); zero when unknown
   Vec3 ray_dir = Vec3::Zero();  // direction of the incoming ray (aoi); zero when unknown
-  bool has_uv = false;          // uv_mapping: the pattern reads <u, v, 0> instead of p
+  bool has_uv = false;          // the surface has uv coordinates (sphere, box, torus): u, v
   double u = 0, v = 0;
 };
 
@@ -74,6 +74,9 @@ struct PatternModifiers {
   // 1, 2 or 3. POV-Ray 3.7's default is 2 (measured: bozo without noise_generator renders
   // the same pixels as noise_generator 2, not 3; r3_4 "Noise Generators" says so too).
   int noise_generator = 2;
+  // uv_mapping: the pattern reads <u, v, 0> where the surface has uv coordinates (else the
+  // point, as POV-Ray does on a plane), and the object's transforms do not move it.
+  bool uv_mapping = false;
 };
 
 // One pattern's own computation, made by a factory of the pattern registry

@@ -29,11 +29,8 @@ Color Pigment::eval(const PatternPoint& at, ThreadContext& ctx) const {
     }
     case Kind::List:
       return list[static_cast<size_t>(pattern.index(at, ctx))]->eval(at, ctx);
-    case Kind::Image: {
-      bool on_image = true;
-      const Color c = image->lookup(pattern.pattern_point(at, ctx), on_image);
-      return on_image ? c : Color{RGB::Zero(), 0, 1};
-    }
+    case Kind::Image:
+      return image->lookup(pattern.pattern_point(at, ctx));
     case Kind::Average: {
       Color sum{RGB::Zero(), 0, 0};
       double total = 0;
@@ -62,18 +59,25 @@ bool Pigment::opaque() const {
     case Kind::List:
       return std::all_of(list.begin(), list.end(), [](const auto& e) { return e->opaque(); });
     case Kind::Image:
-      return !image->once &&
-             std::none_of(image->pixels.begin(), image->pixels.end(), [&](const Color& c) { return clear(c); });
+      return !image->clear_anywhere();
   }
   return false;
 }
 
-std::shared_ptr<const Pigment> Pigment::transformed(const Transform& t) const {
+std::shared_ptr<const Pigment> Pigment::uv_mapped() const {
+  auto out = std::make_shared<Pigment>(*this);
+  out->pattern.modifiers().uv_mapping = true;
+  for (auto& e : out->pigments.entries) e.item = e.item->uv_mapped();
+  for (auto& e : out->list) e = e->uv_mapped();
+  return out;
+}
+
+std::shared_ptr<const Pigment> Pigment::transformed(const Transform& t, bool by_object) const {
   auto out = std::make_shared<Pigment>(*this);
   if (kind == Kind::Solid) return out;
-  out->pattern.modifiers().space = pattern.modifiers().space.then(t);
-  for (auto& e : out->pigments.entries) e.item = e.item->transformed(t);
-  for (auto& e : out->list) e = e->transformed(t);
+  if (!(by_object && pattern.modifiers().uv_mapping)) out->pattern.modifiers().space = pattern.modifiers().space.then(t);
+  for (auto& e : out->pigments.entries) e.item = e.item->transformed(t, by_object);
+  for (auto& e : out->list) e = e->transformed(t, by_object);
   return out;
 }
 

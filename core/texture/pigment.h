@@ -27,10 +27,14 @@ class Pigment {
   std::shared_ptr<const ImageMap> image;              // Image
 
   Color eval(const PatternPoint& at, ThreadContext& ctx) const;
-  // This pigment moved by t (after its own transforms), entries included.
-  std::shared_ptr<const Pigment> transformed(const Transform& t) const;
+  // This pigment moved by t (after its own transforms), entries included. by_object: t is
+  // an object's transform, which leaves uv-mapped patterns where they are (measured).
+  std::shared_ptr<const Pigment> transformed(const Transform& t, bool by_object = false) const;
   // Whether every colour it can take has no filter and no transmit.
   bool opaque() const;
+
+  // This pigment with uv_mapping in every pattern, entries included.
+  std::shared_ptr<const Pigment> uv_mapped() const;
 
   static std::shared_ptr<const Pigment> solid(const Color& c);
 };

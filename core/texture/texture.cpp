@@ -21,13 +21,23 @@ bool Texture::opaque() const {
   return false;
 }
 
-std::shared_ptr<const Texture> Texture::transformed(const Transform& t) const {
+std::shared_ptr<const Texture> Texture::uv_mapped() const {
   auto out = std::make_shared<Texture>(*this);
-  if (pigment) out->pigment = pigment->transformed(t);
-  if (normal) out->normal = normal->transformed(t);
-  out->pattern.modifiers().space = pattern.modifiers().space.then(t);
-  for (auto& e : out->textures.entries) e.item = e.item->transformed(t);
-  for (auto& e : out->list) e = e->transformed(t);
+  if (pigment) out->pigment = pigment->uv_mapped();
+  if (normal) out->normal = normal->uv_mapped();
+  out->pattern.modifiers().uv_mapping = true;
+  for (auto& e : out->textures.entries) e.item = e.item->uv_mapped();
+  for (auto& e : out->list) e = e->uv_mapped();
+  return out;
+}
+
+std::shared_ptr<const Texture> Texture::transformed(const Transform& t, bool by_object) const {
+  auto out = std::make_shared<Texture>(*this);
+  if (pigment) out->pigment = pigment->transformed(t, by_object);
+  if (normal) out->normal = normal->transformed(t, by_object);
+  if (!(by_object && pattern.modifiers().uv_mapping)) out->pattern.modifiers().space = pattern.modifiers().space.then(t);
+  for (auto& e : out->textures.entries) e.item = e.item->transformed(t, by_object);
+  for (auto& e : out->list) e = e->transformed(t, by_object);
   return out;
 }
 

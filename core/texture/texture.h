@@ -26,7 +26,11 @@ class Texture {
   // List: a list pattern's entries. Layered: the layers as written, bottom first.
   std::vector<std::shared_ptr<const Texture>> list;
 
-  std::shared_ptr<const Texture> transformed(const Transform& t) const;
+  // This texture with uv_mapping in every pattern: its own, its pigment's and normal's, its
+  // entries' (POV-Ray: texture { uv_mapping ... }).
+  std::shared_ptr<const Texture> uv_mapped() const;
+  // by_object: as Pigment::transformed.
+  std::shared_ptr<const Texture> transformed(const Transform& t, bool by_object = false) const;
   // Whether no point of it lets light through (shadow rays may stop at it).
   bool opaque() const;
 };

@@ -1,6 +1,7 @@
 // normal { }: a pattern with an optional amount (`normal { bumps 0.5 }`, bump_size), a list
 // pattern with normal entries, a normal_map, average, slope_map, accuracy, no_bump_scale, the
 // shared pattern modifiers and transforms.
+#include "core/texture/patterns/patterns.h"
 #include "parser/evaluator.h"
 #include "parser/texture/pattern_build.h"
 
@@ -15,6 +16,7 @@ std::shared_ptr<const Normal> Evaluator::eval_normal(const Block& b, std::shared
   PatternBuild pb(*this, "normal");
   pb.start_from(cur->pattern);
   bool map = cur->kind == Normal::Kind::NormalMap, average = cur->kind == Normal::Kind::Average;
+  bool bump_map = cur->kind == Normal::Kind::BumpMap;
   FileLoc average_loc = b.loc;
   walk(b.items, [&](const Item& it) {
     const std::string& w = it.word;
@@ -27,13 +29,24 @@ std::shared_ptr<const Normal> Evaluator::eval_normal(const Block& b, std::shared
       pb.start_from(cur->pattern);
       map = cur->kind == Normal::Kind::NormalMap;
       average = cur->kind == Normal::Kind::Average;
+      bump_map = cur->kind == Normal::Kind::BumpMap;
       given = true;
     } else if (pb.take(it)) {
       if (pb.pattern_item() != &it) return;
       given = true;
-      map = average = false;
+      map = average = bump_map = false;
       cur->list.clear();
       for (const Item& e : it.body) cur->list.push_back(eval_normal(*e.block, nullptr));
+    } else if (w == "bump_map" || w == "image_pattern") {
+      bump_map = w == "bump_map";
+      double size = cur->amount;
+      auto image = eval_image(*it.block, bump_map ? ImageUse::BumpMap : ImageUse::ImagePattern, &size);
+      cur->amount = size;
+      pb.set_function(make_image_pattern(image));
+      cur->image = bump_map ? image : nullptr;
+      given = true;
+      map = average = false;
+      cur->list.clear();
     } else if (w == "bump_size") {
       cur->amount = number();
     } else if (w == "accuracy") {
@@ -60,10 +73,16 @@ std::shared_ptr<const Normal> Evaluator::eval_normal(const Block& b, std::shared
   });
   if (!given && !average) return nullptr;  // normal { } with no pattern: nothing to perturb
   cur->pattern = pb.build();
+  if (cur->pattern.modifiers().uv_mapping) {  // the entries are mapped as their parent
+    for (auto& e : cur->normals.entries) e.item = e.item->uv_mapped();
+    for (auto& e : cur->list) e = e->uv_mapped();
+  }
   if (average) {
     if (cur->normals.entries.empty())
       throw_error(average_loc, "'average' needs a normal_map (the normals and their weights)");
     cur->kind = Normal::Kind::Average;
+  } else if (bump_map) {
+    cur->kind = Normal::Kind::BumpMap;
   } else if (map) {
     if (!pb.has_pattern()) throw_error(b.loc, "a normal_map needs a pattern");
     if (cur->normals.entries.empty()) throw_error(b.loc, "the normal_map has no entries");

@@ -1,6 +1,7 @@
 // pigment { }: a colour, an identifier, or a pattern (any of the pattern registry) through a
 // colour map, a pigment map, or a list pattern's entries; average; the shared pattern
 // modifiers; transforms, which move what the body has given so far (map entries too).
+#include "core/texture/patterns/patterns.h"
 #include "parser/evaluator.h"
 #include "parser/texture/pattern_build.h"
 
@@ -39,8 +40,12 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
   PatternBuild pb(*this, "pigment");
   pb.start_from(cur->pattern);
   // Which map the body gave last (a map the identifier had counts too).
-  Pigment::Kind map = cur->kind == Pigment::Kind::ColorMap || cur->kind == Pigment::Kind::PigmentMap
-                          ? cur->kind : Pigment::Kind::Solid;
+  auto map_of = [](const Pigment& p) {
+    const bool is_map = p.kind == Pigment::Kind::ColorMap || p.kind == Pigment::Kind::PigmentMap ||
+                        p.kind == Pigment::Kind::Image;
+    return is_map ? p.kind : Pigment::Kind::Solid;
+  };
+  Pigment::Kind map = map_of(*cur);
   bool average = cur->kind == Pigment::Kind::Average;
   FileLoc average_loc = b.loc;
   walk(b.items, [&](const Item& it) {
@@ -48,8 +53,7 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
       const Value v = pb.value(it);
       *cur = v.kind == ValueKind::Pigment ? *v.pigment : *Pigment::solid(to_color(v, it.loc));
       pb.start_from(cur->pattern);
-      map = cur->kind == Pigment::Kind::ColorMap || cur->kind == Pigment::Kind::PigmentMap ? cur->kind
-                                                                                            : Pigment::Kind::Solid;
+      map = map_of(*cur);
       average = false;
     } else if (pb.take(it)) {
       if (pb.pattern_item() != &it) return;
@@ -77,6 +81,14 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
       if (colours) cur->colors = std::move(m.colors);
       else cur->pigments = std::move(m.pigments);
       map = colours ? Pigment::Kind::ColorMap : Pigment::Kind::PigmentMap;
+    } else if (it.word == "image_map" || it.word == "image_pattern") {
+      const bool image_map = it.word == "image_map";
+      auto image = eval_image(*it.block, image_map ? ImageUse::ImageMap : ImageUse::ImagePattern);
+      pb.set_function(make_image_pattern(image));
+      cur->image = image_map ? image : nullptr;
+      map = image_map ? Pigment::Kind::Image : Pigment::Kind::Solid;
+      average = false;
+      cur->list.clear();
     } else if (it.word == "quick_color" || it.word == "quick_colour") {
       eval_color(*it.args[0]);  // for POV-Ray's quick previews; nothing to do here
     } else if (it.word == "average") {
@@ -106,6 +118,10 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
     return cur;
   }
   cur->pattern = pb.build();
+  if (cur->pattern.modifiers().uv_mapping) {  // the entries are mapped as their parent
+    for (auto& e : cur->pigments.entries) e.item = e.item->uv_mapped();
+    for (auto& e : cur->list) e = e->uv_mapped();
+  }
   if (map != Pigment::Kind::Solid) cur->kind = map;
   else if (cur->pattern.is_list() && !cur->list.empty()) cur->kind = Pigment::Kind::List;
   else cur->kind = Pigment::Kind::ColorMap;

@@ -1,6 +1,7 @@
 // texture { }: plain (pigment, normal, finish), a pattern with a texture_map or a list
 // pattern's texture entries, average; layers (texture { A } texture { B }); material { };
 // #default; and how an object's texture is edited by pigment/normal/finish.
+#include "core/texture/patterns/patterns.h"
 #include "parser/evaluator.h"
 #include "parser/texture/pattern_build.h"
 
@@ -58,6 +59,10 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
       map = average = false;
       cur->list.clear();
       for (const Item& e : it.body) cur->list.push_back(eval_texture(*e.block, nullptr));
+    } else if (w == "image_pattern") {
+      pb.set_function(make_image_pattern(eval_image(*it.block, ImageUse::ImagePattern)));
+      map = average = false;
+      cur->list.clear();
     } else if (w == "texture_map") {
       cur->textures = eval_map(*it.block).textures;
       map = true;
@@ -72,11 +77,14 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
       not_allowed(it, "texture");
     }
   });
+  // texture { uv_mapping ... }: the texture's pigment and normal are uv-mapped too.
+  const bool uv = pb.modifiers().uv_mapping;
   if (!pb.has_pattern() && !average) {
     if (map) throw_error(b.loc, "a texture_map needs a pattern");
-    return cur;
+    return uv ? std::const_pointer_cast<Texture>(cur->uv_mapped()) : cur;
   }
   cur->pattern = pb.build();
+  if (uv) cur = std::const_pointer_cast<Texture>(cur->uv_mapped());
   if (average) throw_error(average_loc, "'average' of textures is not supported (average pigments or normals instead)");
   if (map) {
     if (cur->textures.entries.empty()) throw_error(b.loc, "the texture_map has no entries");

@@ -93,6 +93,16 @@ void PatternBuild::start_from(const Pattern& p) {
   given_.clear();
 }
 
+void PatternBuild::set_function(std::shared_ptr<const PatternFunction> fn) {
+  entry_ = nullptr;
+  item_ = nullptr;
+  start_ = Pattern(std::move(fn), {});
+  numbers_.clear();
+  words_.clear();
+  word_locs_.clear();
+  given_.clear();
+}
+
 void PatternBuild::set_param(const std::string& name, const Expr& e, bool append) {
   const Value v = ev_.eval(e);
   std::vector<double>& nums = numbers_[name];
@@ -168,6 +178,8 @@ bool PatternBuild::take_modifier(const Item& it) {
     for (const auto& [name, type] : waves)
       if (w == name) mods_.wave = type;
     if (w == "poly_wave") mods_.wave_exponent = it.has_arg ? number("poly_wave") : 1.0;
+  } else if (w == "uv_mapping") {
+    mods_.uv_mapping = true;
   } else if (w == "noise_generator") {
     const double g = number("noise_generator");
     if (g != 1 && g != 2 && g != 3) throw_error(it.args[0]->loc, "noise_generator must be 1, 2 or 3");

@@ -26,6 +26,9 @@ class PatternBuild {
 
   // Starts over from an identifier's pattern (its function and modifiers).
   void start_from(const Pattern& p);
+  // A pattern the registry does not make (image_map, bump_map, image_pattern): it replaces
+  // the pattern so far, keeping the modifiers given.
+  void set_function(std::shared_ptr<const PatternFunction> fn);
   // A pattern keyword item, a pattern's own keyword or a shared modifier: recorded, true.
   // Anything else: false.
   bool take(const Item& it);

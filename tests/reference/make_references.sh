@@ -16,7 +16,8 @@ for scene in "$here"/scenes/*.pov; do
   done
   # -D: no display (headless); -V: no progress lines; +WT2: thread count does not change
   # non-AA output but keeps logs comparable.
-  if ! povray -D -V +FN +W$w +H$h -A +WT2 +I"$scene" +O"$here/images/$name.png" \
+  # +L: image files (scenes/maps/) resolve from the scenes folder, as pssray resolves them.
+  if ! povray -D -V +FN +W$w +H$h -A +WT2 +L"$here/scenes" +I"$scene" +O"$here/images/$name.png" \
       >"$here/images/$name.log" 2>&1; then
     cat "$here/images/$name.log" >&2
     echo "make_references: povray failed on $scene" >&2

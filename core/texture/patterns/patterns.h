@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/texture/image_map.h"
 #include "core/texture/pattern.h"
 #include "core/texture/pattern_args.h"
 
@@ -23,5 +24,9 @@ PatternMaker make_mandel, make_julia, make_magnet;                             /
 PatternMaker make_ripples, make_waves, make_quilted;                           // waves.cpp
 PatternMaker make_slope, make_aoi;                                             // surface.cpp
 PatternMaker make_density_file;                                                // density_file.cpp
+
+// image_pattern { } (and the pattern of image_map and bump_map): made by the parser from the
+// image block, which the registry's parameters cannot express (image_pattern.cpp).
+std::shared_ptr<const PatternFunction> make_image_pattern(std::shared_ptr<const ImageMap> image);
 
 }  // namespace pss
