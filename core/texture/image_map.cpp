@@ -45,11 +45,16 @@ ImageMap::ImageMap(const ImageFileData& file, const ImageMapOptions& o)
         if (auto t = o.transmit.find(index); t != o.transmit.end()) c.transmit = t->second;
       }
       colors_[dst] = c;
-      // Bump maps and image patterns see an image with alpha over black, unless they use it.
-      double v = grey(c.rgb * alpha);
-      if (o.use == ImageMapOptions::Use::Index && index >= 0) v = index / 255.0;
+      // Bump maps and image patterns see an image with an alpha channel over black, unless
+      // they use it; a palette's transparency does not count (measured: a palette PNG with
+      // tRNS bumps as the same PNG without).
+      double v = grey(file.index.empty() ? RGB(c.rgb * alpha) : c.rgb);
       if (o.use == ImageMapOptions::Use::Alpha) v = file.has_alpha ? 1 - alpha : c.rgb[0];
-      values_[dst] = static_cast<float>(std::clamp(v, 0.0, 1.0));
+      v = std::clamp(v, 0.0, 1.0);
+      // bump_map use_index: the index itself is the height (measured: bump_size 0.01 over
+      // indices two apart tilts the normal by 0.01, not 0.01 / 255).
+      if (o.use == ImageMapOptions::Use::Index && index >= 0) v = index;
+      values_[dst] = static_cast<float>(v);
       if (c.filter != 0 || c.transmit != 0) clear_anywhere_ = true;
     }
   if (once_) clear_anywhere_ = true;

@@ -64,7 +64,7 @@ class ImageMap {
   bool once_ = false;
   bool clear_anywhere_ = false;
   std::vector<Color> colors_;  // row 0 at the bottom
-  std::vector<float> values_;  // row 0 at the bottom
+  std::vector<float> values_;  // row 0 at the bottom; in [0,1], or the palette index (use_index)
 
   size_t at(int ix, int iy) const;  // wraps, or clamps when once
   template <class T, class Get>

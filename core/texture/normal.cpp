@@ -105,11 +105,13 @@ Vec3 Normal::perturb_by_pattern(const Vec3& n, const PatternPoint& at, ThreadCon
   return to_world(space, np);
 }
 
-// bump_map, as POV-Ray 3.7 computes it: the heights (bump_size * the pixel's value) at the
-// point and at the pixels one up-left and one up-right of it make a triangle in a frame whose
-// y is the normal (in pattern space) and whose x is normal x (pattern) y; the triangle's
-// normal is the new normal. So the tilt depends on the height step per pixel, not on the
-// image's size or scale. Off the image (once) the normal is left as it is.
+// bump_map, as POV-Ray 3.7 computes it (measured on ramps in x and y, with the wrap at the
+// image's edge telling the neighbours apart): the heights (bump_size * the pixel's value) at
+// the point and at the pixels one down-left and one down-right of it make a triangle, the
+// neighbours one unit along -z' in a frame whose y' is the normal (in pattern space), x' is
+// normal x (pattern) y and z' = x' x y' (up on a plane facing -z); the triangle's normal is the
+// new normal. So the tilt follows the height step per pixel, not the image's size or scale.
+// Off the image (once) the normal is left as it is.
 Vec3 Normal::perturb_by_image(const Vec3& n, const PatternPoint& at, ThreadContext& ctx) const {
   if (!image || amount == 0) return n;
   double x, y;
@@ -118,11 +120,11 @@ Vec3 Normal::perturb_by_image(const Vec3& n, const PatternPoint& at, ThreadConte
   const Vec3 np = to_pattern_space(space, n, no_bump_scale);
   const double w = image->width(), h = image->height();
   auto wrap = [](double c, double size) { return c < 0 ? c + size : c >= size ? c - size : c; };
-  const double yu = wrap(y + 1, h);
+  const double yu = wrap(y - 1, h);
   const Vec3 p1(0, amount * image->value_at(x, y), 0);
-  const Vec3 p2(-1, amount * image->value_at(wrap(x - 1, w), yu), 1);
-  const Vec3 p3(1, amount * image->value_at(wrap(x + 1, w), yu), 1);
-  const Vec3 bump = (p3 - p2).cross(p1 - p2).normalized();
+  const Vec3 p2(-1, amount * image->value_at(wrap(x - 1, w), yu), -1);
+  const Vec3 p3(1, amount * image->value_at(wrap(x + 1, w), yu), -1);
+  const Vec3 bump = (p1 - p2).cross(p3 - p2).normalized();
   const Vec3 yp = np;
   Vec3 xp = yp.cross(Vec3(0, 1, 0));
   double len = xp.norm();

@@ -78,7 +78,10 @@ std::shared_ptr<const ImageMap> Evaluator::eval_image(const Block& b, ImageUse u
         throw_error(it.args[0]->loc, "interpolate must be 2 (bilinear), 3 (bicubic, done as bilinear) or 4 (normalized distance)");
       o.interpolate = static_cast<int>(m);
     } else if ((w == "use_color" || w == "use_colour" || w == "use_index") && use != ImageUse::ImageMap) {
-      o.use = w == "use_index" ? ImageMapOptions::Use::Index : ImageMapOptions::Use::Color;
+      // image_pattern takes use_index but reads the grey value anyway (measured on a palette
+      // PNG); bump_map uses the index.
+      const bool index = w == "use_index" && use == ImageUse::BumpMap;
+      o.use = index ? ImageMapOptions::Use::Index : ImageMapOptions::Use::Color;
     } else if (w == "use_alpha" && use == ImageUse::ImagePattern) {
       o.use = ImageMapOptions::Use::Alpha;
     } else if (w == "bump_size" && use == ImageUse::BumpMap) {
