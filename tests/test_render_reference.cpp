@@ -113,6 +113,8 @@ constexpr Gate kGates[] = {
     // shapes (46-)
     {"46_quadric", 0, 0},
     {"47_poly", 0, 0},
+    // image maps, bump maps, image patterns, uv mapping (60-63)
+    {"60_image_map", 0, 0}, {"61_bump_map", 3, 1398}, {"62_image_pattern", 5, 2426}, {"63_uv_mapping", 87, 8},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -221,6 +223,10 @@ TEST_CASE("render reference: 44_layered") { check_scene("44_layered"); }
 TEST_CASE("render reference: 45_texture_map") { check_scene("45_texture_map"); }
 TEST_CASE("render reference: 46_quadric") { check_scene("46_quadric"); }
 TEST_CASE("render reference: 47_poly") { check_scene("47_poly"); }
+TEST_CASE("render reference: 60_image_map") { check_scene("60_image_map"); }
+TEST_CASE("render reference: 61_bump_map") { check_scene("61_bump_map"); }
+TEST_CASE("render reference: 62_image_pattern") { check_scene("62_image_pattern"); }
+TEST_CASE("render reference: 63_uv_mapping") { check_scene("63_uv_mapping"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.

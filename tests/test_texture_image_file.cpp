@@ -213,14 +213,21 @@ TEST_CASE("image map: gamma, filter and transmit, use_index and use_alpha") {
   const ImageMap ft(f, t);
   CHECK(ft.lookup(Vec3(0.25, 0.5, 0)).filter == doctest::Approx(0.3));
   CHECK(ft.lookup(Vec3(0.25, 0.5, 0)).transmit == doctest::Approx(0.6));
-  // Values: grey over black where there is alpha; the index / 255; use_alpha: 1 - alpha.
+  // Values: a palette's alpha is not looked at; bump_map's use_index: the index itself.
   const ImageMap grey(f, {});
   CHECK(grey.value(Vec3(0.25, 0.5, 0)) == doctest::Approx(0.5));
-  CHECK(grey.value(Vec3(0.75, 0.5, 0)) == doctest::Approx(0.25));
+  CHECK(grey.value(Vec3(0.75, 0.5, 0)) == doctest::Approx(1));
   ImageMapOptions idx;
   idx.use = ImageMapOptions::Use::Index;
-  CHECK(ImageMap(f, idx).value(Vec3(0.75, 0.5, 0)) == doctest::Approx(1 / 255.0));
+  double x, y;
+  const ImageMap indexed(f, idx);
+  REQUIRE(indexed.image_coords(Vec3(0.75, 0.5, 0), x, y));
+  CHECK(indexed.value_at(x, y) == doctest::Approx(1));
+  // An alpha channel (no palette): grey over black; use_alpha: 1 - alpha.
+  f.index.clear();
+  f.palette_size = 0;
+  CHECK(ImageMap(f, {}).value(Vec3(0.75, 0.5, 0)) == doctest::Approx(0.25));
   ImageMapOptions al;
-  al.use = ImageMapOptions::Use::Alpha;
+  al.use = ImageMapOptions::Use::Alpha;  // (f has no palette now)
   CHECK(ImageMap(f, al).value(Vec3(0.75, 0.5, 0)) == doctest::Approx(0.75));
 }

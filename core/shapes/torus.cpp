@@ -83,11 +83,13 @@ class Torus final : public Shape {
 
   const char* name() const override { return "torus"; }
 
-  // POV-Ray's torus uv: u around the y axis from +x, v around the tube.
+  // POV-Ray's torus uv (measured on its renders of uv-mapped gradients): u around the y axis,
+  // 0.5 at +x and rising towards -z; v around the tube, 0 at its inner side and rising
+  // towards +y on the outer side (0.5 there).
   bool uv(const Vec3& p, int, double& u, double& v) const override {
     const double rho = std::sqrt(p.x() * p.x() + p.z() * p.z());
-    u = angle_around_y(p.x(), p.z());
-    v = angle_around_y(rho - R_, p.y());
+    u = 0.5 + std::atan2(-p.z(), p.x()) / (2 * kPi);
+    v = 0.5 + std::atan2(p.y(), rho - R_) / (2 * kPi);
     return true;
   }
 

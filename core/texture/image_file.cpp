@@ -123,6 +123,10 @@ void find_indices(ImageFileData& img, const std::vector<std::array<float, 4>>& p
 ImageFileData read_with_stb(const std::vector<unsigned char>& b) {
   const int len = static_cast<int>(b.size());
   int w = 0, h = 0, comp = 0;
+  // A PNG's size is checked from its header first: stb_image refuses a huge one only as an
+  // "unknown image type".
+  if (b.size() >= 24 && !std::memcmp(b.data(), "\x89PNG\r\n\x1a\n", 8) && !std::memcmp(&b[12], "IHDR", 4))
+    check_dimensions(be32(&b[16]), be32(&b[20]));
   if (!stbi_info_from_memory(b.data(), len, &w, &h, &comp))
     throw ImageFileError(std::string("not a readable image (") + stbi_failure_reason() + ")");
   check_dimensions(w, h);

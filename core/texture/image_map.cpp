@@ -86,10 +86,10 @@ bool ImageMap::image_coords(const Vec3& p, double& x, double& y) const {
     case 2:  // cylindrical: u around y, v = y
       u = angle_around_y(p.x(), p.z());
       break;
-    case 5: {  // torus of major radius 1: u around y, v around the tube from its outer side
-      const double r = std::sqrt(p.x() * p.x() + p.z() * p.z()) - 1;
+    case 5: {  // torus of major radius 1: u around y, v around the tube from its inner side
+      const double r = std::sqrt(p.x() * p.x() + p.z() * p.z()) - 1;  // (measured)
       u = angle_around_y(p.x(), p.z());
-      v = angle_around_y(r, p.y());
+      v = 0.5 + std::atan2(p.y(), r) / (2 * kPi);
       break;
     }
     default:
