@@ -19,6 +19,12 @@ RGB colors8(int col, int row) {
   return RGB(32 * col + 16, 32 * row + 16, (col + row) % 2 ? 208 : 48) / 255.0;
 }
 
+// The located message of a scene's error, without the quoted source line under it.
+std::string error_line(const std::string& text) {
+  const std::string e = error_of(text);
+  return e.substr(0, e.find('\n'));
+}
+
 }  // namespace
 
 TEST_CASE("parser images: image_map with and without the type keyword, modifiers") {
@@ -89,8 +95,8 @@ TEST_CASE("parser images: bump_map and image_pattern") {
   // use_alpha: the value is 1 - alpha, through the default grey map.
   CHECK(pigment_at(pigment_of(s, 1), Vec3(0.01, 0.5, 0)).rgb[0] == doctest::Approx(1));
   CHECK(pigment_at(pigment_of(s, 1), Vec3(0.99, 0.5, 0)).rgb[0] == doctest::Approx(0));
-  // use_index: index / 255 (index 3 at the top right pixel).
-  CHECK(pigment_at(pigment_of(s, 2), Vec3(0.9, 0.9, 0)).rgb[0] == doctest::Approx(3 / 255.0));
+  // use_index is taken and ignored, as POV-Ray does (measured): the grey of index 3, yellow.
+  CHECK(pigment_at(pigment_of(s, 2), Vec3(0.9, 0.9, 0)).rgb[0] == doctest::Approx(0.886));
   CHECK(prim(s, 3).texture->kind == Texture::Kind::Map);
   const Normal& p = *prim(s, 4).texture->normal;
   CHECK(p.kind == Normal::Kind::Pattern);
@@ -118,9 +124,11 @@ TEST_CASE("parser images: uv_mapping on a sphere, a box and a torus; a plane kee
   CHECK(u == doctest::Approx(0.375));
   CHECK(v == doctest::Approx(0.5));
   CHECK(prim(s, 1).texture->pigment->pattern.modifiers().uv_mapping);
+  // Torus: at -z u is 0.75 (0.5 at +x, rising towards -z); the top of the tube is v = 0.75
+  // (0 at its inner side, 0.5 at its outer side).
   REQUIRE(prim(s, 2).uv_at(Vec3(0, 0.25, -1), 0, u, v));
   CHECK(u == doctest::Approx(0.75));
-  CHECK(v == doctest::Approx(0.25));
+  CHECK(v == doctest::Approx(0.75));
   CHECK_FALSE(prim(s, 3).uv_at(Vec3(0, 0, 0), 0, u, v));
   // Through the pattern: the sphere's +z point reads gradient x at u = 0.25.
   ThreadContext ctx;
@@ -141,23 +149,23 @@ TEST_CASE("parser images: image files resolve like include files; errors at the 
   opt.include_paths.push_back("tests/reference/scenes/maps");
   Scene l = load_scene_string("plane { z, 0 pigment { image_map { png \"palette4.png\" } } }\n", "t.pov", opt);
   CHECK(pigment_of(l, 0).kind == Pigment::Kind::Image);
-  CHECK(error_of("plane { z, 0 pigment { image_map { png \"nope.png\" } } }") ==
+  CHECK(error_line("plane { z, 0 pigment { image_map { png \"nope.png\" } } }") ==
         "scene.pss:1:40: error: cannot find image file \"nope.png\"");
-  CHECK(error_of("plane { z, 0 pigment { image_map { tiff " + kColors + " } } }") ==
+  CHECK(error_line("plane { z, 0 pigment { image_map { tiff " + kColors + " } } }") ==
         "scene.pss:1:41: error: cannot read image file \"tests/reference/scenes/maps/colors8.png\": the 'tiff' image "
         "format is not supported (use png, jpeg, tga, gif, ppm, pgm, hdr or exr)");
-  CHECK(error_of("plane { z, 0 pigment { image_map { png } } }") ==
+  CHECK(error_line("plane { z, 0 pigment { image_map { png } } }") ==
         "scene.pss:1:40: error: expected the image file name (a string) in 'image_map', found '}'");
-  CHECK(error_of("plane { z, 0 pigment { image_map { " + kColors + " map_type 3 } } }") ==
-        "scene.pss:1:86: error: map_type must be 0 (planar), 1 (spherical), 2 (cylindrical) or 5 (torus)");
-  CHECK(error_of("plane { z, 0 pigment { image_map { " + kColors + " interpolate 1 } } }") ==
-        "scene.pss:1:89: error: interpolate must be 2 (bilinear), 3 (bicubic, done as bilinear) or 4 (normalized distance)");
-  CHECK(error_of("plane { z, 0 pigment { image_map { " + kColors + " gamma 0 } } }") ==
-        "scene.pss:1:83: error: the image gamma must be positive (or srgb)");
-  CHECK(error_of("plane { z, 0 pigment { image_map { " + kColors + " filter 1.5, 1 } } }") ==
-        "scene.pss:1:84: error: the palette index of 'filter' must be a whole number from 0");
-  CHECK(error_of("plane { z, 0 pigment { image_map { " + kColors + " use_index } } }").find(
-            "scene.pss:1:77: error: 'use_index' is not allowed in") == 0);
-  CHECK(error_of("plane { z, 0 normal { bump_map { " + kColors + " filter all 1 } } }").find(
-            "scene.pss:1:75: error: 'filter' is not allowed in") == 0);
+  CHECK(error_line("plane { z, 0 pigment { image_map { " + kColors + " map_type 3 } } }") ==
+        "scene.pss:1:87: error: map_type must be 0 (planar), 1 (spherical), 2 (cylindrical) or 5 (torus)");
+  CHECK(error_line("plane { z, 0 pigment { image_map { " + kColors + " interpolate 1 } } }") ==
+        "scene.pss:1:90: error: interpolate must be 2 (bilinear), 3 (bicubic, done as bilinear) or 4 (normalized distance)");
+  CHECK(error_line("plane { z, 0 pigment { image_map { " + kColors + " gamma 0 } } }") ==
+        "scene.pss:1:84: error: the image gamma must be positive (or srgb)");
+  CHECK(error_line("plane { z, 0 pigment { image_map { " + kColors + " filter 1.5, 1 } } }") ==
+        "scene.pss:1:85: error: the palette index of 'filter' must be a whole number from 0");
+  CHECK(error_line("plane { z, 0 pigment { image_map { " + kColors + " use_index } } }") ==
+        "scene.pss:1:78: error: 'use_index' is not allowed inside 'image_map'");
+  CHECK(error_line("plane { z, 0 normal { bump_map { " + kColors + " filter all 1 } } }") ==
+        "scene.pss:1:76: error: 'filter' is not allowed inside 'bump_map'");
 }

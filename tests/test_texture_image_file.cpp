@@ -35,6 +35,14 @@ std::string error_reading(const std::string& path, ImageFormat f = ImageFormat::
 // The 2x2 test picture: red, green / blue, white (rows top first).
 const unsigned char kQuad[] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
 
+// Appends one RGBA pixel (push_back: GCC 12 warns falsely on insert of a braced list).
+void add_pixel(ImageFileData& img, float r, float g, float b, float a = 1) {
+  img.rgba.push_back(r);
+  img.rgba.push_back(g);
+  img.rgba.push_back(b);
+  img.rgba.push_back(a);
+}
+
 void check_quad(const ImageFileData& img, float tolerance = 0) {
   REQUIRE(img.width == 2);
   REQUIRE(img.height == 2);
@@ -133,7 +141,7 @@ TEST_CASE("image map: planar pixels, as POV-Ray picks them") {
   // the boundaries (x = 0.5 picks the right column, y = 0.5 the top row).
   ImageFileData f;
   f.width = f.height = 2;
-  for (int i = 0; i < 4; ++i) f.rgba.insert(f.rgba.end(), {kQuad[3 * i] / 255.f, kQuad[3 * i + 1] / 255.f, kQuad[3 * i + 2] / 255.f, 1.f});
+  for (int i = 0; i < 4; ++i) add_pixel(f, kQuad[3 * i] / 255.f, kQuad[3 * i + 1] / 255.f, kQuad[3 * i + 2] / 255.f);
   const ImageMap m(f, {});
   CHECK(m.lookup(Vec3(0.25, 0.75, 0)).rgb.isApprox(RGB(1, 0, 0)));
   CHECK(m.lookup(Vec3(0.75, 0.75, 5)).rgb.isApprox(RGB(0, 1, 0)));
@@ -155,7 +163,7 @@ TEST_CASE("image map: planar pixels, as POV-Ray picks them") {
   CHECK(b.lookup(Vec3(0.0, 0.75, 0)).rgb.isApprox(RGB(0.5, 0.5, 0)));  // wraps to the other side
   ImageFileData g;
   g.width = g.height = 2;
-  for (float v : {16.f, 48.f, 16.f, 48.f}) g.rgba.insert(g.rgba.end(), {v, v, v, 1.f});
+  for (float v : {16.f, 48.f, 16.f, 48.f}) add_pixel(g, v, v, v);
   ImageMapOptions nd;
   nd.interpolate = 4;
   const ImageMap n(g, nd);
@@ -166,7 +174,7 @@ TEST_CASE("image map: spherical and cylindrical projections") {
   ImageFileData f;
   f.width = 4;
   f.height = 2;
-  for (int i = 0; i < 8; ++i) f.rgba.insert(f.rgba.end(), {float(i), 0.f, 0.f, 1.f});
+  for (int i = 0; i < 8; ++i) add_pixel(f, float(i), 0, 0);
   ImageMapOptions sph;
   sph.map_type = 1;
   const ImageMap s(f, sph);
@@ -230,4 +238,16 @@ TEST_CASE("image map: gamma, filter and transmit, use_index and use_alpha") {
   ImageMapOptions al;
   al.use = ImageMapOptions::Use::Alpha;  // (f has no palette now)
   CHECK(ImageMap(f, al).value(Vec3(0.75, 0.5, 0)) == doctest::Approx(0.75));
+}
+
+TEST_CASE("image files: a GIF's palette indices (POV-Ray renders quad.gif with transmit 2, 0.5 the same)") {
+  const ImageFileData g = read_image_file(test::source_path("tests/reference/scenes/maps/quad.gif"), ImageFormat::Gif);
+  REQUIRE(g.width == 2);
+  REQUIRE(g.palette_size == 4);
+  CHECK(g.index == std::vector<uint16_t>{3, 2, 1, 0});
+  CHECK(g.rgba[0] == 1.f);  // index 3: white
+  CHECK(g.rgba[4 * 1 + 2] == 1.f);  // index 2: blue
+  ImageMapOptions o;
+  o.transmit[2] = 0.5;
+  CHECK(ImageMap(g, o).lookup(Vec3(0.75, 0.75, 0)).transmit == doctest::Approx(0.5));
 }

@@ -23,6 +23,85 @@ const char* use_name(ImageUse use) {
   return "image";
 }
 
+// What an image block says besides the file name.
+struct ImageBlock {
+  ImageFormat format = ImageFormat::Unknown;
+  ImageMapOptions options;
+  bool gamma_given = false, premultiplied_given = false, premultiplied = false;
+  ImageGamma gamma;  // when gamma_given
+};
+
+double number_arg(Evaluator& ev, const Item& it, size_t i) {
+  return Evaluator::require_finite(ev.eval_float(*it.args[i]), it.args[i]->loc, "'" + it.word + "'");
+}
+
+// The file's own keywords: the type, gamma, premultiplied. False for any other item.
+bool file_keyword(Evaluator& ev, const Item& it, ImageBlock& out) {
+  const std::string& w = it.word;
+  ImageFormat f;
+  if (it.kind == ItemKind::Keyword && it.args.empty() && image_format_keyword(w, f)) {
+    out.format = f;
+  } else if (w == "gamma") {
+    out.gamma_given = true;
+    if (it.args[0]->kind == ExprKind::Ident && it.args[0]->text == "srgb") {
+      out.gamma.kind = ImageGamma::Kind::Srgb;
+    } else {
+      const double g = number_arg(ev, it, 0);
+      if (!(g > 0)) throw_error(it.args[0]->loc, "the image gamma must be positive (or srgb)");
+      out.gamma.kind = ImageGamma::Kind::Power;
+      out.gamma.gamma = g;
+    }
+  } else if (w == "premultiplied") {
+    out.premultiplied_given = true;
+    out.premultiplied = number_arg(ev, it, 0) != 0;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// map_type, once, interpolate, and the keywords of one use (the grammar's kImage table).
+// False for a keyword this use does not take.
+bool map_keyword(Evaluator& ev, const Item& it, ImageUse use, ImageMapOptions& o, double* bump_size) {
+  const std::string& w = it.word;
+  if (w == "map_type") {
+    const double m = number_arg(ev, it, 0);
+    if (m != 0 && m != 1 && m != 2 && m != 5)
+      throw_error(it.args[0]->loc, "map_type must be 0 (planar), 1 (spherical), 2 (cylindrical) or 5 (torus)");
+    o.map_type = static_cast<int>(m);
+  } else if (w == "once") {
+    o.once = true;
+  } else if (w == "interpolate") {
+    const double m = number_arg(ev, it, 0);
+    if (m != 0 && m != 2 && m != 3 && m != 4)
+      throw_error(it.args[0]->loc, "interpolate must be 2 (bilinear), 3 (bicubic, done as bilinear) or 4 (normalized distance)");
+    o.interpolate = static_cast<int>(m);
+  } else if ((w == "use_color" || w == "use_colour" || w == "use_index") && use != ImageUse::ImageMap) {
+    // image_pattern takes use_index but reads the grey value anyway (measured on a palette
+    // PNG); bump_map uses the index.
+    const bool index = w == "use_index" && use == ImageUse::BumpMap;
+    o.use = index ? ImageMapOptions::Use::Index : ImageMapOptions::Use::Color;
+  } else if (w == "use_alpha" && use == ImageUse::ImagePattern) {
+    o.use = ImageMapOptions::Use::Alpha;
+  } else if (w == "bump_size" && use == ImageUse::BumpMap) {
+    *bump_size = number_arg(ev, it, 0);
+  } else if ((w == "filter" || w == "transmit") && use == ImageUse::ImageMap) {
+    const double amount = number_arg(ev, it, it.has_arg ? 1 : 0);
+    if (!it.has_arg) {
+      (w == "filter" ? o.filter_all : o.transmit_all) = amount;
+      if (w == "transmit") o.transmit_all_given = true;
+      return true;
+    }
+    const double index = number_arg(ev, it, 0);
+    if (index < 0 || index > 65535 || index != static_cast<int>(index))
+      throw_error(it.args[0]->loc, "the palette index of '" + w + "' must be a whole number from 0");
+    (w == "filter" ? o.filter : o.transmit)[static_cast<int>(index)] = amount;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // premultiplied b: the file's alpha is associated (b) or straight (!b), whatever its format's
 // rule (PNG, TGA straight; EXR associated). The data is kept straight.
 void apply_premultiplied(ImageFileData& img, bool premultiplied, bool exr) {
@@ -34,114 +113,64 @@ void apply_premultiplied(ImageFileData& img, bool premultiplied, bool exr) {
   }
 }
 
+// Bump maps and image patterns read the stored values as they are unless told; an image_map
+// decodes the file's encoding to the scene's working gamma in a 3.7 scene.
+ImageGamma decide_gamma(const ImageBlock& blk, ImageUse use, const ImageFileData& data, double version,
+                        double working_gamma) {
+  ImageGamma g;
+  g.working_gamma = working_gamma;
+  if (blk.gamma_given) {
+    g.kind = blk.gamma.kind;
+    g.gamma = blk.gamma.gamma;
+    if (use != ImageUse::ImageMap) g.working_gamma = 1;
+  } else if (use != ImageUse::ImageMap || version < 3.7) {
+    g.kind = ImageGamma::Kind::None;
+  } else if (data.linear) {
+    g.kind = ImageGamma::Kind::Linear;
+  } else if (data.file_gamma > 0) {
+    g.kind = ImageGamma::Kind::Power;
+    g.gamma = data.file_gamma;
+  } else {
+    g.kind = ImageGamma::Kind::Srgb;
+  }
+  return g;
+}
+
 }  // namespace
 
 std::shared_ptr<const ImageMap> Evaluator::eval_image(const Block& b, ImageUse use, double* bump_size) {
-  const std::string owner = use_name(use);
-  ImageFormat format = ImageFormat::Unknown;
-  ImageMapOptions o;
-  bool gamma_given = false, premultiplied_given = false, premultiplied = false;
-  ImageGamma explicit_gamma;
+  ImageBlock blk;
   const Expr& name_expr = *b.positional.at(0);
   const std::string name = eval_string(name_expr);
-  auto number = [&](const Item& it, size_t i) {
-    return require_finite(eval_float(*it.args[i]), it.args[i]->loc, "'" + it.word + "'");
-  };
   walk(b.items, [&](const Item& it) {
-    const std::string& w = it.word;
-    ImageFormat f;
-    if (it.kind == ItemKind::Keyword && it.args.empty() && image_format_keyword(w, f)) {
-      format = f;
-    } else if (w == "gamma") {
-      gamma_given = true;
-      if (it.args[0]->kind == ExprKind::Ident && it.args[0]->text == "srgb") {
-        explicit_gamma.kind = ImageGamma::Kind::Srgb;
-      } else {
-        const double g = number(it, 0);
-        if (!(g > 0)) throw_error(it.args[0]->loc, "the image gamma must be positive (or srgb)");
-        explicit_gamma.kind = ImageGamma::Kind::Power;
-        explicit_gamma.gamma = g;
-      }
-    } else if (w == "premultiplied") {
-      premultiplied_given = true;
-      premultiplied = number(it, 0) != 0;
-    } else if (w == "map_type") {
-      const double m = number(it, 0);
-      if (m != 0 && m != 1 && m != 2 && m != 5)
-        throw_error(it.args[0]->loc, "map_type must be 0 (planar), 1 (spherical), 2 (cylindrical) or 5 (torus)");
-      o.map_type = static_cast<int>(m);
-    } else if (w == "once") {
-      o.once = true;
-    } else if (w == "interpolate") {
-      const double m = number(it, 0);
-      if (m != 0 && m != 2 && m != 3 && m != 4)
-        throw_error(it.args[0]->loc, "interpolate must be 2 (bilinear), 3 (bicubic, done as bilinear) or 4 (normalized distance)");
-      o.interpolate = static_cast<int>(m);
-    } else if ((w == "use_color" || w == "use_colour" || w == "use_index") && use != ImageUse::ImageMap) {
-      // image_pattern takes use_index but reads the grey value anyway (measured on a palette
-      // PNG); bump_map uses the index.
-      const bool index = w == "use_index" && use == ImageUse::BumpMap;
-      o.use = index ? ImageMapOptions::Use::Index : ImageMapOptions::Use::Color;
-    } else if (w == "use_alpha" && use == ImageUse::ImagePattern) {
-      o.use = ImageMapOptions::Use::Alpha;
-    } else if (w == "bump_size" && use == ImageUse::BumpMap) {
-      *bump_size = number(it, 0);
-    } else if ((w == "filter" || w == "transmit") && use == ImageUse::ImageMap) {
-      const double amount = number(it, it.has_arg ? 1 : 0);
-      if (!it.has_arg) {
-        (w == "filter" ? o.filter_all : o.transmit_all) = amount;
-        if (w == "transmit") o.transmit_all_given = true;
-      } else {
-        const double index = number(it, 0);
-        if (index < 0 || index > 65535 || index != static_cast<int>(index))
-          throw_error(it.args[0]->loc, "the palette index of '" + w + "' must be a whole number from 0");
-        (w == "filter" ? o.filter : o.transmit)[static_cast<int>(index)] = amount;
-      }
-    } else {
-      not_allowed(it, owner);
-    }
+    if (!file_keyword(*this, it, blk) && !map_keyword(*this, it, use, blk.options, bump_size))
+      not_allowed(it, use_name(use));
   });
-  if (format == ImageFormat::Unknown) format = image_format_of_name(name);
+  if (blk.format == ImageFormat::Unknown) blk.format = image_format_of_name(name);
 
   // Found like an include file, from the folder of the file that names it.
   const std::filesystem::path folder = std::filesystem::path(name_expr.loc.file_name()).parent_path();
   const FileLookup found = find_file(name, folder.empty() ? std::string(".") : folder.string(), "image file");
   if (found.path.empty()) throw_error(name_expr.loc, found.error);
-  std::shared_ptr<const ImageFileData>& cached = image_files_[found.path + '\n' + image_format_name(format)];
+  std::shared_ptr<const ImageFileData>& cached = image_files_[found.path + '\n' + image_format_name(blk.format)];
   if (!cached) {
     try {
-      cached = std::make_shared<ImageFileData>(read_image_file(found.path, format));
+      cached = std::make_shared<ImageFileData>(read_image_file(found.path, blk.format));
     } catch (const ImageFileError& e) {
       throw_error(name_expr.loc, "cannot read image file \"" + name + "\": " + e.what());
     }
   }
   const ImageFileData* data = cached.get();
   ImageFileData adjusted;
-  if (premultiplied_given && data->has_alpha) {
+  if (blk.premultiplied_given && data->has_alpha) {
     adjusted = *data;
-    apply_premultiplied(adjusted, premultiplied, format == ImageFormat::Exr || data->linear);
+    apply_premultiplied(adjusted, blk.premultiplied, blk.format == ImageFormat::Exr || data->linear);
     data = &adjusted;
   }
-
-  // Gamma: bump maps and image patterns read the stored values as they are unless told; an
-  // image_map decodes the file's encoding to the scene's working gamma in a 3.7 scene.
   const double version = version_set_ ? version_ : 3.62;
-  o.gamma.working_gamma = assumed_gamma_given_ ? desc_.globals.assumed_gamma : 1.0;
-  if (gamma_given) {
-    o.gamma.kind = explicit_gamma.kind;
-    o.gamma.gamma = explicit_gamma.gamma;
-    if (use != ImageUse::ImageMap) o.gamma.working_gamma = 1;
-  } else if (use != ImageUse::ImageMap || version < 3.7) {
-    o.gamma.kind = ImageGamma::Kind::None;
-  } else if (data->linear) {
-    o.gamma.kind = ImageGamma::Kind::Linear;
-  } else if (data->file_gamma > 0) {
-    o.gamma.kind = ImageGamma::Kind::Power;
-    o.gamma.gamma = data->file_gamma;
-  } else {
-    o.gamma.kind = ImageGamma::Kind::Srgb;
-  }
-  return std::make_shared<ImageMap>(*data, o);
+  const double working = assumed_gamma_given_ ? desc_.globals.assumed_gamma : 1.0;
+  blk.options.gamma = decide_gamma(blk, use, *data, version, working);
+  return std::make_shared<ImageMap>(*data, blk.options);
 }
 
 }  // namespace pss

@@ -71,9 +71,43 @@ def gray_levels():
     write_png("gray_levels.png", 4, 1, 0, [[0, 64, 128, 255]])
 
 
+def write_gif(name, width, height, palette, indices):
+    """A GIF87a with a 4-entry global colour table; LZW codes of 3 bits, a clear code before
+    every two pixels so that the code width never grows."""
+    bits, nbits, out = 0, 0, bytearray()
+
+    def put(code):
+        nonlocal bits, nbits
+        bits |= code << nbits
+        nbits += 3
+        while nbits >= 8:
+            out.append(bits & 255)
+            bits >>= 8
+            nbits -= 8
+
+    for i, index in enumerate(indices):
+        if i % 2 == 0:
+            put(4)  # clear
+        put(index)
+    put(5)  # end of information
+    if nbits:
+        out.append(bits & 255)
+    data = b"".join(bytes([len(out[i:i + 255])]) + bytes(out[i:i + 255]) for i in range(0, len(out), 255))
+    gif = b"GIF87a" + struct.pack("<HHBBB", width, height, 0x81, 0, 0) + bytes(c for rgb in palette for c in rgb)
+    gif += b"," + struct.pack("<HHHHB", 0, 0, width, height, 0) + b"\x02" + data + b"\x00;"
+    with open(os.path.join(HERE, name), "wb") as f:
+        f.write(gif)
+
+
+def quad_gif():
+    # 2x2 paletted GIF: indices 3, 2 / 1, 0 of red, green, blue, white.
+    write_gif("quad.gif", 2, 2, [(255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 255)], [3, 2, 1, 0])
+
+
 if __name__ == "__main__":
     colors8()
     height16()
     palette4()
     alpha8()
     gray_levels()
+    quad_gif()
