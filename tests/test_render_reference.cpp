@@ -115,6 +115,8 @@ constexpr Gate kGates[] = {
     {"47_poly", 0, 0},
     {"49_clipped", 0, 0},
     {"48_functions", 0, 0},
+    // image maps, bump maps, image patterns, uv mapping (50-53)
+    {"50_image_map", 0, 0}, {"51_bump_map", 3, 1398}, {"52_image_pattern", 5, 2426}, {"53_uv_mapping", 87, 8},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -225,6 +227,10 @@ TEST_CASE("render reference: 46_quadric") { check_scene("46_quadric"); }
 TEST_CASE("render reference: 47_poly") { check_scene("47_poly"); }
 TEST_CASE("render reference: 49_clipped") { check_scene("49_clipped"); }
 TEST_CASE("render reference: 48_functions") { check_scene("48_functions"); }
+TEST_CASE("render reference: 50_image_map") { check_scene("50_image_map"); }
+TEST_CASE("render reference: 51_bump_map") { check_scene("51_bump_map"); }
+TEST_CASE("render reference: 52_image_pattern") { check_scene("52_image_pattern"); }
+TEST_CASE("render reference: 53_uv_mapping") { check_scene("53_uv_mapping"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.
