@@ -71,7 +71,7 @@ endfunction()
 
 # core holds the texture system (core/texture/, patterns in core/texture/patterns/): the
 # integrator evaluates it.
-pssray_library(pssray_core "core/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp")
+pssray_library(pssray_core "core/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp;core/atmosphere/*.cpp;core/cameras/*.cpp")
 target_link_libraries(pssray_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
 pssray_library(pssray_shapes "core/shapes/*.cpp")

@@ -1,11 +1,19 @@
 #include "core/camera.h"
 
+#include "core/cameras/registry.h"
+
 namespace pss {
 
+bool Camera::make_ray(double x0, double y0, Ray& out) const {
+  if (!camera_type(type).project(*this, x0, y0, out)) return false;
+  out.dir.normalize();
+  return true;
+}
+
 Ray Camera::ray(double x0, double y0) const {
-  if (type == Type::Orthographic)
-    return {location + x0 * right + y0 * up, direction.normalized()};
-  return {location, (direction + x0 * right + y0 * up).normalized()};
+  Ray r{location, direction};
+  make_ray(x0, y0, r);
+  return r;
 }
 
 }  // namespace pss

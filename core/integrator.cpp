@@ -38,14 +38,28 @@ RGB Integrator::trace(const Ray& ray, int level, double weight, InteriorStack& s
   const GlobalSettings& g = scene_.globals;
   if (level > g.max_trace_level || weight < g.adc_bailout) return RGB::Zero();
   const Hit hit = bvh_.closest(ray, kMinHitDistance, kInfinity, ctx);
-  if (!hit.found()) return scene_.background.rgb;
+  if (!hit.found()) {
+    const RGB c = scene_.sky ? sky(ray, ctx) : scene_.background.rgb;
+    return scene_.fogs.empty() ? c : fogged(ray, kFogMissDistance, stack, c);
+  }
   if (first_hit) {
     first_hit->depth = hit.t;
     Vec3 n = hit.crossing.normal.normalized();
     if (n.dot(ray.dir) > 0) n = -n;
     first_hit->normal = n;
   }
-  return shade(ray, hit, {level, weight}, stack, ctx);
+  const RGB c = shade(ray, hit, {level, weight}, stack, ctx);
+  return scene_.fogs.empty() ? c : fogged(ray, hit.t, stack, c);
+}
+
+RGB Integrator::sky(const Ray& ray, RenderContext& ctx) const {
+  return scene_.sky->color(ray.dir.normalized(), scene_.background.rgb, ctx);
+}
+
+RGB Integrator::fogged(const Ray& ray, double length, const InteriorStack& stack, const RGB& color) const {
+  for (const Medium& m : stack)
+    if (!m.hollow) return color;
+  return apply_fogs(scene_.fogs, ray, length, color);
 }
 
 Integrator::Interface Integrator::interface_at(const Primitive& prim, const InteriorStack& stack) const {
@@ -193,7 +207,7 @@ RGB Integrator::transmit(const SurfacePoint& s, const Vec3& n, const RGB& pass, 
     left = stack[f.medium];
     stack.erase(stack.begin() + std::ptrdiff_t(f.medium));
   } else {
-    stack.push_back({medium_key(prim), prim.interior ? prim.interior->ior : 1.0});
+    stack.push_back({medium_key(prim), prim.interior ? prim.interior->ior : 1.0, prim.hollow});
   }
   ++ctx.stats.refracted_rays;
   RGB c;

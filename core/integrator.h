@@ -47,6 +47,7 @@ class Integrator {
   struct Medium {
     const void* key;
     double ior;
+    bool hollow;  // fog reaches a ray only outside every non-hollow object (POV-Ray)
   };
   using InteriorStack = std::vector<Medium>;
   // The iors on both sides of a surface for a ray crossing it, and the stack beyond it.
@@ -62,6 +63,10 @@ class Integrator {
 
   RGB trace(const Ray& ray, int level, double weight, InteriorStack& stack, RenderContext& ctx,
             TraceResult* first_hit) const;
+  // What a ray that meets nothing sees: the sky sphere over the background, or the background.
+  RGB sky(const Ray& ray, RenderContext& ctx) const;
+  // The fogs between the ray's start and `length` along it, over `color`.
+  RGB fogged(const Ray& ray, double length, const InteriorStack& stack, const RGB& color) const;
   RGB shade(const Ray& ray, const Hit& hit, const Depth& depth, InteriorStack& stack,
             RenderContext& ctx) const;
   // A texture's full shading at the point: maps and lists shade each entry and blend.

@@ -1,4 +1,5 @@
-// Light sources, POV-Ray's model: point lights with optional fading and area-light shadows.
+// Light sources, POV-Ray's model: point lights, spotlights and cylinder lights, parallel
+// lights, optional fading and area-light shadows.
 #pragma once
 
 #include "core/math.h"
@@ -6,19 +7,39 @@
 namespace pss {
 
 struct Light {
+  enum class Kind { Point, Spot, Cylinder };
+  Kind kind = Kind::Point;
   Vec3 position = Vec3::Zero();
   RGB color = RGB::Ones();
   double fade_distance = 0;  // fading applies when fade_power > 0 and fade_distance != 0
   double fade_power = 0;
   bool shadowless = false;
+  // Spotlight and cylinder: the beam's axis runs from position to point_at. Spotlight:
+  // radius and falloff are half-angles in degrees (full light inside radius, none past
+  // falloff); cylinder: they are distances from the axis. tightness: cos(angle)^tightness
+  // (spotlight), (1 - d / falloff)^tightness (cylinder).
+  Vec3 point_at = Vec3::UnitZ();
+  double radius = 30, falloff = 45, tightness = 0;
+  // parallel: every ray from the light runs along position -> point_at, as from a plane
+  // through position (POV-Ray: points on its far side are lit but take no shadow).
+  bool parallel = false;
   // Area light: a grid of size1 x size2 points spanning axis1 x axis2 around position;
   // only shadow visibility is sampled (POV-Ray semantics). size1 = size2 = 1: point light.
   Vec3 axis1 = Vec3::Zero(), axis2 = Vec3::Zero();
   int size1 = 1, size2 = 1;
 
+  // Derived by prepare() once the light is in world space.
+  Vec3 axis = Vec3::UnitZ();            // unit, position -> point_at
+  double cos_radius = 0, cos_falloff = 0;  // spotlight
+
+  void prepare();
   bool is_area() const { return size1 > 1 || size2 > 1; }
+  bool directed() const { return kind != Kind::Point || parallel; }
   // Attenuation at distance d from the light (POV-Ray: 2 / (1 + (d/fd)^fp)).
   double attenuation(double d) const;
+  // The share of the light a spotlight's cone or a cylinder's beam gives point p (1 for a
+  // point light).
+  double beam(const Vec3& p) const;
   Vec3 grid_point(int u, int v) const;
 };
 

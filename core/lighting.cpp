@@ -42,18 +42,33 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
   for (size_t li = 0; li < scene_.lights.size(); ++li) {
     const Light& light = scene_.lights[li];
     Vec3 to_light = light.position - s.p;
-    const double dist = to_light.norm();
+    const double dist = to_light.norm();  // fading uses it for parallel lights too (POV-Ray)
     if (dist <= 0) continue;
     to_light /= dist;
+    Vec3 shadow_target = light.position;
+    bool shadowed = !light.shadowless;
+    if (light.parallel) {
+      // From the nearest point of the plane through the light, across the light's axis;
+      // a point behind that plane is lit but takes no shadow.
+      const double depth = (s.p - light.position).dot(light.axis);
+      to_light = -light.axis;
+      shadow_target = s.p - depth * light.axis;
+      shadowed = shadowed && depth > 0;
+    }
     const double n_dot_l = n.dot(to_light);
     // A light behind the surface lights it only through a backside diffuse value.
     const bool back = n_dot_l < kEpsilon;
     if (back && f.diffuse_back == 0) continue;
     RGB lc = light.color * light.attenuation(dist);
-    if (!light.shadowless) {
+    if (light.kind != Light::Kind::Point) {
+      const double beam = light.beam(s.p);
+      if (beam <= 0) continue;  // outside the cone: no shadow ray either (POV-Ray)
+      lc *= beam;
+    }
+    if (shadowed) {
       ++ctx.stats.shadow_rays;
-      lc *= light.is_area() ? area_light_visibility(*s.crossing, s.p, light, ctx)
-                            : light_visibility(*s.crossing, s.p, light.position, ctx);
+      lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, ctx)
+                                               : light_visibility(*s.crossing, s.p, shadow_target, ctx);
     }
     if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
     const double diffuse = (back ? f.diffuse_back : f.diffuse) * diffuse_scale(f);

@@ -1,10 +1,13 @@
 #include "core/render.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <unistd.h>
 
+#include "core/cameras/focal_blur.h"
 #include "core/integrator.h"
 #include "core/parallel.h"
 #include "core/scene_bvh.h"
@@ -158,8 +161,22 @@ class TilePasses {
  private:
   TraceResult sample(double px, double py, RenderContext& ctx) const {
     const double x0 = px / img_.width - 0.5, y0 = 0.5 - py / img_.height;
-    return integrator_.trace_camera_ray(scene_.camera.ray(x0, y0), ctx);
+    const Camera& cam = scene_.camera;
+    if (cam.focal_blur()) return blurred_sample(px, py, x0, y0, ctx);
+    Ray ray;
+    if (!cam.make_ray(x0, y0, ray)) return {};  // outside the projection: black, as POV-Ray
+    if (cam.normal) perturb_camera_ray(ray, x0, y0, ctx);
+    return integrator_.trace_camera_ray(ray, ctx);
   }
+
+  // POV-Ray perturbs a camera ray's direction by the camera normal's pattern at <x0, y0, 0>.
+  void perturb_camera_ray(Ray& ray, double x0, double y0, RenderContext& ctx) const {
+    PatternPoint at;
+    at.p = Vec3(x0, y0, 0);
+    ray.dir = scene_.camera.normal->perturb(ray.dir, at, ctx).normalized();
+  }
+
+  TraceResult blurred_sample(double px, double py, double x0, double y0, RenderContext& ctx) const;
 
   // Cancellation is polled once per tile row: a row is short enough to stop within a
   // fraction of a second, and a relaxed load per row costs nothing.
@@ -200,6 +217,39 @@ class TilePasses {
   ProgressLine progress_;
   std::atomic<bool> stopped_{false};
 };
+
+// Focal blur: batches of lens samples until POV-Ray's confidence test passes (the variance of
+// the mean below the threshold in every channel) or blur_samples are taken.
+TraceResult TilePasses::blurred_sample(double px, double py, double x0, double y0, RenderContext& ctx) const {
+  const Camera& cam = scene_.camera;
+  const int most = cam.blur_samples;
+  const int least = std::min(most, cam.blur_samples_min > 0 ? cam.blur_samples_min : most < 7 ? 4 : 7);
+  // Sub-pixel positions of 1/16 pixel tell supersamples apart (integers: exact in double).
+  const auto hx = uint32_t(int64_t(std::floor(px * 16))), hy = uint32_t(int64_t(std::floor(py * 16)));
+  TraceResult first;
+  RGB sum = RGB::Zero(), sum_sq = RGB::Zero();
+  int n = 0;
+  while (n < most) {
+    const LensSample s = lens_sample(hx, hy, n, most);
+    Ray ray;
+    RGB c = RGB::Zero();
+    if (cam.make_ray(x0 + s.dx / img_.width, y0 - s.dy / img_.height, ray)) {
+      if (cam.normal) perturb_camera_ray(ray, x0, y0, ctx);
+      const TraceResult r = integrator_.trace_camera_ray(through_lens(cam, ray, s.u, s.v), ctx);
+      if (n == 0) first = r;
+      c = r.color.min(1.0).max(0.0);  // POV-Ray clips each sample before averaging
+    }
+    sum += c;
+    sum_sq += c * c;
+    ++n;
+    if (n < least || n % 4 != 0) continue;
+    const RGB mean = sum / n;
+    const RGB var_of_mean = (sum_sq / n - mean * mean) / n;
+    if ((var_of_mean < blur_threshold(cam, n)).all()) break;
+  }
+  first.color = sum / n;
+  return first;
+}
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/atmosphere/fog.h"
+#include "core/atmosphere/sky_sphere.h"
 #include "core/camera.h"
 #include "core/light.h"
 #include "core/object.h"
@@ -26,6 +28,8 @@ struct Scene {
   Camera camera;
   std::vector<Light> lights;
   Color background;  // black unless a background statement says otherwise
+  std::shared_ptr<const SkySphere> sky;  // null: none (rays that miss see the background)
+  std::vector<Fog> fogs;
   GlobalSettings globals;
   std::vector<std::unique_ptr<Object>> objects;  // top-level objects
   std::vector<std::string> warnings;             // parse warnings, already formatted

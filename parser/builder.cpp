@@ -93,9 +93,14 @@ class Builder {
       case ObjectDesc::Kind::Light: {
         Light l = d.light;
         l.position = world.point(l.position);
+        l.point_at = world.point(l.point_at);
         l.axis1 = world.vector(l.axis1);
         l.axis2 = world.vector(l.axis2);
+        l.prepare();
         scene_.lights.push_back(l);
+        // looks_like: the shape is placed at the light's position, then moves with the light.
+        for (const auto& c : d.children)
+          build(*c, Transform::translate(d.light.position).then(world), mine, out);
         return;
       }
       case ObjectDesc::Kind::Shape: {
@@ -150,6 +155,8 @@ Scene build_scene(SceneDesc desc, const FileFinder& find_file) {
   Scene scene;
   scene.camera = desc.camera;
   scene.background = desc.background;
+  scene.sky = desc.sky;
+  scene.fogs = std::move(desc.fogs);
   scene.globals = desc.globals;
   scene.warnings = std::move(desc.warnings);
   Builder b(scene, find_file);

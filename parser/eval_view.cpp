@@ -2,62 +2,143 @@
 #include <cmath>
 #include <optional>
 
+#include "core/cameras/registry.h"
 #include "parser/evaluator.h"
 #include "parser/grammar.h"
 
 namespace pss {
 
-// camera -> '{' { perspective | orthographic | location v | look_at v | angle f | right v
-//                 | up v | sky v | direction v | transform } '}'
+// What a camera body says, before POV-Ray's fixed order resolves it.
+struct Evaluator::CameraItems {
+  std::optional<Vec3> right, direction, up, sky, location, look_at;
+  std::optional<double> angle, v_angle;
+  FileLoc angle_loc, look_at_loc;
+};
+
+// camera -> '{' [Name { transform }] | { projection | location v | look_at v | angle f [, f]
+//                 | right v | up v | sky v | direction v | aperture f | focal_point v
+//                 | blur_samples [n,] n | confidence f | variance f | normal { } | transform } '}'
 // POV-Ray 3.5+ applies the items in a fixed order whatever the order written: right,
-// direction, angle, up, sky, location, look_at, then the transforms in the order written.
+// direction, angle, up, sky, location, look_at, then the transforms in the order written. A
+// declared camera takes only transforms (POV-Ray: the rest is resolved already).
 Camera Evaluator::eval_camera(const Block& b) {
   Camera c;
-  std::optional<Vec3> right, direction, up, sky, location, look_at;
-  std::optional<double> angle;
-  FileLoc angle_loc, look_at_loc;
+  CameraItems items;
   std::vector<Transform> xfs;
+  bool first = true, from_name = false;
   auto fin = [&](const Item& it, const char* what) {
     return require_finite(eval_vec3(*it.args[0]), it.args[0]->loc, what);
   };
   walk(b.items, [&](const Item& it) {
+    const bool was_first = first;
+    first = false;
     const std::string& w = it.word;
-    if (w == "perspective") c.type = Camera::Type::Perspective;
-    else if (w == "orthographic") c.type = Camera::Type::Orthographic;
-    else if (w == "location") location = fin(it, "camera location");
+    if (it.kind == ItemKind::Expr) {
+      const Value v = eval(*it.args[0]);
+      if (!was_first || v.kind != ValueKind::Camera) not_allowed(it, "camera");
+      c = *v.camera;
+      from_name = true;
+      return;
+    }
+    if (is_transform_keyword(w)) return xfs.push_back(eval_transform(it));
+    if (from_name) throw_error(it.loc, "'" + w + "' cannot follow a declared camera (only transforms can)");
+    if (const CameraType* t = find_camera_type(w)) {
+      if (t->takes_number) {
+        const double n = eval_float(*it.args[0]);
+        t = find_camera_type(w, static_cast<int>(n));
+        if (!t || n != std::floor(n)) throw_error(it.args[0]->loc, "camera '" + w + "' takes a type of 1, 2, 3 or 4");
+      }
+      c.type = t->type;
+    } else if (w == "location") items.location = fin(it, "camera location");
     else if (w == "look_at") {
-      look_at = fin(it, "camera look_at");
-      look_at_loc = it.loc;
+      items.look_at = fin(it, "camera look_at");
+      items.look_at_loc = it.loc;
     } else if (w == "angle") {
-      angle = require_finite(eval_float(*it.args[0]), it.args[0]->loc, "camera angle");
-      angle_loc = it.args[0]->loc;
-    } else if (w == "right") right = fin(it, "camera right");
-    else if (w == "up") up = fin(it, "camera up");
-    else if (w == "sky") sky = fin(it, "camera sky");
-    else if (w == "direction") direction = fin(it, "camera direction");
-    else if (is_transform_keyword(w)) xfs.push_back(eval_transform(it));
-    else not_allowed(it, "camera");
+      if (it.args.empty()) throw_error(it.loc, "expected a number after 'angle'");
+      items.angle = require_finite(eval_float(*it.args[0]), it.args[0]->loc, "camera angle");
+      items.angle_loc = it.args[0]->loc;
+      if (it.args.size() > 1)
+        items.v_angle = require_finite(eval_float(*it.args[1]), it.args[1]->loc, "camera angle");
+    } else if (w == "right") items.right = fin(it, "camera right");
+    else if (w == "up") items.up = fin(it, "camera up");
+    else if (w == "sky") items.sky = fin(it, "camera sky");
+    else if (w == "direction") items.direction = fin(it, "camera direction");
+    else if (w == "normal" && it.kind == ItemKind::Block) c.normal = eval_normal(*it.block, nullptr);
+    else eval_focal_blur_item(c, it);
   });
-  if (right) c.right = *right;
-  if (direction) c.direction = *direction;
-  if (angle) {  // orthographic cameras use it too, through the scaling below
-    if (*angle <= 0 || *angle >= 180) throw_error(angle_loc, "camera angle must be between 0 and 180 degrees");
-    c.direction = c.direction.normalized() * (0.5 * c.right.norm() / std::tan(*angle * kPi / 360.0));
+  if (!from_name) resolve_camera(c, items);
+  for (const Transform& t : xfs) {
+    c.location = t.point(c.location);
+    c.direction = t.vector(c.direction);
+    c.right = t.vector(c.right);
+    c.up = t.vector(c.up);
+    c.focal_point = t.point(c.focal_point);
   }
-  if (up) c.up = *up;
-  const Vec3 sky_v = sky ? *sky : Vec3::UnitY();
-  if (location) c.location = *location;
-  const Vec3 target = look_at ? *look_at : Vec3::UnitZ();
-  if (look_at) {
+  return c;
+}
+
+// aperture f | focal_point v | blur_samples [min,] max | confidence f | variance f
+void Evaluator::eval_focal_blur_item(Camera& c, const Item& it) {
+  const std::string& w = it.word;
+  const FileLoc& at = it.args.empty() ? it.loc : it.args[0]->loc;
+  if (w == "aperture") {
+    c.aperture = require_finite(eval_float(*it.args[0]), at, "camera aperture");
+    if (c.aperture < 0) throw_error(at, "camera aperture must not be negative");
+  } else if (w == "focal_point") {
+    c.focal_point = require_finite(eval_vec3(*it.args[0]), at, "camera focal_point");
+  } else if (w == "blur_samples") {
+    if (it.args.empty()) throw_error(it.loc, "expected a number after 'blur_samples'");
+    std::vector<int> n;
+    for (const ExprPtr& e : it.args) {
+      const double v = eval_float(*e);
+      if (!(v >= 1 && v <= 4096)) throw_error(e->loc, "blur_samples must be between 1 and 4096");
+      n.push_back(static_cast<int>(v));
+    }
+    c.blur_samples = n.back();
+    c.blur_samples_min = n.size() > 1 ? n[0] : 0;
+    if (c.blur_samples_min > c.blur_samples)
+      throw_error(it.args[0]->loc, "blur_samples: the minimum must not exceed the maximum");
+  } else if (w == "confidence") {
+    c.confidence = eval_float(*it.args[0]);
+    if (!(c.confidence >= 0 && c.confidence < 1)) throw_error(at, "camera confidence must be at least 0 and less than 1");
+  } else if (w == "variance") {
+    c.variance = eval_float(*it.args[0]);
+    if (!(c.variance >= 0 && c.variance <= 1)) throw_error(at, "camera variance must be between 0 and 1");
+    if (c.variance == 1) c.variance = 1.0 / 128;  // POV-Ray: 1 means the default
+  } else {
+    not_allowed(it, "camera");
+  }
+}
+
+void Evaluator::resolve_camera(Camera& c, const CameraItems& items) {
+  const AngleRule rule = camera_type(c.type).angle_rule;
+  if (items.right) c.right = *items.right;
+  if (items.direction) c.direction = *items.direction;
+  if (items.angle) {
+    const double a = *items.angle;
+    if (rule == AngleRule::DirectionLength) {  // orthographic cameras use it too, through the scaling below
+      if (a <= 0 || a >= 180) throw_error(items.angle_loc, "camera angle must be between 0 and 180 degrees");
+      c.direction = c.direction.normalized() * (0.5 * c.right.norm() / std::tan(a * kPi / 360.0));
+    } else {
+      if (a <= 0 || a > 360) throw_error(items.angle_loc, "camera angle must be between 0 and 360 degrees");
+      c.angle = a;
+      c.v_angle = items.v_angle ? *items.v_angle : a / 2;
+    }
+  }
+  if (items.up) c.up = *items.up;
+  const Vec3 sky_v = items.sky ? *items.sky : Vec3::UnitY();
+  if (items.location) c.location = *items.location;
+  const Vec3 target = items.look_at ? *items.look_at : Vec3::UnitZ();
+  if (items.look_at) {
     // New basis from look_at; every vector keeps its length and right its handedness.
     const double dlen = c.direction.norm(), ulen = c.up.norm(), rlen = c.right.norm();
     const double handedness = c.up.cross(c.direction).dot(c.right);
     const Vec3 d = target - c.location;
-    if (d.norm() == 0) throw_error(look_at_loc, "camera look_at must differ from location");
+    if (d.norm() == 0) throw_error(items.look_at_loc, "camera look_at must differ from location");
     const Vec3 dn = d.normalized();
     Vec3 r = sky_v.cross(dn);
     if (r.norm() < 1e-10) {
-      warn(look_at_loc, "camera look_at direction and sky are parallel; keeping the right vector");
+      warn(items.look_at_loc, "camera look_at direction and sky are parallel; keeping the right vector");
       r = c.right;
     }
     r.normalize();
@@ -65,7 +146,7 @@ Camera Evaluator::eval_camera(const Block& b) {
     c.up = dn.cross(r) * ulen;
     c.right = r * (handedness > 0 ? rlen : -rlen);
   }
-  if (c.type == Camera::Type::Orthographic && (angle || (!up && !right))) {
+  if (c.type == Camera::Type::Orthographic && (items.angle || (!items.up && !items.right))) {
     // The view matches the perspective view at the look_at plane.
     const double k = (target - c.location).norm() / c.direction.norm();
     if (k > 0) {
@@ -73,13 +154,6 @@ Camera Evaluator::eval_camera(const Block& b) {
       c.up *= k;
     }
   }
-  for (const Transform& t : xfs) {
-    c.location = t.point(c.location);
-    c.direction = t.vector(c.direction);
-    c.right = t.vector(c.right);
-    c.up = t.vector(c.up);
-  }
-  return c;
 }
 
 // background -> '{' colour '}'

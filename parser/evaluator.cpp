@@ -311,8 +311,20 @@ Value Evaluator::declared_value(const Item& it) {
 Value Evaluator::eval_declared_block(const Block& b) {
   Value v;
   Ctx ctx = Ctx::Top;
-  appearance_block_context(b.word, ctx);
+  if (!declarable_top_block(b.word, ctx)) appearance_block_context(b.word, ctx);
   switch (ctx) {
+    case Ctx::Camera:
+      v.kind = ValueKind::Camera;
+      v.camera = std::make_shared<Camera>(eval_camera(b));
+      break;
+    case Ctx::SkySphere:
+      v.kind = ValueKind::SkySphere;
+      v.sky = eval_sky_sphere(b);
+      break;
+    case Ctx::Fog:
+      v.kind = ValueKind::Fog;
+      v.fog = std::make_shared<Fog>(eval_fog(b));
+      break;
     case Ctx::Texture:
       v.kind = ValueKind::Texture;
       v.texture = eval_texture(b, nullptr);
@@ -374,6 +386,10 @@ void Evaluator::top_item(const Item& it) {
     desc_.background = eval_background(b);
   } else if (b.word == "global_settings") {
     eval_globals(b);
+  } else if (b.word == "sky_sphere") {
+    desc_.sky = eval_sky_sphere(b);  // POV-Ray keeps the last one
+  } else if (b.word == "fog") {
+    desc_.fogs.push_back(eval_fog(b));
   } else if (is_object_keyword(b.word)) {
     std::shared_ptr<ObjectDesc> d = eval_object(b);
     // POV-Ray gives an object left without a texture the #default texture in force where

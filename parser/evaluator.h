@@ -25,6 +25,8 @@ namespace pss {
 struct SceneDesc {
   Camera camera;
   Color background;
+  std::shared_ptr<const SkySphere> sky;  // null: none
+  std::vector<Fog> fogs;
   GlobalSettings globals;
   std::vector<std::shared_ptr<const ObjectDesc>> objects;  // lights included (kind Light)
   std::vector<std::string> warnings;
@@ -144,7 +146,10 @@ class Evaluator {
   void apply_transform(ObjectDesc& d, const Transform& t);
   void add_texture_layer(ObjectDesc& d, std::shared_ptr<const Texture> t);
   Transform eval_transform(const Item& it);
+  // ---- lights (eval_light.cpp)
   std::shared_ptr<ObjectDesc> eval_light(const Block& b);
+  void light_item(ObjectDesc& d, const Item& it);
+  void area_light_item(Light& l, const Item& it);
 
   // ---- appearance (eval_texture.cpp, eval_pigment.cpp, eval_normal.cpp, eval_maps.cpp)
   // A null start means the #default one.
@@ -170,7 +175,15 @@ class Evaluator {
 
   // ---- camera, background, global settings (eval_view.cpp)
   Camera eval_camera(const Block& b);
+  // The camera's items in POV-Ray's fixed order (eval_view.cpp).
+  struct CameraItems;
+  void resolve_camera(Camera& c, const CameraItems& items);
+  void eval_focal_blur_item(Camera& c, const Item& it);
   Color eval_background(const Block& b);
+  // ---- atmosphere (eval_atmosphere.cpp)
+  std::shared_ptr<const SkySphere> eval_sky_sphere(const Block& b);
+  Fog eval_fog(const Block& b);
+  void fog_item(Fog& f, const Item& it);
   void eval_globals(const Block& b);
 
   [[noreturn]] void not_allowed(const Item& it, const std::string& owner);

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "core/cameras/registry.h"
 #include "parser/texture/pattern_registry.h"
 #include "parser/shape_registry.h"
 
@@ -22,7 +23,11 @@ const Entry kObjects[] = {{"union", Arg::Block, Ctx::Csg},          {"merge", Ar
                           {"object", Arg::Block, Ctx::ObjectRef},   {"light_source", Arg::Block, Ctx::Light}};
 const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
                             {"background", Arg::Block, Ctx::Background},
-                            {"global_settings", Arg::Block, Ctx::Globals}};
+                            {"global_settings", Arg::Block, Ctx::Globals},
+                            {"sky_sphere", Arg::Block, Ctx::SkySphere},
+                            {"fog", Arg::Block, Ctx::Fog}};
+// The top-level statements a #declare may hold (camera { Name }, fog { Name }, ...).
+const char* const kDeclarableTop[] = {"camera", "sky_sphere", "fog"};
 
 const Entry kTransforms[] = {
     {"translate", Arg::Expr}, {"rotate", Arg::Expr}, {"scale", Arg::Expr}, {"matrix", Arg::Expr}};
@@ -44,15 +49,33 @@ const Entry kDeclarable[] = {
     {"pigment_map", Arg::Block, Ctx::Map},  {"normal_map", Arg::Block, Ctx::Map},
     {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map}};
 
+// The projections (perspective, fisheye, cylinder N, ...) come from the camera registry
+// (core/cameras/registry.cpp).
 const Entry kCamera[] = {
-    {"perspective", Arg::None}, {"orthographic", Arg::None}, {"location", Arg::Expr},
-    {"look_at", Arg::Expr},     {"angle", Arg::Expr},        {"right", Arg::Expr},
-    {"up", Arg::Expr},          {"sky", Arg::Expr},          {"direction", Arg::Expr}};
+    {"location", Arg::Expr},     {"look_at", Arg::Expr},      {"angle", Arg::OptExprs2},
+    {"right", Arg::Expr},        {"up", Arg::Expr},           {"sky", Arg::Expr},
+    {"direction", Arg::Expr},    {"aperture", Arg::Expr},     {"focal_point", Arg::Expr},
+    {"blur_samples", Arg::OptExprs2}, {"confidence", Arg::Expr}, {"variance", Arg::Expr},
+    {"normal", Arg::Block, Ctx::Normal}};
 
 const Entry kLight[] = {
     {"fade_distance", Arg::Expr}, {"fade_power", Arg::Expr}, {"shadowless", Arg::None},
     {"area_light", Arg::Exprs4},  {"jitter", Arg::None},     {"adaptive", Arg::Expr},
-    {"circular", Arg::None},      {"orient", Arg::None}};
+    {"circular", Arg::None},      {"orient", Arg::None},     {"spotlight", Arg::None},
+    {"cylinder", Arg::None},      {"parallel", Arg::None},   {"point_at", Arg::Expr},
+    {"radius", Arg::Expr},        {"falloff", Arg::Expr},    {"tightness", Arg::Expr},
+    {"looks_like", Arg::Block, Ctx::ObjectRef}, {"media_interaction", Arg::OptExpr},
+    {"media_attenuation", Arg::OptExpr}, {"area_illumination", Arg::OptExpr}};
+
+// sky_sphere { [Name] pigment { } ... [emission colour] transforms }
+const Entry kSkySphere[] = {{"pigment", Arg::Block, Ctx::Pigment}, {"emission", Arg::Expr}};
+
+// fog { [Name] [distance] colour fog_type n distance d fog_offset f fog_alt f up v
+//       turbulence v turb_depth f octaves n omega f lambda f transforms }
+const Entry kFog[] = {{"fog_type", Arg::Expr},   {"distance", Arg::Expr},   {"fog_offset", Arg::Expr},
+                      {"fog_alt", Arg::Expr},    {"up", Arg::Expr},         {"turbulence", Arg::Expr},
+                      {"turb_depth", Arg::Expr}, {"octaves", Arg::Expr},    {"omega", Arg::Expr},
+                      {"lambda", Arg::Expr}};
 
 const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"adc_bailout", Arg::Expr},
@@ -173,7 +196,15 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
     case Ctx::ObjectRef:
       return look(kTransforms, word, out) || look(kModifiers, word, out);
     case Ctx::Camera:
+      if (const CameraType* t = find_camera_type(word)) {
+        out = {t->takes_number ? Arg::Expr : Arg::None, Ctx::Top};
+        return true;
+      }
       return look(kCamera, word, out) || look(kTransforms, word, out);
+    case Ctx::SkySphere:
+      return look(kSkySphere, word, out) || look(kTransforms, word, out);
+    case Ctx::Fog:
+      return look(kFog, word, out) || look(kTransforms, word, out);
     case Ctx::Light:
       return look(kLight, word, out) || look(kTransforms, word, out);
     case Ctx::Globals:
@@ -223,6 +254,12 @@ bool top_block_context(const std::string& w, Ctx& out) {
   if (!look(kTopBlocks, w, r)) return false;
   out = r.sub;
   return true;
+}
+
+bool declarable_top_block(const std::string& w, Ctx& out) {
+  for (const char* word : kDeclarableTop)
+    if (w == word) return top_block_context(w, out);
+  return false;
 }
 
 bool appearance_block_context(const std::string& w, Ctx& out) {
@@ -343,7 +380,8 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
-    add(kIrid);
+    add(kIrid), add(kSkySphere), add(kFog);
+    for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {

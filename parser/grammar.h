@@ -5,7 +5,8 @@
 
 namespace pss {
 
-enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, Texture, Pigment,
+enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, SkySphere, Fog,
+                 Texture, Pigment,
                  Finish, Reflection, Interior, Irid,
                  Normal, Material, Warp,
                  Map,      // color_map, pigment_map, normal_map, slope_map, texture_map: [ entries ]
@@ -43,6 +44,8 @@ bool is_object_keyword(const std::string& word);
 Ctx object_context(const std::string& word);
 // camera, background, global_settings: their body's context.
 bool top_block_context(const std::string& word, Ctx& out);
+// camera, sky_sphere, fog: the top-level statements a #declare may hold.
+bool declarable_top_block(const std::string& word, Ctx& out);
 // texture, pigment, finish, interior, normal, material and the maps (color_map, ...): the
 // blocks that may also stand alone in #declare and macro values.
 bool appearance_block_context(const std::string& word, Ctx& out);

@@ -272,7 +272,7 @@ void Parser::declare_value(Item& it) {
     const std::string& w = t.text;
     Ctx c = Ctx::Top;
     if (is_object_keyword(w)) c = object_context(w);
-    else appearance_block_context(w, c);
+    else if (!declarable_top_block(w, c)) appearance_block_context(w, c);
     if (c != Ctx::Top) {
       const FileLoc loc = t.loc;
       advance();

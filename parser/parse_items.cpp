@@ -25,6 +25,9 @@ bool allows_expressions(Ctx c) {
     case Ctx::ObjectRef:
     case Ctx::Light:
     case Ctx::Background:
+    case Ctx::Camera:     // camera { Name transforms }
+    case Ctx::SkySphere:  // sky_sphere { Name ... }
+    case Ctx::Fog:        // fog { Name ... colour distance }
     case Ctx::Texture:
     case Ctx::Pigment:
     case Ctx::Normal:

@@ -21,6 +21,9 @@ const char* kind_name(ValueKind k) {
     case ValueKind::NormalMap: return "a normal map";
     case ValueKind::SlopeMap: return "a slope map";
     case ValueKind::TextureMap: return "a texture map";
+    case ValueKind::Camera: return "a camera";
+    case ValueKind::SkySphere: return "a sky_sphere";
+    case ValueKind::Fog: return "a fog";
   }
   return "a value";
 }

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "core/atmosphere/fog.h"
+#include "core/atmosphere/sky_sphere.h"
+#include "core/camera.h"
 #include "core/light.h"
 #include "core/texture/texture.h"
 #include "core/transform.h"
@@ -21,7 +24,8 @@ namespace pss {
 struct ObjectDesc;
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
-                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap };
+                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
+                       Camera, SkySphere, Fog };
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {
@@ -57,6 +61,9 @@ struct Value {
   std::shared_ptr<const Normal> normal;
   std::shared_ptr<const MaterialDesc> material;
   std::shared_ptr<const MapValue> map;  // ColorMap .. TextureMap
+  std::shared_ptr<const Camera> camera;    // Camera (resolved: vectors final)
+  std::shared_ptr<const SkySphere> sky;    // SkySphere
+  std::shared_ptr<const Fog> fog;          // Fog
 
   static Value of(ValueKind k) {
     Value v;
