@@ -42,7 +42,7 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
   for (size_t li = 0; li < scene_.lights.size(); ++li) {
     const Light& light = scene_.lights[li];
     Vec3 to_light = light.position - s.p;
-    const double dist = to_light.norm();  // fading uses it for parallel lights too (POV-Ray)
+    double dist = to_light.norm();
     if (dist <= 0) continue;
     to_light /= dist;
     Vec3 shadow_target = light.position;
@@ -54,6 +54,7 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
       to_light = -light.axis;
       shadow_target = s.p - depth * light.axis;
       shadowed = shadowed && depth > 0;
+      dist = std::abs(depth);  // fading too is by the distance from the plane (measured)
     }
     const double n_dot_l = n.dot(to_light);
     // A light behind the surface lights it only through a backside diffuse value.

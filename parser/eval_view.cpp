@@ -125,6 +125,10 @@ void Evaluator::resolve_camera(Camera& c, const CameraItems& items) {
       c.v_angle = items.v_angle ? *items.v_angle : a / 2;
     }
   }
+  else if (rule == AngleRule::TwoAngles) {  // spherical: all round by default
+    c.angle = 360;
+    c.v_angle = 180;
+  }
   if (items.up) c.up = *items.up;
   const Vec3 sky_v = items.sky ? *items.sky : Vec3::UnitY();
   if (items.location) c.location = *items.location;

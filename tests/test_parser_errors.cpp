@@ -109,9 +109,9 @@ TEST_CASE("parser errors: unsupported forms of supported keywords") {
         "scene.pss:1:47: error: reflection takes at most two colours (minimum, maximum)\n"
         "sphere { 0, 1 finish { reflection { 0.1, 0.6, 0.7 } } }\n"
         "                                              ^");
-  CHECK(error_of("light_source { 0, 1 spotlight }") ==
-        "scene.pss:1:21: error: unsupported keyword 'spotlight'\n"
-        "light_source { 0, 1 spotlight }\n"
+  CHECK(error_of("light_source { 0, 1 projected_through { X } }") ==
+        "scene.pss:1:21: error: unsupported keyword 'projected_through'\n"
+        "light_source { 0, 1 projected_through { X } }\n"
         "                    ^");
   CHECK(error_of("#declare A = array[3];") ==
         "scene.pss:1:14: error: unsupported keyword 'array'\n"

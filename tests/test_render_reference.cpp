@@ -113,6 +113,14 @@ constexpr Gate kGates[] = {
     // shapes (46-)
     {"46_quadric", 0, 0},
     {"47_poly", 0, 0},
+    // atmosphere, lights, cameras (60-79)
+    {"60_sky_sphere", 0, 0}, {"61_fog", 1, 1}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
+    {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
+    {"66_camera_omnimax", 254, 14797},  // open: README
+    {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
+    {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
+    {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
+    {"74_camera_normal", 0, 0},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -236,3 +244,18 @@ TEST_CASE("render reference: every scene is gated and has a reference") {
     CHECK_MESSAGE(std::filesystem::exists(pss::test::source_path("tests/reference/images/" + name + ".png")),
                   name << " has no reference image");
 }
+TEST_CASE("render reference: 60_sky_sphere") { check_scene("60_sky_sphere"); }
+TEST_CASE("render reference: 61_fog") { check_scene("61_fog"); }
+TEST_CASE("render reference: 62_ground_fog") { check_scene("62_ground_fog"); }
+TEST_CASE("render reference: 63_spot_cylinder_parallel") { check_scene("63_spot_cylinder_parallel"); }
+TEST_CASE("render reference: 64_camera_fisheye") { check_scene("64_camera_fisheye"); }
+TEST_CASE("render reference: 65_camera_ultra_wide_angle") { check_scene("65_camera_ultra_wide_angle"); }
+TEST_CASE("render reference: 66_camera_omnimax") { check_scene("66_camera_omnimax"); }
+TEST_CASE("render reference: 67_camera_panoramic") { check_scene("67_camera_panoramic"); }
+TEST_CASE("render reference: 68_camera_spherical") { check_scene("68_camera_spherical"); }
+TEST_CASE("render reference: 69_camera_cylinder1") { check_scene("69_camera_cylinder1"); }
+TEST_CASE("render reference: 70_camera_cylinder2") { check_scene("70_camera_cylinder2"); }
+TEST_CASE("render reference: 71_camera_cylinder3") { check_scene("71_camera_cylinder3"); }
+TEST_CASE("render reference: 72_camera_cylinder4") { check_scene("72_camera_cylinder4"); }
+TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_focal_blur"); }
+TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }

@@ -16,9 +16,9 @@ Vec3 rotated(const Vec3& v, const Vec3& a, double angle) {
 
 bool spherical_ray(const Camera& c, double x0, double y0, Ray& out) {
   const double lat = y0 * c.v_angle * kPi / 180.0, lon = x0 * c.angle * kPi / 180.0;
-  const Vec3 v = rotated(c.direction.normalized(), c.right.normalized(), -lat);
+  const Vec3 v = rotated(c.direction.normalized(), c.right.normalized(), lat);
   out.origin = c.location;
-  out.dir = rotated(v, c.up.normalized(), lon);
+  out.dir = rotated(v, c.up.normalized(), -lon);
   return true;
 }
 

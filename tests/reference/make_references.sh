@@ -3,12 +3,18 @@
 # tests/reference/images/*.png, without anti-aliasing (pssray must match them pixel for
 # pixel up to floating point; see tests/test_render_reference.cpp).
 # Size: 160x120, except scenes listed in BIG (320x240), which need resolution to be useful.
-# Needs Debian's povray 3.7 (apt-get install povray). Usage: tests/reference/make_references.sh
+# Needs Debian's povray 3.7 (apt-get install povray).
+# Usage: tests/reference/make_references.sh [NAME ...]   (names: scenes to render, default all)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 BIG="10_area_light"
 mkdir -p "$here/images"
-for scene in "$here"/scenes/*.pov; do
+if [ $# -gt 0 ]; then
+  set -- $(for n in "$@"; do echo "$here/scenes/$n.pov"; done)
+else
+  set -- "$here"/scenes/*.pov
+fi
+for scene in "$@"; do
   name=$(basename "$scene" .pov)
   w=160 h=120
   for b in $BIG; do
