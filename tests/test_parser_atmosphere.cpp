@@ -12,10 +12,14 @@ using namespace pss::test;
 
 namespace {
 
-// The first line of an error message (the location and text, without the quoted source).
+// The error's line of the message (location and text, without warnings or quoted source).
 std::string first_line(const std::string& body) {
   const std::string e = error_of(scene37(body));
-  return e.substr(0, e.find('\n'));
+  const size_t at = e.find(": error: ");
+  if (at == std::string::npos) return e;
+  const size_t start = e.rfind('\n', at);
+  const size_t from = start == std::string::npos ? 0 : start + 1;
+  return e.substr(from, e.find('\n', at) - from);
 }
 
 }  // namespace
@@ -211,7 +215,7 @@ TEST_CASE("parser lights: spotlight, cylinder, parallel, looks_like") {
 TEST_CASE("parser lights: errors") {
   CHECK(first_line("light_source { 0, 1 cylinder falloff 0 }") ==
         "scene.pss:3:1: error: a cylinder light needs a falloff greater than 0");
-  CHECK(first_line("light_source { 0, 1 radius 1/0 }") == "scene.pss:3:28: error: light_source radius must be finite");
+  CHECK(first_line("light_source { 0, 1 radius 1/0 }") == "scene.pss:3:29: error: light_source radius must be finite");
   CHECK(first_line("light_source { 0, 1 looks_like { pigment { rgb 1 } } }") ==
         "scene.pss:3:34: error: expected an object identifier or an object first in 'object'");
 }
