@@ -40,7 +40,7 @@ RGB Integrator::trace(const Ray& ray, int level, double weight, InteriorStack& s
   const Hit hit = bvh_.closest(ray, kMinHitDistance, kInfinity, ctx);
   if (!hit.found()) {
     const RGB c = scene_.sky ? sky(ray, ctx) : scene_.background.rgb;
-    return scene_.fogs.empty() ? c : fogged(ray, kFogMissDistance, stack, c);
+    return atmosphere_ ? fogged(ray, kFogMissDistance, stack, c) : c;
   }
   if (first_hit) {
     first_hit->depth = hit.t;
@@ -49,7 +49,7 @@ RGB Integrator::trace(const Ray& ray, int level, double weight, InteriorStack& s
     first_hit->normal = n;
   }
   const RGB c = shade(ray, hit, {level, weight}, stack, ctx);
-  return scene_.fogs.empty() ? c : fogged(ray, hit.t, stack, c);
+  return atmosphere_ ? fogged(ray, hit.t, stack, c) : c;
 }
 
 RGB Integrator::sky(const Ray& ray, RenderContext& ctx) const {
@@ -59,7 +59,9 @@ RGB Integrator::sky(const Ray& ray, RenderContext& ctx) const {
 RGB Integrator::fogged(const Ray& ray, double length, const InteriorStack& stack, const RGB& color) const {
   for (const Medium& m : stack)
     if (!m.hollow) return color;
-  return apply_fogs(scene_.fogs, ray, length, color);
+  // POV-Ray: rainbows first, then the fogs over them.
+  const RGB c = scene_.rainbows.empty() ? color : apply_rainbows(scene_.rainbows, ray, length, color);
+  return scene_.fogs.empty() ? c : apply_fogs(scene_.fogs, ray, length, c);
 }
 
 Integrator::Interface Integrator::interface_at(const Primitive& prim, const InteriorStack& stack) const {

@@ -37,7 +37,8 @@ struct SurfacePoint {
 
 class Integrator {
  public:
-  Integrator(const Scene& scene, const SceneBvh& bvh) : scene_(scene), bvh_(bvh) {}
+  Integrator(const Scene& scene, const SceneBvh& bvh)
+      : scene_(scene), bvh_(bvh), atmosphere_(!scene.fogs.empty() || !scene.rainbows.empty()) {}
 
   TraceResult trace_camera_ray(const Ray& ray, RenderContext& ctx) const;
 
@@ -65,7 +66,7 @@ class Integrator {
             TraceResult* first_hit) const;
   // What a ray that meets nothing sees: the sky sphere over the background, or the background.
   RGB sky(const Ray& ray, RenderContext& ctx) const;
-  // The fogs between the ray's start and `length` along it, over `color`.
+  // The rainbows and fogs between the ray's start and `length` along it, over `color`.
   RGB fogged(const Ray& ray, double length, const InteriorStack& stack, const RGB& color) const;
   RGB shade(const Ray& ray, const Hit& hit, const Depth& depth, InteriorStack& stack,
             RenderContext& ctx) const;
@@ -105,6 +106,7 @@ class Integrator {
 
   const Scene& scene_;
   const SceneBvh& bvh_;
+  const bool atmosphere_;  // fog or rainbows: applied to every ray
 };
 
 // The light a texture lets through at a point for a shadow ray (rgb*filter + transmit,

@@ -14,6 +14,7 @@ struct Light {
   double fade_distance = 0;  // fading applies when fade_power > 0 and fade_distance != 0
   double fade_power = 0;
   bool shadowless = false;
+  bool media_attenuation = false;  // the fogs dim the light on its way (POV-Ray's keyword)
   // Spotlight and cylinder: the beam's axis runs from position to point_at. Spotlight:
   // radius and falloff are half-angles in degrees (full light inside radius, none past
   // falloff); cylinder: they are distances from the axis. tightness: cos(angle)^tightness

@@ -71,6 +71,8 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
       lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, ctx)
                                                : light_visibility(*s.crossing, s.p, shadow_target, ctx);
     }
+    if (light.media_attenuation && !scene_.fogs.empty())
+      lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
     if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
     const double diffuse = (back ? f.diffuse_back : f.diffuse) * diffuse_scale(f);
     if (diffuse > 0) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/atmosphere/fog.h"
+#include "core/atmosphere/rainbow.h"
 #include "core/atmosphere/sky_sphere.h"
 #include "core/camera.h"
 #include "core/light.h"
@@ -30,6 +31,7 @@ struct Scene {
   Color background;  // black unless a background statement says otherwise
   std::shared_ptr<const SkySphere> sky;  // null: none (rays that miss see the background)
   std::vector<Fog> fogs;
+  std::vector<Rainbow> rainbows;
   GlobalSettings globals;
   std::vector<std::unique_ptr<Object>> objects;  // top-level objects
   std::vector<std::string> warnings;             // parse warnings, already formatted

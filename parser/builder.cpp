@@ -157,6 +157,7 @@ Scene build_scene(SceneDesc desc, const FileFinder& find_file) {
   scene.background = desc.background;
   scene.sky = desc.sky;
   scene.fogs = std::move(desc.fogs);
+  scene.rainbows = std::move(desc.rainbows);
   scene.globals = desc.globals;
   scene.warnings = std::move(desc.warnings);
   Builder b(scene, find_file);

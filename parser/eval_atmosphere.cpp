@@ -99,3 +99,50 @@ void Evaluator::fog_item(Fog& f, const Item& it) {
 }
 
 }  // namespace pss
+
+namespace pss {
+
+// rainbow -> '{' { direction v | angle f | width f | distance f | color_map { } | jitter f
+//                | up v | arc_angle f | falloff_angle f } '}'
+Rainbow Evaluator::eval_rainbow(const Block& b) {
+  Rainbow r;
+  Vec3 direction = Vec3::Zero(), up = Vec3::UnitY();
+  double arc = 360, falloff = 360;  // the full circle (the docs table says 180; measured)
+  FileLoc arc_loc = b.loc, falloff_loc = b.loc;
+  walk(b.items, [&](const Item& it) {
+    const std::string& w = it.word;
+    if (w == "color_map" || w == "colour_map") return void(r.colors = eval_map(*it.block).colors);
+    if (it.kind != ItemKind::Keyword) not_allowed(it, "rainbow");
+    const FileLoc& at = it.args[0]->loc;
+    const std::string what = "rainbow " + w;
+    if (w == "direction") direction = require_finite(eval_vec3(*it.args[0]), at, what);
+    else if (w == "up") up = require_finite(eval_vec3(*it.args[0]), at, what);
+    else {
+      const double v = require_finite(eval_float(*it.args[0]), at, what);
+      if (w == "angle") r.angle = v * kPi / 180;
+      else if (w == "width") r.width = v * kPi / 180;
+      else if (w == "distance") r.distance = v;
+      else if (w == "jitter") r.jitter = v;
+      else if (w == "arc_angle") arc = v, arc_loc = at;
+      else falloff = v, falloff_loc = at;
+    }
+  });
+  if (arc < 0 || arc > 360) throw_error(arc_loc, "rainbow arc_angle must be between 0 and 360 degrees");
+  if (falloff < 0 || falloff > 360) throw_error(falloff_loc, "rainbow falloff_angle must be between 0 and 360 degrees");
+  if (falloff > arc) throw_error(falloff_loc, "rainbow falloff_angle must not exceed arc_angle");
+  if (r.colors.entries.empty()) throw_error(b.loc, "rainbow needs a color_map");
+  if (direction.norm() == 0) throw_error(b.loc, "rainbow needs a direction other than 0");
+  if (up.norm() == 0) throw_error(b.loc, "rainbow up vector must not be zero");
+  r.angle -= r.width / 2;  // the arc is centred on `angle` (r3_4 "Rainbow")
+  r.antisolar = direction.normalized();
+  if (std::abs(1 - std::abs(up.normalized().dot(r.antisolar))) < 1e-10)
+    throw_error(b.loc, "rainbow up and direction vectors must not be parallel");
+  // POV-Ray makes up perpendicular to the direction.
+  r.right = up.cross(r.antisolar).normalized();
+  r.up = r.antisolar.cross(r.right).normalized();
+  r.arc_half = arc * kPi / 360;
+  r.falloff_half = falloff * kPi / 360;
+  return r;
+}
+
+}  // namespace pss

@@ -71,7 +71,9 @@ void Evaluator::light_item(ObjectDesc& d, const Item& it) {
     eval_float(*it.args[0]);  // the full grid is always sampled, which adaptive 100 means
   } else if (w == "jitter" || w == "circular" || w == "orient") {
     warn(it.loc, "'" + w + "' is ignored (area lights sample a regular grid)");
-  } else if (w == "media_interaction" || w == "media_attenuation" || w == "area_illumination") {
+  } else if (w == "media_attenuation") {
+    l.media_attenuation = !it.has_arg || eval_float(*it.args[0]) != 0;
+  } else if (w == "media_interaction" || w == "area_illumination") {
     if (it.has_arg) eval_float(*it.args[0]);  // accepted: there is no media yet to interact with
     if (w == "area_illumination") warn(it.loc, "'area_illumination' is ignored (area lights light as a point)");
   } else if (is_transform_keyword(w)) {

@@ -390,6 +390,8 @@ void Evaluator::top_item(const Item& it) {
     desc_.sky = eval_sky_sphere(b);  // POV-Ray keeps the last one
   } else if (b.word == "fog") {
     desc_.fogs.push_back(eval_fog(b));
+  } else if (b.word == "rainbow") {
+    desc_.rainbows.push_back(eval_rainbow(b));
   } else if (is_object_keyword(b.word)) {
     std::shared_ptr<ObjectDesc> d = eval_object(b);
     // POV-Ray gives an object left without a texture the #default texture in force where

@@ -27,6 +27,7 @@ struct SceneDesc {
   Color background;
   std::shared_ptr<const SkySphere> sky;  // null: none
   std::vector<Fog> fogs;
+  std::vector<Rainbow> rainbows;
   GlobalSettings globals;
   std::vector<std::shared_ptr<const ObjectDesc>> objects;  // lights included (kind Light)
   std::vector<std::string> warnings;
@@ -184,6 +185,7 @@ class Evaluator {
   std::shared_ptr<const SkySphere> eval_sky_sphere(const Block& b);
   Fog eval_fog(const Block& b);
   void fog_item(Fog& f, const Item& it);
+  Rainbow eval_rainbow(const Block& b);
   void eval_globals(const Block& b);
 
   [[noreturn]] void not_allowed(const Item& it, const std::string& owner);

@@ -25,7 +25,8 @@ const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
                             {"background", Arg::Block, Ctx::Background},
                             {"global_settings", Arg::Block, Ctx::Globals},
                             {"sky_sphere", Arg::Block, Ctx::SkySphere},
-                            {"fog", Arg::Block, Ctx::Fog}};
+                            {"fog", Arg::Block, Ctx::Fog},
+                            {"rainbow", Arg::Block, Ctx::Rainbow}};
 // The top-level statements a #declare may hold (camera { Name }, fog { Name }, ...).
 const char* const kDeclarableTop[] = {"camera", "sky_sphere", "fog"};
 
@@ -76,6 +77,13 @@ const Entry kFog[] = {{"fog_type", Arg::Expr},   {"distance", Arg::Expr},   {"fo
                       {"fog_alt", Arg::Expr},    {"up", Arg::Expr},         {"turbulence", Arg::Expr},
                       {"turb_depth", Arg::Expr}, {"octaves", Arg::Expr},    {"omega", Arg::Expr},
                       {"lambda", Arg::Expr}};
+
+// rainbow { direction v angle f width f distance f color_map { } jitter f up v arc_angle f
+//           falloff_angle f }
+const Entry kRainbow[] = {{"direction", Arg::Expr},     {"angle", Arg::Expr},     {"width", Arg::Expr},
+                          {"distance", Arg::Expr},      {"jitter", Arg::Expr},    {"up", Arg::Expr},
+                          {"arc_angle", Arg::Expr},     {"falloff_angle", Arg::Expr},
+                          {"color_map", Arg::Block, Ctx::Map}, {"colour_map", Arg::Block, Ctx::Map}};
 
 const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"adc_bailout", Arg::Expr},
@@ -205,6 +213,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kSkySphere, word, out) || look(kTransforms, word, out);
     case Ctx::Fog:
       return look(kFog, word, out) || look(kTransforms, word, out);
+    case Ctx::Rainbow:
+      return look(kRainbow, word, out);
     case Ctx::Light:
       return look(kLight, word, out) || look(kTransforms, word, out);
     case Ctx::Globals:
@@ -380,7 +390,7 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
-    add(kIrid), add(kSkySphere), add(kFog);
+    add(kIrid), add(kSkySphere), add(kFog), add(kRainbow);
     for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
     w.insert("default");

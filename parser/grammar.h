@@ -5,7 +5,7 @@
 
 namespace pss {
 
-enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, SkySphere, Fog,
+enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, SkySphere, Fog, Rainbow,
                  Texture, Pigment,
                  Finish, Reflection, Interior, Irid,
                  Normal, Material, Warp,

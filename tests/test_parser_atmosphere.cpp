@@ -219,3 +219,43 @@ TEST_CASE("parser lights: errors") {
   CHECK(first_line("light_source { 0, 1 looks_like { pigment { rgb 1 } } }") ==
         "scene.pss:3:34: error: expected an object identifier or an object first in 'object'");
 }
+
+TEST_CASE("parser rainbow: keywords, arc and errors") {
+  Scene s = load37("rainbow { direction <0, 0, 2> angle 40 width 10 distance 50 jitter 0.1 up <0, 1, 1> "
+                   "arc_angle 120 falloff_angle 30 color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } }");
+  REQUIRE(s.rainbows.size() == 1);
+  const Rainbow& r = s.rainbows[0];
+  CHECK(r.antisolar.isApprox(Vec3(0, 0, 1)));
+  CHECK(r.up.isApprox(Vec3(0, 1, 0)));  // made perpendicular to the direction
+  CHECK(r.angle == doctest::Approx(35 * kPi / 180));  // the inner edge: angle - width / 2
+  CHECK(r.width == doctest::Approx(10 * kPi / 180));
+  CHECK(r.distance == 50);
+  CHECK(r.arc_half == doctest::Approx(kPi / 3));
+  CHECK(r.falloff_half == doctest::Approx(kPi / 12));
+  // A ray at 40 degrees straight up from the axis sees the middle of the map, fully (the
+  // background is a long way off).
+  const double a = 40 * kPi / 180;
+  Scene t = load37("rainbow { direction z angle 40 width 10 color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } }");
+  const Ray up_ray{Vec3::Zero(), Vec3(0, std::sin(a), std::cos(a))};
+  const RGB c = apply_rainbows(t.rainbows, up_ray, kFogMissDistance, RGB::Zero());
+  CHECK(c[0] == doctest::Approx(0.5));
+  CHECK(c[2] == doctest::Approx(0.5));
+  CHECK(first_line("rainbow { direction z angle 40 width 5 }") == "scene.pss:3:1: error: rainbow needs a color_map");
+  CHECK(first_line("rainbow { direction y up y color_map { [0 rgb 1] } }") ==
+        "scene.pss:3:1: error: rainbow up and direction vectors must not be parallel");
+  CHECK(first_line("rainbow { direction z arc_angle 90 falloff_angle 100 color_map { [0 rgb 1] } }") ==
+        "scene.pss:3:48: error: rainbow falloff_angle must not exceed arc_angle");
+  CHECK(first_line("rainbow { direction z arc_angle 400 color_map { [0 rgb 1] } }") ==
+        "scene.pss:3:33: error: rainbow arc_angle must be between 0 and 360 degrees");
+}
+
+TEST_CASE("parser lights: media_attenuation dims a light by the fog on its way") {
+  Scene s = load37("light_source { 0, 1 media_attenuation } light_source { 0, 1 media_attenuation off }\n"
+                   "fog { distance 2 rgbf <1, 0, 0, 0.5> }");
+  CHECK(s.lights[0].media_attenuation);
+  CHECK(!s.lights[1].media_attenuation);
+  const RGB t = fog_transmittance(s.fogs, {Vec3::Zero(), Vec3::UnitX()}, 2.0);
+  const double k = std::exp(-1.0);
+  CHECK(t[0] == doctest::Approx(k));        // filter: the red light passes the red fog
+  CHECK(t[1] == doctest::Approx(k * 0.5));  // and half of the other colours
+}

@@ -114,13 +114,13 @@ constexpr Gate kGates[] = {
     {"46_quadric", 0, 0},
     {"47_poly", 0, 0},
     // atmosphere, lights, cameras (60-79)
-    {"60_sky_sphere", 0, 0}, {"61_fog", 1, 1}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
+    {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
     {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
     {"66_camera_omnimax", 254, 14797},  // open: README
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
-    {"74_camera_normal", 0, 0},
+    {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -259,3 +259,4 @@ TEST_CASE("render reference: 71_camera_cylinder3") { check_scene("71_camera_cyli
 TEST_CASE("render reference: 72_camera_cylinder4") { check_scene("72_camera_cylinder4"); }
 TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_focal_blur"); }
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
+TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }

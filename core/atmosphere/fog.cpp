@@ -42,8 +42,12 @@ double Fog::attenuation(const Ray& ray, double length) const {
   return std::exp(-width * density / distance);
 }
 
-RGB apply_fogs(const std::vector<Fog>& fogs, const Ray& ray, double length, const RGB& color) {
-  RGB pass = RGB::Ones(), own = RGB::Zero();
+namespace {
+
+// POV-Ray's sum over the fogs: the light that passes all of them, and their own colour.
+void fog_sums(const std::vector<Fog>& fogs, const Ray& ray, double length, RGB& pass, RGB& own) {
+  pass = RGB::Ones();
+  own = RGB::Zero();
   for (const Fog& fog : fogs) {
     if (std::abs(fog.distance) <= kEpsilon) continue;
     const double att = std::max(fog.attenuation(ray, length), fog.color.transmit);
@@ -51,7 +55,20 @@ RGB apply_fogs(const std::vector<Fog>& fogs, const Ray& ray, double length, cons
     pass *= att * ((1.0 - f) + f * fog.color.rgb);
     own += (1.0 - att) * fog.color.rgb;
   }
+}
+
+}  // namespace
+
+RGB apply_fogs(const std::vector<Fog>& fogs, const Ray& ray, double length, const RGB& color) {
+  RGB pass, own;
+  fog_sums(fogs, ray, length, pass, own);
   return own + pass * color;
+}
+
+RGB fog_transmittance(const std::vector<Fog>& fogs, const Ray& ray, double length) {
+  RGB pass, own;
+  fog_sums(fogs, ray, length, pass, own);
+  return pass;
 }
 
 }  // namespace pss

@@ -37,5 +37,8 @@ constexpr double kFogMissDistance = 2.0e10;
 
 // Applies every fog to `color`, the light arriving along the ray from `length` away.
 RGB apply_fogs(const std::vector<Fog>& fogs, const Ray& ray, double length, const RGB& color);
+// The share of a light's light that gets through every fog over `length` along the ray
+// (media_attenuation: the fogs dim the light but add none of their colour).
+RGB fog_transmittance(const std::vector<Fog>& fogs, const Ray& ray, double length);
 
 }  // namespace pss
