@@ -244,7 +244,7 @@ TEST_CASE("parser rainbow: keywords, arc and errors") {
   CHECK(first_line("rainbow { direction y up y color_map { [0 rgb 1] } }") ==
         "scene.pss:3:1: error: rainbow up and direction vectors must not be parallel");
   CHECK(first_line("rainbow { direction z arc_angle 90 falloff_angle 100 color_map { [0 rgb 1] } }") ==
-        "scene.pss:3:48: error: rainbow falloff_angle must not exceed arc_angle");
+        "scene.pss:3:50: error: rainbow falloff_angle must not exceed arc_angle");
   CHECK(first_line("rainbow { direction z arc_angle 400 color_map { [0 rgb 1] } }") ==
         "scene.pss:3:33: error: rainbow arc_angle must be between 0 and 360 degrees");
 }
