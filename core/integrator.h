@@ -37,7 +37,8 @@ struct SurfacePoint {
 
 class Integrator {
  public:
-  Integrator(const Scene& scene, const SceneBvh& bvh) : scene_(scene), bvh_(bvh) {}
+  Integrator(const Scene& scene, const SceneBvh& bvh)
+      : scene_(scene), bvh_(bvh), atmosphere_(!scene.fogs.empty() || !scene.rainbows.empty()) {}
 
   TraceResult trace_camera_ray(const Ray& ray, RenderContext& ctx) const;
 
@@ -47,6 +48,7 @@ class Integrator {
   struct Medium {
     const void* key;
     double ior;
+    bool hollow;  // fog reaches a ray only outside every non-hollow object (POV-Ray)
   };
   using InteriorStack = std::vector<Medium>;
   // The iors on both sides of a surface for a ray crossing it, and the stack beyond it.
@@ -62,6 +64,10 @@ class Integrator {
 
   RGB trace(const Ray& ray, int level, double weight, InteriorStack& stack, RenderContext& ctx,
             TraceResult* first_hit) const;
+  // What a ray that meets nothing sees: the sky sphere over the background, or the background.
+  RGB sky(const Ray& ray, RenderContext& ctx) const;
+  // The rainbows and fogs between the ray's start and `length` along it, over `color`.
+  RGB fogged(const Ray& ray, double length, const InteriorStack& stack, const RGB& color) const;
   RGB shade(const Ray& ray, const Hit& hit, const Depth& depth, InteriorStack& stack,
             RenderContext& ctx) const;
   // A texture's full shading at the point: maps and lists shade each entry and blend.
@@ -100,6 +106,7 @@ class Integrator {
 
   const Scene& scene_;
   const SceneBvh& bvh_;
+  const bool atmosphere_;  // fog or rainbows: applied to every ray
 };
 
 // The light a texture lets through at a point for a shadow ray (rgb*filter + transmit,

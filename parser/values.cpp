@@ -22,6 +22,9 @@ const char* kind_name(ValueKind k) {
     case ValueKind::SlopeMap: return "a slope map";
     case ValueKind::TextureMap: return "a texture map";
     case ValueKind::Function: return "a function";
+    case ValueKind::Camera: return "a camera";
+    case ValueKind::SkySphere: return "a sky_sphere";
+    case ValueKind::Fog: return "a fog";
   }
   return "a value";
 }

@@ -10,6 +10,9 @@
 #include <vector>
 
 #include "core/function/function.h"
+#include "core/atmosphere/fog.h"
+#include "core/atmosphere/sky_sphere.h"
+#include "core/camera.h"
 #include "core/light.h"
 #include "core/texture/texture.h"
 #include "core/transform.h"
@@ -23,7 +26,7 @@ struct ObjectDesc;
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
                        Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
-                       Function };
+                       Function, Camera, SkySphere, Fog };
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {
@@ -60,6 +63,9 @@ struct Value {
   std::shared_ptr<const MaterialDesc> material;
   std::shared_ptr<const MapValue> map;  // ColorMap .. TextureMap
   std::shared_ptr<const Function> function;  // Function (parser/function/)
+  std::shared_ptr<const Camera> camera;    // Camera (resolved: vectors final)
+  std::shared_ptr<const SkySphere> sky;    // SkySphere
+  std::shared_ptr<const Fog> fog;          // Fog
 
   static Value of(ValueKind k) {
     Value v;
