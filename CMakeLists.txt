@@ -89,7 +89,7 @@ target_link_libraries(pssray_pss PUBLIC pssray_pointcloud pssray_core PRIVATE em
 pssray_library(pssray_csg "csg/*.cpp")
 target_link_libraries(pssray_csg PUBLIC pssray_core)
 
-pssray_library(pssray_parser "parser/*.cpp;parser/texture/*.cpp")
+pssray_library(pssray_parser "parser/*.cpp;parser/texture/*.cpp;parser/language/*.cpp")
 target_link_libraries(pssray_parser PUBLIC pssray_csg pssray_shapes pssray_pss pssray_core)
 
 # ---------------------------------------------------------------- the command

@@ -25,7 +25,14 @@ enum class ExprKind {
   Call,      // name(args...)
   Member,    // args[0].name
   Color,     // [color] [args[0] = base] then modifiers: mod_words[i] args[i+1]
+  Array,     // array [mixed] [args[0]]..[args[n-1]] [args[n] = List initializer]; number = n,
+             // text = "mixed" for a mixed array
+  List,      // { args... }: an array initializer (elements, or Lists for the inner dimensions)
+  Index,     // args[0] [ args[1] ]
+  Block,     // a block as a value (pigment { }, sphere { }, transform { }): block
 };
+
+struct Block;
 
 struct Expr {
   // Held by ExprPtr only. The destructor is iterative: a flat sum of many terms is a
@@ -43,9 +50,8 @@ struct Expr {
   std::vector<ExprPtr> args;
   bool has_base = false;                // Color
   std::vector<std::string> mod_words;   // Color: rgb, rgbf, red, filter, ...
+  std::shared_ptr<const Block> block;   // Block
 };
-
-struct Block;
 
 enum class ItemKind {
   Expr,      // a bare expression (identifier, colour, vector) inside a body
@@ -76,6 +82,7 @@ struct Item {
   std::vector<ExprPtr> args;
   std::unique_ptr<Block> block;
   std::vector<Item> body, else_body;
+  std::vector<ExprPtr> subscripts;  // Declare / If with defined_test: word[i][j]...
   bool local = false;       // #local
   bool negate = false;      // #ifndef
   bool defined_test = false;  // #ifdef / #ifndef

@@ -72,10 +72,14 @@ double Evaluator::to_float(const Value& v, const FileLoc& loc) {
   return v.v[0];
 }
 
+// POV-Ray (measured): a 2-component vector is promoted with z = 0 (`translate <-3, 5.5>`);
+// a vector of 4 or 5 components is a colour there and an error.
 Vec3 Evaluator::to_vec3(const Value& v, const FileLoc& loc) {
   if (v.kind == ValueKind::Float) return Vec3::Constant(v.v[0]);
+  if (v.kind == ValueKind::Vector && v.v.size() == 2) return {v.v[0], v.v[1], 0.0};
   if (v.kind == ValueKind::Vector || v.kind == ValueKind::Color) {
-    if (v.v.size() < 3) throw_error(loc, "expected a 3-component vector, found a " + std::to_string(v.v.size()) + "-component vector");
+    if (v.v.size() != 3 && v.kind == ValueKind::Vector)
+      throw_error(loc, "expected a 3-component vector, found a " + std::to_string(v.v.size()) + "-component vector");
     return {v.v[0], v.v[1], v.v[2]};
   }
   throw_error(loc, std::string("expected a vector, found ") + kind_name(v.kind));
@@ -163,6 +167,14 @@ Value Evaluator::eval(const Expr& e) {
     }
     case ExprKind::Color:
       return eval_color_expr(e);
+    case ExprKind::Array:
+      return eval_array(e);
+    case ExprKind::Index:
+      return eval_index(e);
+    case ExprKind::Block:
+      return eval_declared_block(*e.block);
+    case ExprKind::List:
+      throw_error(e.loc, "an initializer list '{ ... }' belongs after 'array[...]'");
   }
   throw_error(e.loc, "cannot evaluate this expression");
 }
@@ -260,7 +272,7 @@ Value Evaluator::eval_builtin(const Expr& e, bool& found) {
   if (n == "true" || n == "yes" || n == "on") return Value::number(1);
   if (n == "false" || n == "no" || n == "off") return Value::number(0);
   if (n == "version") return Value::number(version_);
-  if (n == "clock") return Value::number(0);
+  if (std::optional<Value> v = language_constant(n)) return *v;
   if (n == "image_width") return Value::number(options_.image_width);
   if (n == "image_height") return Value::number(options_.image_height);
   found = false;
@@ -288,6 +300,8 @@ Value Evaluator::eval_call(const Expr& e) {
   if (std::optional<Value> v = math_call(e)) return *v;
   if (std::optional<Value> v = vector_call(e)) return *v;
   if (std::optional<Value> v = string_call(e)) return *v;
+  if (std::optional<Value> v = array_call(e)) return *v;
+  if (std::optional<Value> v = language_call(e)) return *v;
   if (n == "select") {
     want_args(e, 3, 4);
     const double s = eval_float(*e.args[0]);
@@ -296,8 +310,13 @@ Value Evaluator::eval_call(const Expr& e) {
   }
   if (n == "defined") {
     want_args(e, 1, 1);
-    if (e.args[0]->kind != ExprKind::Ident) throw_error(e.args[0]->loc, "defined() needs an identifier");
-    return Value::number(lookup(e.args[0]->text) ? 1 : 0);
+    const Expr& a = *e.args[0];
+    if (a.kind == ExprKind::Index) {  // defined(A[i]): is the element given
+      Value holder;
+      return Value::number(indexed_slot(a, holder) ? 1 : 0);
+    }
+    if (a.kind != ExprKind::Ident) throw_error(a.loc, "defined() needs an identifier");
+    return Value::number(lookup(a.text) ? 1 : 0);
   }
   if (is_reserved(n)) throw_error(e.loc, "unsupported function '" + n + "'");
   if (const Value* m = lookup(n)) {
@@ -411,12 +430,7 @@ std::optional<Value> Evaluator::string_call(const Expr& e) {
     // POV-Ray-like bounds; the longest result is then about 310 digits + 100 decimals.
     const int width = int_arg(f(1), -100, 100, e.args[1]->loc, "str() width");
     const int prec = int_arg(f(2), -100, 100, e.args[2]->loc, "str() precision");
-    char buf[512];
-    if (prec < 0)
-      std::snprintf(buf, sizeof buf, width < 0 ? "%0*g" : "%*g", std::abs(width), value);
-    else
-      std::snprintf(buf, sizeof buf, width < 0 ? "%0*.*f" : "%*.*f", std::abs(width), prec, value);
-    return Value::string(buf);
+    return Value::string(povray_number_text(value, width, prec));
   }
   return std::nullopt;
 }

@@ -14,7 +14,31 @@ namespace {
 constexpr int kMaxCsgDepth = 256;  // 1000 overflowed the 8 MB stack in the builder under ASan
 }  // namespace
 
+Transform Evaluator::to_transform(const Value& v, const FileLoc& loc) {
+  if (v.kind != ValueKind::Transform)
+    throw_error(loc, std::string("expected a transform identifier, found ") + kind_name(v.kind));
+  return *v.transform;
+}
+
+// transform { translate .. rotate .. Identifier transform { } .. [inverse] }: POV-Ray inverts
+// the whole block when it holds `inverse`, wherever the word stands.
+Transform Evaluator::eval_transform_block(const Block& b) {
+  Transform t;
+  bool inverse = false;
+  walk(b.items, [&](const Item& it) {
+    if (it.kind == ItemKind::Expr) t = t.then(to_transform(eval(*it.args[0]), it.loc));
+    else if (it.word == "inverse") inverse = true;
+    else if (is_transform_keyword(it.word)) t = t.then(eval_transform(it));
+    else not_allowed(it, "transform");
+  });
+  return inverse ? Transform(t.inverse_matrix(), t.matrix()) : t;
+}
+
 Transform Evaluator::eval_transform(const Item& it) {
+  if (it.word == "transform") {  // transform Identifier | transform { ... }
+    if (it.block) return eval_transform_block(*it.block);
+    return to_transform(eval(*it.args[0]), it.args[0]->loc);
+  }
   const Expr& arg = *it.args[0];
   try {
     const std::string what = "'" + it.word + "' value";

@@ -86,8 +86,28 @@ SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) 
 
 const Value* Evaluator::lookup(const std::string& name) const {
   for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+    if (auto it = s->find(name); it != s->end()) return it->second.get();
+  return nullptr;
+}
+
+Evaluator::Slot* Evaluator::find_slot(const std::string& name) {
+  for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
     if (auto it = s->find(name); it != s->end()) return &it->second;
   return nullptr;
+}
+
+void Evaluator::store(Slot& slot, Value v) {
+  if (v.kind == ValueKind::Array && v.array.use_count() > 1) v.array = v.array->deep_copy();
+  if (slot) *slot = std::move(v);
+  else slot = std::make_shared<Value>(std::move(v));
+}
+
+void Evaluator::assign(const Item& it, Value v) {
+  if (!it.subscripts.empty()) return declare_element(it, std::move(v));
+  Slot* slot = it.local ? nullptr : find_slot(it.word);
+  if (it.local) slot = &scopes_.back()[it.word];
+  if (!slot) slot = &scopes_.front()[it.word];
+  store(*slot, std::move(v));
 }
 
 // Every item list goes through walk: directives run here, everything else goes to fn.
@@ -112,20 +132,17 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
   if (it.kind != ItemKind::Version && it.kind != ItemKind::Macro && !version_set_)
     items_before_version_ = true;
   switch (it.kind) {
-    case ItemKind::Declare: {
-      Value v = declared_value(it);
-      if (it.local)
-        scopes_.back()[it.word] = std::move(v);
-      else
-        scopes_.front()[it.word] = std::move(v);
+    case ItemKind::Declare:
+      assign(it, declared_value(it));
       break;
-    }
     case ItemKind::Undef:
       for (auto& s : scopes_) s.erase(it.word);
       break;
     case ItemKind::If: {
-      const bool cond = it.defined_test ? (lookup(it.word) != nullptr) != it.negate
-                                        : eval_float(*it.args[0]) != 0;
+      const bool defined = it.defined_test && (it.subscripts.empty()
+                                                   ? lookup(it.word) != nullptr
+                                                   : element_defined(it.word, it.subscripts, it.loc));
+      const bool cond = it.defined_test ? defined != it.negate : eval_float(*it.args[0]) != 0;
       walk(cond ? it.body : it.else_body, fn);
       break;
     }
@@ -151,7 +168,7 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       Value m;
       m.kind = ValueKind::Macro;
       m.macro = &it;
-      scopes_.front()[it.word] = m;  // macros are global, as in POV-Ray
+      store(scopes_.front()[it.word], m);  // macros are global, as in POV-Ray
       break;
     }
     case ItemKind::MacroCall: {
@@ -195,11 +212,11 @@ void Evaluator::for_loop(const Item& it, const ItemFn& fn) {
     if (++n > kMaxLoopIterations)
       throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
     count_work(it.loc);
-    scopes_.back()[it.word] = Value::number(i);
+    store(scopes_.back()[it.word], Value::number(i));
     walk(it.body, fn);
     const Value* cur = lookup(it.word);
     i = (cur && cur->kind == ValueKind::Float ? cur->v[0] : i) + step;
-    scopes_.back()[it.word] = Value::number(i);
+    store(scopes_.back()[it.word], Value::number(i));
   }
 }
 
@@ -240,8 +257,8 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
   if (macro_depth_ >= kMaxMacroDepth)
     throw_error(loc, "too many nested macro calls (limit " + std::to_string(kMaxMacroDepth) + ")");
   count_work(loc);
-  std::map<std::string, Value> frame;
-  for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = eval(*args[i]);  // by value
+  std::map<std::string, Slot> frame;
+  for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = argument_slot(*args[i], macro);
   auto key = std::make_tuple(&macro, static_cast<int>(ctx), shape);
   auto found = macro_trees_.find(key);
   if (found == macro_trees_.end())
@@ -251,6 +268,24 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
   walk(found->second, fn);
   --macro_depth_;
   scopes_.pop_back();
+}
+
+// POV-Ray passes an identifier (or an array element) by reference: the parameter is the
+// caller's variable, and #declare or #local of it inside the macro changes that variable
+// (measured). Any other expression is passed by value.
+Evaluator::Slot Evaluator::argument_slot(const Expr& arg, const Item& macro) {
+  if (arg.kind == ExprKind::Ident) {
+    if (Slot* s = find_slot(arg.text)) return *s;
+    if (!is_reserved(arg.text))
+      throw_error(arg.loc, "'" + arg.text + "' is not declared and cannot be passed to macro '" + macro.word +
+                               "' (an identifier argument is passed by reference; declare it first)");
+  } else if (arg.kind == ExprKind::Index) {
+    Value holder;
+    Slot& s = indexed_slot(arg, holder);
+    if (!s) throw_error(arg.loc, "an uninitialized array element cannot be passed to macro '" + macro.word + "'");
+    if (!holder.array) return s;  // an element of a variable's array: by reference
+  }
+  return std::make_shared<Value>(eval(arg));
 }
 
 // A macro called inside an expression: the value of the last expression or block its body
@@ -352,6 +387,10 @@ Value Evaluator::eval_declared_block(const Block& b) {
       v.map = std::make_shared<MapValue>(eval_map(b));
       break;
     }
+    case Ctx::Transform:
+      v.kind = ValueKind::Transform;
+      v.transform = std::make_shared<const Transform>(eval_transform_block(b));
+      break;
     default:  // the parser lets only objects through otherwise
       v.kind = ValueKind::Object;
       v.object = eval_object(b);

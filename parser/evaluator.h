@@ -2,6 +2,7 @@
 // include file), runs the directives, and produces descriptions (values.h) of the scene.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <tuple>
@@ -17,9 +18,13 @@
 #include "parser/file_access.h"
 #include "parser/grammar.h"
 #include "parser/load_scene.h"
+#include "parser/language/array_value.h"
 #include "parser/values.h"
 
 namespace pss {
+
+// str()'s text of a number (width: negative pads with zeros; precision: negative is 6).
+std::string povray_number_text(double v, int width, int prec);
 
 // The evaluated scene, before the builder makes render objects of it.
 struct SceneDesc {
@@ -81,7 +86,11 @@ class Evaluator {
   std::vector<std::unique_ptr<SourceFile>> sources_;
   // Parsed include files by path, kept alive (macros point into them) and parsed once.
   std::map<std::string, std::unique_ptr<const std::vector<Item>>> include_trees_;
-  std::vector<std::map<std::string, Value>> scopes_;  // [0] global; one more per include
+  // [0] global; one more per include file and macro call. A variable is a slot of its own: a
+  // macro parameter given an identifier (or an array element) shares the caller's slot, as
+  // POV-Ray passes identifiers by reference.
+  using Slot = std::shared_ptr<Value>;
+  std::vector<std::map<std::string, Slot>> scopes_;
   std::vector<std::string> dirs_;                     // folder of each open file
   SceneDesc desc_;
   std::set<std::string> warned_;  // every warning text given so far
@@ -125,6 +134,32 @@ class Evaluator {
   void top_item(const Item& it);
   void finish_versions(const FileLoc& main_start);
   const Value* lookup(const std::string& name) const;
+  Slot* find_slot(const std::string& name);  // the innermost variable of that name, or null
+  // #declare changes the innermost variable of the name (a macro's local too, measured) and
+  // makes a global one when there is none; #local makes or changes one in the current scope.
+  void assign(const Item& declare, Value v);
+  void store(Slot& slot, Value v);  // an array shared with another variable is copied first
+  // A macro argument: the caller's slot for an identifier or array element, else a new one.
+  Slot argument_slot(const Expr& arg, const Item& macro);
+  // ---- arrays (language/eval_array.cpp)
+  Value eval_array(const Expr& e);
+  void fill_array(const Expr& list, ArrayValue& a, size_t dim, size_t& next);
+  void put_element(ArrayValue& a, size_t index, Value v, const FileLoc& loc);
+  // The slot `root[s0][s1]...` names (the subscripts checked); root_name for messages.
+  Slot& element_slot(ArrayValue& a, const std::vector<const Expr*>& subs, const std::string& root_name,
+                     const FileLoc& loc);
+  // An Index expression's slot: the array from its root (a variable, not copied), then subscripts.
+  Slot& indexed_slot(const Expr& e, Value& holder);
+  Value eval_index(const Expr& e);
+  void declare_element(const Item& it, Value v);
+  bool element_defined(const std::string& name, const std::vector<ExprPtr>& subs, const FileLoc& loc);
+  std::optional<Value> array_call(const Expr& e);  // dimensions, dimension_size
+  // ---- more built-ins (language/eval_builtins.cpp)
+  std::optional<Value> language_constant(const std::string& name);  // clock, frame_number, ...
+  std::optional<Value> language_call(const Expr& e);  // seed, rand, strupr, vstr, bitwise_and, ...
+  std::optional<Value> language_string_call(const Expr& e);
+  // seed(N) streams: POV-Ray's generator, state per stream (language/random.h)
+  std::vector<uint32_t> random_streams_;
   Value eval_call(const Expr& e);
   std::optional<Value> math_call(const Expr& e);  // nullopt: not one of these functions
   std::optional<Value> vector_call(const Expr& e);
@@ -144,6 +179,8 @@ class Evaluator {
   void apply_transform(ObjectDesc& d, const Transform& t);
   void add_texture_layer(ObjectDesc& d, std::shared_ptr<const Texture> t);
   Transform eval_transform(const Item& it);
+  Transform eval_transform_block(const Block& b);  // transform { ... [inverse] }
+  Transform to_transform(const Value& v, const FileLoc& loc);
   std::shared_ptr<ObjectDesc> eval_light(const Block& b);
 
   // ---- appearance (eval_texture.cpp, eval_pigment.cpp, eval_normal.cpp, eval_maps.cpp)

@@ -24,8 +24,12 @@ const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
                             {"background", Arg::Block, Ctx::Background},
                             {"global_settings", Arg::Block, Ctx::Globals}};
 
-const Entry kTransforms[] = {
-    {"translate", Arg::Expr}, {"rotate", Arg::Expr}, {"scale", Arg::Expr}, {"matrix", Arg::Expr}};
+const Entry kTransforms[] = {{"translate", Arg::Expr}, {"rotate", Arg::Expr},
+                             {"scale", Arg::Expr},     {"matrix", Arg::Expr},
+                             {"transform", Arg::ExprOrBlock, Ctx::Transform}};
+
+// transform { ... inverse }: what a transform block takes besides transforms.
+const Entry kTransformBody[] = {{"inverse", Arg::None}};
 
 const Entry kModifiers[] = {
     {"texture", Arg::Block, Ctx::Texture},   {"pigment", Arg::Block, Ctx::Pigment},
@@ -42,7 +46,8 @@ const Entry kDeclarable[] = {
     {"normal", Arg::Block, Ctx::Normal},    {"material", Arg::Block, Ctx::Material},
     {"color_map", Arg::Block, Ctx::Map},    {"colour_map", Arg::Block, Ctx::Map},
     {"pigment_map", Arg::Block, Ctx::Map},  {"normal_map", Arg::Block, Ctx::Map},
-    {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map}};
+    {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map},
+    {"transform", Arg::Block, Ctx::Transform}};
 
 const Entry kCamera[] = {
     {"perspective", Arg::None}, {"orthographic", Arg::None}, {"location", Arg::Expr},
@@ -198,6 +203,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kInterior, word, out);
     case Ctx::Irid:
       return look(kIrid, word, out);
+    case Ctx::Transform:
+      return look(kTransforms, word, out) || look(kTransformBody, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:
@@ -330,7 +337,12 @@ bool is_expression_keyword(const std::string& w) {
       "clock", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
       "sqrt", "pow", "abs", "min", "max", "floor", "ceil", "int", "mod", "div", "exp", "log",
       "ln", "radians", "degrees", "vlength", "vnormalize", "vcross", "vdot", "vrotate", "select",
-      "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height"};
+      "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height",
+      // parser/language/
+      "clock_delta", "clock_on", "frame_number", "initial_frame", "final_frame", "initial_clock",
+      "final_clock", "seed", "rand", "dimensions", "dimension_size", "strupr", "strlwr", "substr",
+      "vstr", "asc", "strcmp", "file_exists", "vaxis_rotate", "bitwise_and", "bitwise_or",
+      "bitwise_xor", "asinh", "acosh", "atanh"};
   return words.count(w) > 0 || is_color_keyword(w);
 }
 
@@ -343,7 +355,7 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
-    add(kIrid);
+    add(kIrid), add(kTransformBody);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {

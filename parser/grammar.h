@@ -10,7 +10,8 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Normal, Material, Warp,
                  Map,      // color_map, pigment_map, normal_map, slope_map, texture_map: [ entries ]
                  Default,  // #default { texture | pigment | finish | normal }
-                 MacroExpr };  // a macro called inside an expression: its body yields a value
+                 MacroExpr,  // a macro called inside an expression: its body yields a value
+                 Transform };  // transform { transforms, transform identifiers, inverse }
 
 // How a keyword's argument is written.
 enum class Arg {

@@ -24,6 +24,15 @@ struct ParseOptions {
   // What the image_width / image_height keywords read (the render size, +W +H).
   int image_width = 320;
   int image_height = 240;
+  // What clock, clock_delta, clock_on, frame_number, initial_frame, final_frame,
+  // initial_clock and final_clock read. A still is POV-Ray's defaults, all 0 (measured with
+  // POV-Ray 3.7 without animation options).
+  struct Animation {
+    double clock = 0, clock_delta = 0;
+    bool clock_on = false;
+    int frame_number = 0, initial_frame = 0, final_frame = 0;
+    double initial_clock = 0, final_clock = 0;
+  } animation;
   // Loop iterations plus macro calls the whole scene may run (nested loops multiply).
   long long max_loop_work = 10000000;
   // Render objects (primitives, CSG nodes, lights; each copy counts) the whole scene may make:

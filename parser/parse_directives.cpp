@@ -30,8 +30,8 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
     it.word = cur().text;
     it.loc = cur().loc;
     advance();
-    if (cur().is_punct("[")) throw_error(cur().loc, "unsupported: arrays");
-    expect_punct("=", "'=' after '#" + d + " " + it.word + "'");
+    subscripts(it.subscripts);  // #declare A[i][j] = ...: an array element
+    expect_punct("=", "'=' after '#" + d + " " + it.word + (it.subscripts.empty() ? "" : "[...]") + "'");
     declare_value(it);
     optional_semicolon();
   } else if (d == "undef") {
@@ -140,11 +140,13 @@ void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
     if (cur().kind != TokenKind::Word) fail_expected("an identifier");
     it.word = cur().text;
     advance();
+    subscripts(it.subscripts);  // #ifdef (A[i]): is the element given
     expect_close(")", "#" + open.text + " (", paren);
   }
   it.body = conditional_body(bc);
   const Token& t = cur();
-  if (t.kind == TokenKind::Directive && t.text == "elseif" && !it.defined_test) {
+  // POV-Ray takes #elseif after #ifdef and #ifndef too (measured).
+  if (t.kind == TokenKind::Directive && t.text == "elseif") {
     const Token elseif = t;
     advance();
     Item nested;
@@ -216,8 +218,8 @@ void Parser::macro_call(const BodyCtx& bc, std::vector<Item>& out) {
   const FileLoc open = cur().loc;
   advance();  // '('
   if (!cur().is_punct(")")) {
-    it.args.push_back(expr());
-    while (accept_punct(",")) it.args.push_back(expr());
+    it.args.push_back(rvalue());
+    while (accept_punct(",")) it.args.push_back(rvalue());
   }
   expect_close(")", it.word + "(", open);
   out.push_back(std::move(it));

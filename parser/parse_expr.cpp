@@ -63,6 +63,9 @@ ExprPtr Parser::expr() {
 int Parser::binary_precedence(const Token& t) const {
   if (t.kind != TokenKind::Punct) return 0;
   const std::string& s = t.text;
+  // An operand that ends in '>' is a vector: POV-Ray reads `<a><b>` (box corners without a
+  // comma) as two vectors, never as a comparison (measured).
+  if (s == "<" && pos_ > 0 && toks_[pos_ - 1].is_punct(">")) return 0;
   if (s == "|") return 1;
   if (s == "&") return 1;
   if (s == ">" && in_vector_) return 0;
@@ -105,9 +108,20 @@ ExprPtr Parser::unary() {
   return postfix();
 }
 
-// postfix -> primary { '.' word }
+// postfix -> primary { '.' word | '[' expr ']' }   (subscripts after an identifier)
 ExprPtr Parser::postfix() {
   ExprPtr e = primary();
+  while (cur().is_punct("[") && (e->kind == ExprKind::Ident || e->kind == ExprKind::Index)) {
+    auto ix = std::make_unique<Expr>();
+    ix->kind = ExprKind::Index;
+    ix->loc = cur().loc;
+    const FileLoc open = cur().loc;
+    advance();
+    ix->args.push_back(std::move(e));
+    ix->args.push_back(bracketed_expr());
+    expect_close("]", "[", open);
+    e = std::move(ix);
+  }
   while (cur().is_punct(".") && next_tok().kind == TokenKind::Word) {
     auto m = std::make_unique<Expr>();
     m->kind = ExprKind::Member;
@@ -153,6 +167,7 @@ ExprPtr Parser::primary() {
       if (t.text == "<") return vector_literal();
       break;
     case TokenKind::Word: {
+      if (t.text == "array") return array_literal();
       if (is_color_keyword(t.text)) return color_expr();
       if (next_tok().is_punct("(") && (is_expression_keyword(t.text) || !is_reserved(t.text))) {
         const Token& name = t;
@@ -208,8 +223,8 @@ ExprPtr Parser::call(const Token& name) {
   const bool saved = in_vector_;
   in_vector_ = false;
   if (!cur().is_punct(")")) {
-    e->args.push_back(expr());
-    while (accept_punct(",")) e->args.push_back(expr());
+    e->args.push_back(rvalue());
+    while (accept_punct(",")) e->args.push_back(rvalue());
   }
   in_vector_ = saved;
   expect_close(")", name.text + "(", open);

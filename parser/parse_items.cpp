@@ -35,6 +35,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::Interior:
     case Ctx::Irid:
     case Ctx::MacroExpr:
+    case Ctx::Transform:
       return true;
     default:
       return false;

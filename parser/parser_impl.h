@@ -78,6 +78,15 @@ class Parser {
   ExprPtr vector_literal();
   bool starts_vector_component() const;
   ExprPtr call(const Token& name);
+  // ---- arrays and block values (language/parse_values.cpp)
+  ExprPtr array_literal();
+  ExprPtr array_list(int depth);
+  // A value that may also be a block: pigment { }, sphere { }, transform { } (macro arguments,
+  // array elements), else an expression.
+  ExprPtr rvalue();
+  bool starts_block_value() const;
+  void subscripts(std::vector<ExprPtr>& out);
+  ExprPtr bracketed_expr();  // inside [ ] or ( ): '<' and '>' compare again
   int binary_precedence(const Token& t) const;
 
   // ---- bodies and directives (parse_items.cpp)

@@ -21,6 +21,8 @@ const char* kind_name(ValueKind k) {
     case ValueKind::NormalMap: return "a normal map";
     case ValueKind::SlopeMap: return "a slope map";
     case ValueKind::TextureMap: return "a texture map";
+    case ValueKind::Array: return "an array";
+    case ValueKind::Transform: return "a transform";
   }
   return "a value";
 }

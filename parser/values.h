@@ -19,9 +19,11 @@
 namespace pss {
 
 struct ObjectDesc;
+struct ArrayValue;  // parser/language/array_value.h
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
-                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap };
+                       Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
+                       Array, Transform };
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {
@@ -57,6 +59,10 @@ struct Value {
   std::shared_ptr<const Normal> normal;
   std::shared_ptr<const MaterialDesc> material;
   std::shared_ptr<const MapValue> map;  // ColorMap .. TextureMap
+  // Array: shared only while a value is passed along; a variable holding it owns it alone
+  // (an assignment copies a shared array, as POV-Ray copies arrays on #declare).
+  std::shared_ptr<ArrayValue> array;
+  std::shared_ptr<const Transform> transform;  // Transform
 
   static Value of(ValueKind k) {
     Value v;

@@ -113,10 +113,6 @@ TEST_CASE("parser errors: unsupported forms of supported keywords") {
         "scene.pss:1:21: error: unsupported keyword 'spotlight'\n"
         "light_source { 0, 1 spotlight }\n"
         "                    ^");
-  CHECK(error_of("#declare A = array[3];") ==
-        "scene.pss:1:14: error: unsupported keyword 'array'\n"
-        "#declare A = array[3];\n"
-        "             ^");
 }
 
 TEST_CASE("parser errors: #while iteration limit") {
