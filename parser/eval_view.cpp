@@ -115,6 +115,10 @@ void Evaluator::eval_globals(const Block& b) {
       const double n = eval_float(*it.args[0]);
       if (n != 1 && n != 2 && n != 3) throw_error(it.args[0]->loc, "noise_generator must be 1, 2 or 3");
       noise_generator_ = static_cast<int>(n);
+    } else if (w == "charset") {  // how text objects read strings; nothing else reads it
+      const std::string& cs = it.args[0]->text;
+      if (cs != "ascii" && cs != "utf8" && cs != "sys")
+        throw_error(it.args[0]->loc, "charset must be ascii, utf8 or sys, found '" + cs + "'");
     } else {
       not_allowed(it, "global_settings");
     }

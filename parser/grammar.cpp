@@ -63,7 +63,8 @@ const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"adc_bailout", Arg::Expr},
                           {"assumed_gamma", Arg::Expr},
                           {"ambient_light", Arg::Expr},
-                          {"noise_generator", Arg::Expr}};
+                          {"noise_generator", Arg::Expr},
+                          {"charset", Arg::Word}};
 
 const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"normal", Arg::Block, Ctx::Normal},

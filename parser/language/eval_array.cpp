@@ -18,7 +18,9 @@ std::string number_text(double v) {
 }
 
 std::string plural(size_t n, const std::string& word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+  if (n == 1) return "1 " + word;
+  if (word.back() == 'y') return std::to_string(n) + " " + word.substr(0, word.size() - 1) + "ies";
+  return std::to_string(n) + " " + word + "s";
 }
 
 // The subscripts of a chain A[i][j]... in order, and its root expression.

@@ -46,7 +46,7 @@ ExprPtr Parser::array_literal() {
   return e;
 }
 
-// list -> '{' [ (list | rvalue) { ',' (list | rvalue) } [','] ] '}'
+// list -> '{' { (list | rvalue) [','] } '}'   (POV-Ray takes a missing comma: tiling.pov)
 ExprPtr Parser::array_list(int depth) {
   const DepthGuard guard(*this);
   auto e = std::make_unique<Expr>();
@@ -54,8 +54,9 @@ ExprPtr Parser::array_list(int depth) {
   e->loc = cur().loc;
   advance();  // '{'
   while (!cur().is_punct("}")) {
+    if (cur().kind == TokenKind::End) break;  // expect_close reports it
     e->args.push_back(cur().is_punct("{") ? array_list(depth + 1) : rvalue());
-    if (!accept_punct(",")) break;
+    accept_punct(",");
   }
   expect_close("}", "{", e->loc);
   return e;
