@@ -114,7 +114,7 @@ ExprPtr Parser::postfix() {
   while (cur().is_punct("[") && (e->kind == ExprKind::Ident || e->kind == ExprKind::Index)) {
     auto ix = std::make_unique<Expr>();
     ix->kind = ExprKind::Index;
-    ix->loc = cur().loc;
+    ix->loc = e->loc;  // messages about the element point at the array's name
     const FileLoc open = cur().loc;
     advance();
     ix->args.push_back(std::move(e));

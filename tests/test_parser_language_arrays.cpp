@@ -61,9 +61,9 @@ TEST_CASE("arrays: mixed arrays (POV-Ray 3.8 syntax) hold any kinds") {
 
 TEST_CASE("arrays: errors name the place") {
   CHECK(error_of("#declare A = array[2];\n#declare X = A[0];") ==
-        "scene.pss:2:15: error: array element used before it was given a value (uninitialized array element)\n"
+        "scene.pss:2:14: error: array element used before it was given a value (uninitialized array element)\n"
         "#declare X = A[0];\n"
-        "              ^");
+        "             ^");
   CHECK(error_of("#declare A = array[2];\n#declare A[2] = 1;") ==
         "scene.pss:2:12: error: array subscript 2 out of range: dimension 1 of 'A' has size 2 (subscripts 0 to 1)\n"
         "#declare A[2] = 1;\n"
@@ -82,8 +82,8 @@ TEST_CASE("arrays: errors name the place") {
             "scene.pss:1:27: error: this array holds a float in each element and cannot hold a vector "
             "(a POV-Ray array holds one kind of value; 'array mixed' holds any)") == 0);
   CHECK(error_of("#declare A = array[2] {1, 2}\n#declare X = A[0][0];").find(
-            "scene.pss:2:18: error: 'A' has 1 dimension, found 2 subscripts") == 0);
-  CHECK(error_of("#declare A = 1;\n#declare X = A[0];").find("scene.pss:2:15: error: 'A' is a float, not an array") == 0);
+            "scene.pss:2:14: error: 'A' has 1 dimension, found 2 subscripts") == 0);
+  CHECK(error_of("#declare A = 1;\n#declare X = A[0];").find("scene.pss:2:14: error: 'A' is a float, not an array") == 0);
   CHECK(error_of("#declare A = array[2000][2000][2];").find(
             "scene.pss:1:14: error: this array would have more than 4000000 elements") == 0);
   CHECK(error_of("#declare A = array;").find(
