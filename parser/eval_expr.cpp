@@ -302,6 +302,7 @@ Value Evaluator::eval_call(const Expr& e) {
   if (std::optional<Value> v = string_call(e)) return *v;
   if (std::optional<Value> v = array_call(e)) return *v;
   if (std::optional<Value> v = language_call(e)) return *v;
+  if (std::optional<Value> v = object_query_call(e)) return *v;
   if (n == "select") {
     want_args(e, 3, 4);
     const double s = eval_float(*e.args[0]);

@@ -36,6 +36,7 @@ struct SceneDesc {
 };
 
 class PatternBuild;
+struct QueriedObject;  // language/eval_object_queries.cpp
 
 class Evaluator {
  public:
@@ -158,6 +159,11 @@ class Evaluator {
   std::optional<Value> language_constant(const std::string& name);  // clock, frame_number, ...
   std::optional<Value> language_call(const Expr& e);  // seed, rand, strupr, vstr, bitwise_and, ...
   std::optional<Value> language_string_call(const Expr& e);
+  // min_extent, max_extent, inside, trace (language/eval_object_queries.cpp)
+  std::optional<Value> object_query_call(const Expr& e);
+  Value trace_call(const Expr& e);
+  const struct QueriedObject& queried_object(const Expr& arg, const std::string& fn);
+  std::map<const ObjectDesc*, std::shared_ptr<QueriedObject>> queried_;  // shared: the type is incomplete here
   // seed(N) streams: POV-Ray's generator, state per stream (language/random.h)
   std::vector<uint32_t> random_streams_;
   Value eval_call(const Expr& e);

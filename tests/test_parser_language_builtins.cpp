@@ -94,3 +94,19 @@ TEST_CASE("vectors as POV-Ray reads them") {
   CHECK(error_of("sphere { 0, 1 translate <1, 2, 3, 4> }").find(
             "scene.pss:1:25: error: expected a 3-component vector, found a 4-component vector") == 0);
 }
+
+TEST_CASE("builtins: min_extent, max_extent, inside, trace (values POV-Ray 3.7 prints)") {
+  const std::string d = "#declare S = sphere { <1, 2, 3>, 1 scale 2 }\n#declare P = plane { y, 0 }\n#declare N = <9, 9, 9>;\n";
+  CHECK(eval_vec("min_extent(S)", d).isApprox(Vec3(0, 2, 4)));
+  CHECK(eval_vec("max_extent(S)", d).isApprox(Vec3(4, 6, 8)));
+  CHECK(eval_vec("max_extent(P)", d).isApprox(Vec3(1e10, 1e10, 1e10)));  // unbounded: POV-Ray's 1e10
+  CHECK(eval_num("inside(S, <2, 4, 6>) * 10 + inside(S, <2, 4, 8.5>)", d) == 10);
+  CHECK(eval_vec("trace(S, <2, 4, 20>, <0, 0, -5>)", d).isApprox(Vec3(2, 4, 8)));
+  CHECK(eval_vec("N", d + "#declare H = trace(S, <2, 4, 20>, <0, 0, -1>, N);").isApprox(Vec3(0, 0, 1)));
+  CHECK(eval_vec("N", d + "#declare H = trace(S, <2, 4, 6>, <0, 0, 1>, N);").isApprox(Vec3(0, 0, 1)));  // from inside
+  CHECK(eval_vec("H + N", d + "#declare H = trace(S, <20, 4, 20>, <0, 0, -1>, N);").isApprox(Vec3::Zero()));  // a miss
+  CHECK(error_of(d + "#declare H = trace(S, 0, x, M);").find(
+            "scene.pss:4:29: error: 'M' is not declared (trace() sets it; declare it first)") == 0);
+  CHECK(error_of("#declare H = min_extent(1);").find(
+            "scene.pss:1:25: error: 'min_extent' needs an object identifier, found a float") == 0);
+}
