@@ -88,6 +88,7 @@ struct Item {
   bool defined_test = false;  // #ifdef / #ifndef
   bool has_arg = false;     // Keyword with an optional argument that was given
   bool has_break = false;   // Case ended by #break
+  bool value_from_items = false;  // Declare: the value is what the conditional in body yields
   // Macro: parameter names and the body's tokens (ending with an End token). A macro body is
   // parsed where it is called, in the caller's context, as POV-Ray substitutes it there.
   std::vector<std::string> params;

@@ -334,6 +334,16 @@ const std::vector<Item>& Evaluator::included_tree(const std::string& path, const
 
 // #declare's value: an expression, a block, or texture layers (texture { A } texture { B }).
 Value Evaluator::declared_value(const Item& it) {
+  if (it.value_from_items) {  // the last expression or block the conditional yields
+    std::optional<Value> result;
+    walk(it.body, [&](const Item& x) {
+      if (x.kind == ItemKind::Expr) result = eval(*x.args[0]);
+      else if (x.kind == ItemKind::Block) result = eval_declared_block(*x.block);
+      else not_allowed(x, "#declare " + it.word);
+    });
+    if (!result) throw_error(it.loc, "'#declare " + it.word + "' gets no value from its directive");
+    return *result;
+  }
   if (!it.block) return eval(*it.args[0]);
   if (it.body.empty()) return eval_declared_block(*it.block);
   std::vector<const Block*> layers{it.block.get()};

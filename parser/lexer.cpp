@@ -46,8 +46,10 @@ class Lexer {
       } else if (c == '#') {
         advance();
         while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t')) advance();
+        // POV-Ray ignores a '#' with no name after it (measured; Orthographic_scene.pov has
+        // `look_at <0,2,0>#`).
         if (pos_ >= s_.size() || !(std::isalpha(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
-          throw_error(t.loc, "expected a directive name after '#'");
+          continue;
         t.kind = TokenKind::Directive;
         t.text = lex_word();
       } else {

@@ -270,6 +270,14 @@ void Parser::skip_macro(Item& it) {
 //                | map block | expr
 void Parser::declare_value(Item& it) {
   const Token& t = cur();
+  // #declare X = #if (c) value #else value #end: POV-Ray takes a directive as the value
+  // (whiltile.pov); its branches are read as a macro's value is.
+  if (t.kind == TokenKind::Directive &&
+      (t.text == "if" || t.text == "ifdef" || t.text == "ifndef" || t.text == "switch")) {
+    it.value_from_items = true;
+    directive({Ctx::MacroExpr, "", "#declare " + it.word, t.loc}, it.body);
+    return;
+  }
   if (t.kind == TokenKind::Word && next_tok().is_punct("{")) {
     const std::string& w = t.text;
     Ctx c = Ctx::Top;

@@ -144,7 +144,10 @@ Item Parser::expr_item() {
   it.kind = ItemKind::Expr;
   it.loc = cur().loc;
   ExprPtr e = expr();
-  if (cur().kind == TokenKind::Word && is_color_modifier(cur().text) && cur().text.rfind("rgb", 0) != 0) {
+  // Only a colour identifier takes modifiers this way: in `[0.00 blue 0.4]` (whiltile.pov) the
+  // number is the entry's value and `blue 0.4` a colour of its own.
+  const bool named = e->kind == ExprKind::Ident || e->kind == ExprKind::Index || e->kind == ExprKind::Call;
+  if (named && cur().kind == TokenKind::Word && is_color_modifier(cur().text) && cur().text.rfind("rgb", 0) != 0) {
     auto c = std::make_unique<Expr>();
     c->kind = ExprKind::Color;
     c->loc = e->loc;

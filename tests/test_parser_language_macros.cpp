@@ -69,3 +69,15 @@ TEST_CASE("directives: #elseif after #ifdef and #ifndef (POV-Ray takes it)") {
   CHECK(eval_num("R", "#ifdef (Foo) #declare R = 1; #elseif (1) #declare R = 2; #else #declare R = 3; #end") == 2);
   CHECK(eval_num("R", "#ifndef (Foo) #declare R = 1; #elseif (1) #declare R = 2; #end") == 1);
 }
+
+TEST_CASE("directives: a conditional as a #declare value, a lone '#'") {
+  const std::string d = "#declare O =\n#ifdef (Simple)\n  sphere { 0, 1 }\n#else\n  box { 0, 2 }\n#end\nobject { O }\n";
+  Scene s = load37(d);
+  CHECK(prim(s, 0).bounds().hi.isApprox(Vec3(2, 2, 2)));
+  Scene s2 = load37("#declare Simple = 1;\n" + d);
+  CHECK(prim(s2, 0).bounds().hi.isApprox(Vec3(1, 1, 1)));
+  CHECK(eval_num("N", "#declare N = #if (1) 5 #else 6 #end") == 5);
+  CHECK(eval_num("N", "#declare N = 1; #\n") == 1);  // POV-Ray ignores a '#' with no name after it
+  CHECK(error_of("#declare A = array[];").find(
+            "scene.pss:1:20: error: growing arrays ('array[]', POV-Ray 3.8) are not supported; give the array's size") == 0);
+}

@@ -37,6 +37,8 @@ ExprPtr Parser::array_literal() {
   }
   if (!cur().is_punct("["))
     fail_expected("'[' and the size of the array's first dimension after 'array'");
+  if (next_tok().is_punct("]"))
+    throw_error(next_tok().loc, "growing arrays ('array[]', POV-Ray 3.8) are not supported; give the array's size");
   subscripts(e->args);
   if (e->args.size() > ArrayValue::kMaxDimensions)
     throw_error(e->args[ArrayValue::kMaxDimensions]->loc,
