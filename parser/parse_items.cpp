@@ -126,6 +126,7 @@ void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
   if (allows_expressions(bc.ctx) && starts_expression(bc)) {
     out.push_back(expr_item());
     if (bc.ctx == Ctx::Reflection) accept_punct(",");  // reflection { min, max }
+    if (bc.ctx == Ctx::MacroExpr) accept_punct(";");   // a macro's value `Q;` (tracevines.pov)
     return;
   }
   if (t.kind == TokenKind::Word && is_reserved(t.text) && !is_supported_keyword(t.text))

@@ -77,6 +77,7 @@ TEST_CASE("directives: a conditional as a #declare value, a lone '#'") {
   Scene s2 = load37("#declare Simple = 1;\n" + d);
   CHECK(prim(s2, 0).bounds().hi.isApprox(Vec3(1, 1, 1)));
   CHECK(eval_num("N", "#declare N = #if (1) 5 #else 6 #end") == 5);
+  CHECK(eval_num("N", "#macro Pick(A) #if (A) 7; #else 8; #end #end\n#declare N = Pick(0);") == 8);  // `7;` as a value
   CHECK(eval_num("N", "#declare N = 1; #\n") == 1);  // POV-Ray ignores a '#' with no name after it
   CHECK(error_of("#declare A = array[];").find(
             "scene.pss:1:20: error: growing arrays ('array[]', POV-Ray 3.8) are not supported; give the array's size") == 0);
