@@ -343,7 +343,7 @@ bool is_expression_keyword(const std::string& w) {
       "clock_delta", "clock_on", "frame_number", "initial_frame", "final_frame", "initial_clock",
       "final_clock", "seed", "rand", "dimensions", "dimension_size", "strupr", "strlwr", "substr",
       "vstr", "asc", "strcmp", "file_exists", "vaxis_rotate", "bitwise_and", "bitwise_or",
-      "bitwise_xor", "asinh", "acosh", "atanh", "min_extent", "max_extent", "inside", "trace"};
+      "bitwise_xor", "asinh", "acosh", "atanh", "min_extent", "max_extent", "inside", "trace", "vturbulence"};
   return words.count(w) > 0 || is_color_keyword(w);
 }
 

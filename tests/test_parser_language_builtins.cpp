@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/texture/noise.h"
 #include "tests/parser_test_util.h"
 #include "tests/test_support.h"
 
@@ -73,6 +74,11 @@ TEST_CASE("builtins: vaxis_rotate, bitwise functions, inverse hyperbolics") {
   CHECK(eval_num("bitwise_xor(12.7, 10)") == 6);
   CHECK(eval_num("bitwise_and(-1, 5)") == 5);
   CHECK(eval_num("asinh(1)") == doctest::Approx(0.881373587));
+  // vturbulence: turbulence's displacement, the same as a turbulence warp's direction sum
+  const Vec3 t = eval_vec("vturbulence(2, 0.5, 6, <0.3, 1.7, 2.2>)");
+  Turbulence tb;
+  CHECK(t.isApprox(noise::dturbulence(Vec3(0.3, 1.7, 2.2), tb, 2)));
+  CHECK(t.norm() > 0);
 }
 
 TEST_CASE("builtins: the animation constants of a still are POV-Ray's (all 0)") {

@@ -1,13 +1,14 @@
 // Built-ins beyond arithmetic, each as POV-Ray 3.7 gives it (measured with `#debug` in
 // POV-Ray 3.7): the animation constants, seed / rand with POV-Ray's generator, the string
 // functions strupr strlwr substr vstr asc strcmp file_exists, vaxis_rotate, the bitwise
-// functions and the inverse hyperbolic functions.
+// functions, the inverse hyperbolic functions and vturbulence.
 #include <algorithm>
 #include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstdio>
 
+#include "core/texture/noise.h"
 #include "parser/evaluator.h"
 #include "parser/language/random.h"
 
@@ -92,6 +93,17 @@ std::optional<Value> Evaluator::language_call(const Expr& e) {
     const double rad = f(2) * kPi / 180.0;
     const Vec3 r = Eigen::AngleAxisd(rad, axis.normalized()).toRotationMatrix() * v;
     return Value::vec({r.x(), r.y(), r.z()});
+  }
+  if (n == "vturbulence") {  // vturbulence(Lambda, Omega, Octaves, P): turbulence's displacement
+    want(e, 4, 4);           // at P, from our noise (POV-Ray's statistics, not its exact values)
+    Turbulence t;
+    t.lambda = f(0);
+    t.omega = f(1);
+    const double octaves = f(2);
+    if (std::isnan(octaves)) throw_error(e.args[2]->loc, "vturbulence() octaves must be a number");
+    t.octaves = static_cast<int>(std::clamp(octaves, 1.0, 10.0));  // as warp { octaves }
+    const Vec3 d = noise::dturbulence(eval_vec3(*e.args[3]), t, noise_generator_);
+    return Value::vec({d.x(), d.y(), d.z()});
   }
   return language_string_call(e);
 }
