@@ -144,9 +144,10 @@ class Lexer {
   void lex_string(Token& t) {
     advance();  // opening quote
     t.kind = TokenKind::String;
-    while (pos_ < s_.size() && s_[pos_] != '"' && s_[pos_] != '\n') {
+    // POV-Ray strings may span lines (measured; shapes3.inc has one).
+    while (pos_ < s_.size() && s_[pos_] != '"') {
       char c = s_[pos_];
-      if (c == '\\' && pos_ + 1 < s_.size() && s_[pos_ + 1] != '\n') {
+      if (c == '\\' && pos_ + 1 < s_.size()) {
         advance();
         c = s_[pos_];
         switch (c) {

@@ -235,11 +235,12 @@ void Parser::skip_macro(Item& it) {
   advance();
   const FileLoc paren = cur().loc;
   expect_punct("(", "'(' after '#macro " + it.word + "'");
+  // POV-Ray takes a missing or trailing comma between parameters (shapes3.inc has both).
   while (!cur().is_punct(")")) {
     if (cur().kind != TokenKind::Word) fail_expected("a parameter name");
     it.params.push_back(cur().text);
     advance();
-    if (!accept_punct(",")) break;
+    accept_punct(",");
   }
   expect_close(")", "#macro " + it.word + " (", paren);
   auto body = std::make_shared<std::vector<Token>>();

@@ -82,3 +82,8 @@ TEST_CASE("directives: a conditional as a #declare value, a lone '#'") {
   CHECK(error_of("#declare A = array[];").find(
             "scene.pss:1:20: error: growing arrays ('array[]', POV-Ray 3.8) are not supported; give the array's size") == 0);
 }
+
+TEST_CASE("syntax as POV-Ray reads it: macro parameters without commas, strings over lines") {
+  CHECK(eval_num("N", "#macro Add(A B, C,) A + B + C #end\n#declare N = Add(1, 2, 3);") == 6);  // shapes3.inc
+  CHECK(eval_num("strlen(S)", "#declare S = \"ab\ncd\";") == 5);  // the newline is in the string (measured)
+}
