@@ -147,8 +147,9 @@ class Evaluator {
   void fill_array(const Expr& list, ArrayValue& a, size_t dim, size_t& next);
   void put_element(ArrayValue& a, size_t index, Value v, const FileLoc& loc);
   // The slot `root[s0][s1]...` names (the subscripts checked); root_name for messages.
-  Slot& element_slot(ArrayValue& a, const std::vector<const Expr*>& subs, const std::string& root_name,
-                     const FileLoc& loc);
+  Slot& element_slot(ArrayValue& a, const std::vector<const Expr*>& subs, const std::vector<double>& values,
+                     const std::string& root_name, const FileLoc& loc);
+  std::vector<double> subscript_values(const std::vector<const Expr*>& subs);
   // An Index expression's slot: the array from its root (a variable, not copied), then subscripts.
   Slot& indexed_slot(const Expr& e, Value& holder);
   Value eval_index(const Expr& e);

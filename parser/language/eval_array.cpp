@@ -91,14 +91,23 @@ void Evaluator::put_element(ArrayValue& a, size_t index, Value v, const FileLoc&
   store(a.elements[index], std::move(v));
 }
 
+std::vector<double> Evaluator::subscript_values(const std::vector<const Expr*>& subs) {
+  std::vector<double> out;
+  for (const Expr* s : subs) out.push_back(eval_float(*s));
+  return out;
+}
+
+// The subscripts are evaluated before the array is looked up (subscript_values): a macro in
+// a subscript may redeclare the array, and nothing may run between finding it and using it.
 Evaluator::Slot& Evaluator::element_slot(ArrayValue& a, const std::vector<const Expr*>& subs,
-                                         const std::string& root_name, const FileLoc& loc) {
+                                         const std::vector<double>& values, const std::string& root_name,
+                                         const FileLoc& loc) {
   if (subs.size() != a.dims.size())
     throw_error(loc, "'" + root_name + "' has " + plural(a.dims.size(), "dimension") + ", found " +
                          plural(subs.size(), "subscript"));
   size_t flat = 0;
   for (size_t d = 0; d < subs.size(); ++d) {
-    const double s = eval_float(*subs[d]);
+    const double s = values[d];
     if (s < 0) throw_error(subs[d]->loc, "negative array subscript " + number_text(s) + " of '" + root_name + "'");
     if (!(s < a.dims[d]))
       throw_error(subs[d]->loc, "array subscript " + number_text(s) + " out of range: dimension " +
@@ -114,17 +123,18 @@ Evaluator::Slot& Evaluator::indexed_slot(const Expr& e, Value& holder) {
   std::vector<const Expr*> subs;
   const Expr& root = index_chain(e, subs);
   const Value* base = nullptr;
+  if (root.kind != ExprKind::Ident) holder = eval(root);
+  const std::vector<double> values = subscript_values(subs);
   if (root.kind == ExprKind::Ident) {
     base = lookup(root.text);
     if (!base) throw_error(root.loc, "unknown identifier '" + root.text + "'");
   } else {
-    holder = eval(root);
     base = &holder;
   }
   const std::string name = root.kind == ExprKind::Ident ? root.text : "the array";
   if (base->kind != ValueKind::Array)
     throw_error(e.loc, "'" + name + "' is " + kind_name(base->kind) + ", not an array");
-  return element_slot(*base->array, subs, name, e.loc);
+  return element_slot(*base->array, subs, values, name, e.loc);
 }
 
 Value Evaluator::eval_index(const Expr& e) {
@@ -135,25 +145,27 @@ Value Evaluator::eval_index(const Expr& e) {
 }
 
 void Evaluator::declare_element(const Item& it, Value v) {
+  std::vector<const Expr*> subs;
+  for (const ExprPtr& s : it.subscripts) subs.push_back(s.get());
+  const std::vector<double> values = subscript_values(subs);
   Slot* slot = find_slot(it.word);
   if (!slot || !*slot) throw_error(it.loc, "unknown array '" + it.word + "'");
   Value& base = **slot;
   if (base.kind != ValueKind::Array)
     throw_error(it.loc, "'" + it.word + "' is " + kind_name(base.kind) + ", not an array");
-  std::vector<const Expr*> subs;
-  for (const ExprPtr& s : it.subscripts) subs.push_back(s.get());
   ArrayValue& a = *base.array;
-  Slot& element = element_slot(a, subs, it.word, it.loc);
+  Slot& element = element_slot(a, subs, values, it.word, it.loc);
   put_element(a, static_cast<size_t>(&element - a.elements.data()), std::move(v), it.loc);
 }
 
 bool Evaluator::element_defined(const std::string& name, const std::vector<ExprPtr>& subs, const FileLoc& loc) {
+  std::vector<const Expr*> s;
+  for (const ExprPtr& x : subs) s.push_back(x.get());
+  const std::vector<double> values = subscript_values(s);
   const Value* base = lookup(name);
   if (!base) return false;
   if (base->kind != ValueKind::Array) throw_error(loc, "'" + name + "' is " + kind_name(base->kind) + ", not an array");
-  std::vector<const Expr*> s;
-  for (const ExprPtr& x : subs) s.push_back(x.get());
-  return element_slot(*base->array, s, name, loc) != nullptr;
+  return element_slot(*base->array, s, values, name, loc) != nullptr;
 }
 
 // dimensions(A): how many; dimension_size(A, n): the size of dimension n (1-based; 0 past the
