@@ -96,8 +96,11 @@ Evaluator::Slot* Evaluator::find_slot(const std::string& name) {
   return nullptr;
 }
 
-void Evaluator::store(Slot& slot, Value v) {
-  if (v.kind == ValueKind::Array && v.array.use_count() > 1) v.array = v.array->deep_copy();
+void Evaluator::store(Slot& slot, Value v, const FileLoc& loc) {
+  if (v.kind == ValueKind::Array && v.array.use_count() > 1) {
+    count_array_work(loc, static_cast<long long>(v.array->elements.size()));
+    v.array = v.array->deep_copy();
+  }
   if (slot) *slot = std::move(v);
   else slot = std::make_shared<Value>(std::move(v));
 }
@@ -107,7 +110,7 @@ void Evaluator::assign(const Item& it, Value v) {
   Slot* slot = it.local ? nullptr : find_slot(it.word);
   if (it.local) slot = &scopes_.back()[it.word];
   if (!slot) slot = &scopes_.front()[it.word];
-  store(*slot, std::move(v));
+  store(*slot, std::move(v), it.loc);
 }
 
 // Every item list goes through walk: directives run here, everything else goes to fn.
@@ -168,7 +171,7 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       Value m;
       m.kind = ValueKind::Macro;
       m.macro = &it;
-      store(scopes_.front()[it.word], m);  // macros are global, as in POV-Ray
+      store(scopes_.front()[it.word], m, it.loc);  // macros are global, as in POV-Ray
       break;
     }
     case ItemKind::MacroCall: {
@@ -212,11 +215,11 @@ void Evaluator::for_loop(const Item& it, const ItemFn& fn) {
     if (++n > kMaxLoopIterations)
       throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
     count_work(it.loc);
-    store(scopes_.back()[it.word], Value::number(i));
+    store(scopes_.back()[it.word], Value::number(i), it.loc);
     walk(it.body, fn);
     const Value* cur = lookup(it.word);
     i = (cur && cur->kind == ValueKind::Float ? cur->v[0] : i) + step;
-    store(scopes_.back()[it.word], Value::number(i));
+    store(scopes_.back()[it.word], Value::number(i), it.loc);
   }
 }
 

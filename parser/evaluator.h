@@ -139,7 +139,11 @@ class Evaluator {
   // #declare changes the innermost variable of the name (a macro's local too, measured) and
   // makes a global one when there is none; #local makes or changes one in the current scope.
   void assign(const Item& declare, Value v);
-  void store(Slot& slot, Value v);  // an array shared with another variable is copied first
+  void store(Slot& slot, Value v, const FileLoc& loc);  // an array shared with another variable is copied first
+  // Array elements made and copied by the whole scene: a loop making big arrays would
+  // otherwise run for hours inside its iteration limit.
+  long long array_work_ = 0;
+  void count_array_work(const FileLoc& loc, long long elements);
   // A macro argument: the caller's slot for an identifier or array element, else a new one.
   Slot argument_slot(const Expr& arg, const Item& macro);
   // ---- arrays (language/eval_array.cpp)

@@ -35,6 +35,13 @@ const Expr& index_chain(const Expr& e, std::vector<const Expr*>& subs) {
 
 }  // namespace
 
+void Evaluator::count_array_work(const FileLoc& loc, long long elements) {
+  constexpr long long kMaxArrayWork = 50000000;
+  array_work_ += elements;
+  if (array_work_ > kMaxArrayWork)
+    throw_error(loc, "scene made or copied more than " + std::to_string(kMaxArrayWork) + " array elements in total");
+}
+
 Value Evaluator::eval_array(const Expr& e) {
   const size_t ndims = static_cast<size_t>(e.number);
   auto a = std::make_shared<ArrayValue>();
@@ -51,6 +58,7 @@ Value Evaluator::eval_array(const Expr& e) {
       throw_error(e.loc, "this array would have more than " + std::to_string(ArrayValue::kMaxElements) +
                              " elements");
   }
+  count_array_work(e.loc, total);
   a->elements.resize(static_cast<size_t>(total));
   if (e.args.size() > ndims) {
     size_t next = 0;
@@ -88,7 +96,7 @@ void Evaluator::put_element(ArrayValue& a, size_t index, Value v, const FileLoc&
     throw_error(loc, std::string("this array holds ") + kind_name(*a.element_kind) + " in each element and cannot hold " +
                          kind_name(v.kind) + " (a POV-Ray array holds one kind of value; 'array mixed' holds any)");
   if (!a.element_kind) a.element_kind = v.kind;
-  store(a.elements[index], std::move(v));
+  store(a.elements[index], std::move(v), loc);
 }
 
 std::vector<double> Evaluator::subscript_values(const std::vector<const Expr*>& subs) {

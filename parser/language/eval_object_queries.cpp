@@ -98,7 +98,7 @@ Value Evaluator::trace_call(const Expr& e) {
       if (hit.crossing.normal.norm() > 0) normal = hit.crossing.normal.normalized();
     }
   }
-  if (normal_slot) store(*normal_slot, vec3_of(normal));
+  if (normal_slot) store(*normal_slot, vec3_of(normal), e.loc);
   return vec3_of(point);
 }
 

@@ -1,0 +1,8 @@
+// expect: tests/bad_input/limit_array_copies.pov:7:12: error: scene made or copied more than 50000000 array elements in total
+// (each copy of a 4-million-element array costs as much as 4 million loop iterations)
+// seconds: 20
+#version 3.7;
+#declare A = array[4000000];
+#for (I, 1, 1000)
+  #declare B = A;
+#end
