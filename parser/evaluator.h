@@ -164,6 +164,7 @@ class Evaluator {
   std::optional<Value> language_constant(const std::string& name);  // clock, frame_number, ...
   std::optional<Value> language_call(const Expr& e);  // seed, rand, strupr, vstr, bitwise_and, ...
   std::optional<Value> language_string_call(const Expr& e);
+  Value vstr_call(const Expr& e);
   // min_extent, max_extent, inside, trace (language/eval_object_queries.cpp)
   std::optional<Value> object_query_call(const Expr& e);
   Value trace_call(const Expr& e);

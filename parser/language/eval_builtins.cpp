@@ -149,26 +149,30 @@ std::optional<Value> Evaluator::language_string_call(const Expr& e) {
     want(e, 1, 1);
     return Value::number(find_file(s(0), dirs_.back(), "file").path.empty() ? 0 : 1);
   }
-  if (n == "vstr") {  // vstr(N, V, separator, width, precision): N (2 to 5) components of V
-    want(e, 5, 5);
-    const double count = f(0);
-    if (!(count >= 2 && count <= 5)) throw_error(e.args[0]->loc, "vstr() takes 2 to 5 components");
-    const Value v = eval(*e.args[1]);
-    if (v.kind != ValueKind::Float && v.kind != ValueKind::Vector && v.kind != ValueKind::Color)
-      throw_error(e.args[1]->loc, std::string("vstr() needs a vector, found ") + kind_name(v.kind));
-    const std::string sep = s(2);
-    const double width = f(3), prec = f(4);
-    if (!(std::abs(width) <= 100 && std::abs(prec) <= 100))
-      throw_error(e.loc, "vstr() width and precision must be from -100 to 100");
-    std::string r;
-    for (size_t i = 0; i < static_cast<size_t>(count); ++i) {
-      const double c = i < v.v.size() ? v.v[i] : 0.0;  // a float fills the first component (measured)
-      if (i > 0) r += sep;
-      r += povray_number_text(c, static_cast<int>(width), static_cast<int>(prec));
-    }
-    return Value::string(r);
-  }
+  if (n == "vstr") return vstr_call(e);
   return std::nullopt;
+}
+
+// vstr(N, V, separator, width, precision): N (2 to 5) components of V, each as str() gives it.
+Value Evaluator::vstr_call(const Expr& e) {
+  auto f = [&](size_t i) { return eval_float(*e.args[i]); };
+  want(e, 5, 5);
+  const double count = f(0);
+  if (!(count >= 2 && count <= 5)) throw_error(e.args[0]->loc, "vstr() takes 2 to 5 components");
+  const Value v = eval(*e.args[1]);
+  if (v.kind != ValueKind::Float && v.kind != ValueKind::Vector && v.kind != ValueKind::Color)
+    throw_error(e.args[1]->loc, std::string("vstr() needs a vector, found ") + kind_name(v.kind));
+  const std::string sep = eval_string(*e.args[2]);
+  const double width = f(3), prec = f(4);
+  if (!(std::abs(width) <= 100 && std::abs(prec) <= 100))
+    throw_error(e.loc, "vstr() width and precision must be from -100 to 100");
+  std::string r;
+  for (size_t i = 0; i < static_cast<size_t>(count); ++i) {
+    const double c = i < v.v.size() ? v.v[i] : 0.0;  // a float fills the first component (measured)
+    if (i > 0) r += sep;
+    r += povray_number_text(c, static_cast<int>(width), static_cast<int>(prec));
+  }
+  return Value::string(r);
 }
 
 }  // namespace pss
