@@ -27,7 +27,14 @@ enum class ExprKind {
   Member,    // args[0].name
   Color,     // [color] [args[0] = base] then modifiers: mod_words[i] args[i+1]
   Function,  // function [(mod_words: parameters)] { args[0] } | { block: pattern/pigment { } }
+  Array,     // array [mixed] [args[0]]..[args[n-1]] [args[n] = List initializer]; number = n,
+             // text = "mixed" for a mixed array
+  List,      // { args... }: an array initializer (elements, or Lists for the inner dimensions)
+  Index,     // args[0] [ args[1] ]
+  Block,     // a block as a value (pigment { }, sphere { }, transform { }): block
 };
+
+struct Block;
 
 struct Expr {
   // Held by ExprPtr only. The destructor is iterative: a flat sum of many terms is a
@@ -45,7 +52,7 @@ struct Expr {
   std::vector<ExprPtr> args;
   bool has_base = false;                // Color
   std::vector<std::string> mod_words;   // Color: rgb, rgbf, red, filter, ...; Function: parameters
-  std::shared_ptr<const Block> block;   // Function: its pattern { } or pigment { } body
+  std::shared_ptr<const Block> block;   // Function: its pattern { } or pigment { } body; Block
 };
 
 enum class ItemKind {
@@ -77,11 +84,13 @@ struct Item {
   std::vector<ExprPtr> args;
   std::unique_ptr<Block> block;
   std::vector<Item> body, else_body;
+  std::vector<ExprPtr> subscripts;  // Declare / If with defined_test: word[i][j]...
   bool local = false;       // #local
   bool negate = false;      // #ifndef
   bool defined_test = false;  // #ifdef / #ifndef
   bool has_arg = false;     // Keyword with an optional argument that was given
   bool has_break = false;   // Case ended by #break
+  bool value_from_items = false;  // Declare: the value is what the conditional in body yields
   // Macro: parameter names and the body's tokens (ending with an End token). A macro body is
   // parsed where it is called, in the caller's context, as POV-Ray substitutes it there.
   std::vector<std::string> params;

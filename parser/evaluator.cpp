@@ -86,8 +86,31 @@ SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) 
 
 const Value* Evaluator::lookup(const std::string& name) const {
   for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+    if (auto it = s->find(name); it != s->end()) return it->second.get();
+  return nullptr;
+}
+
+Evaluator::Slot* Evaluator::find_slot(const std::string& name) {
+  for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
     if (auto it = s->find(name); it != s->end()) return &it->second;
   return nullptr;
+}
+
+void Evaluator::store(Slot& slot, Value v, const FileLoc& loc) {
+  if (v.kind == ValueKind::Array && v.array.use_count() > 1) {
+    count_array_work(loc, static_cast<long long>(v.array->elements.size()));
+    v.array = v.array->deep_copy();
+  }
+  if (slot) *slot = std::move(v);
+  else slot = std::make_shared<Value>(std::move(v));
+}
+
+void Evaluator::assign(const Item& it, Value v) {
+  if (!it.subscripts.empty()) return declare_element(it, std::move(v));
+  Slot* slot = it.local ? nullptr : find_slot(it.word);
+  if (it.local) slot = &scopes_.back()[it.word];
+  if (!slot) slot = &scopes_.front()[it.word];
+  store(*slot, std::move(v), it.loc);
 }
 
 // Every item list goes through walk: directives run here, everything else goes to fn.
@@ -112,20 +135,17 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
   if (it.kind != ItemKind::Version && it.kind != ItemKind::Macro && !version_set_)
     items_before_version_ = true;
   switch (it.kind) {
-    case ItemKind::Declare: {
-      Value v = declared_value(it);
-      if (it.local)
-        scopes_.back()[it.word] = std::move(v);
-      else
-        scopes_.front()[it.word] = std::move(v);
+    case ItemKind::Declare:
+      assign(it, declared_value(it));
       break;
-    }
     case ItemKind::Undef:
       for (auto& s : scopes_) s.erase(it.word);
       break;
     case ItemKind::If: {
-      const bool cond = it.defined_test ? (lookup(it.word) != nullptr) != it.negate
-                                        : eval_float(*it.args[0]) != 0;
+      const bool defined = it.defined_test && (it.subscripts.empty()
+                                                   ? lookup(it.word) != nullptr
+                                                   : element_defined(it.word, it.subscripts, it.loc));
+      const bool cond = it.defined_test ? defined != it.negate : eval_float(*it.args[0]) != 0;
       walk(cond ? it.body : it.else_body, fn);
       break;
     }
@@ -151,7 +171,7 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       Value m;
       m.kind = ValueKind::Macro;
       m.macro = &it;
-      scopes_.front()[it.word] = m;  // macros are global, as in POV-Ray
+      store(scopes_.front()[it.word], m, it.loc);  // macros are global, as in POV-Ray
       break;
     }
     case ItemKind::MacroCall: {
@@ -195,11 +215,11 @@ void Evaluator::for_loop(const Item& it, const ItemFn& fn) {
     if (++n > kMaxLoopIterations)
       throw_error(it.loc, "#for loop exceeded " + std::to_string(kMaxLoopIterations) + " iterations");
     count_work(it.loc);
-    scopes_.back()[it.word] = Value::number(i);
+    store(scopes_.back()[it.word], Value::number(i), it.loc);
     walk(it.body, fn);
     const Value* cur = lookup(it.word);
     i = (cur && cur->kind == ValueKind::Float ? cur->v[0] : i) + step;
-    scopes_.back()[it.word] = Value::number(i);
+    store(scopes_.back()[it.word], Value::number(i), it.loc);
   }
 }
 
@@ -240,8 +260,8 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
   if (macro_depth_ >= kMaxMacroDepth)
     throw_error(loc, "too many nested macro calls (limit " + std::to_string(kMaxMacroDepth) + ")");
   count_work(loc);
-  std::map<std::string, Value> frame;
-  for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = eval(*args[i]);  // by value
+  std::map<std::string, Slot> frame;
+  for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = argument_slot(*args[i], macro);
   auto key = std::make_tuple(&macro, static_cast<int>(ctx), shape);
   auto found = macro_trees_.find(key);
   if (found == macro_trees_.end())
@@ -251,6 +271,24 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
   walk(found->second, fn);
   --macro_depth_;
   scopes_.pop_back();
+}
+
+// POV-Ray passes an identifier (or an array element) by reference: the parameter is the
+// caller's variable, and #declare or #local of it inside the macro changes that variable
+// (measured). Any other expression is passed by value.
+Evaluator::Slot Evaluator::argument_slot(const Expr& arg, const Item& macro) {
+  if (arg.kind == ExprKind::Ident) {
+    if (Slot* s = find_slot(arg.text)) return *s;
+    if (!is_reserved(arg.text))
+      throw_error(arg.loc, "'" + arg.text + "' is not declared and cannot be passed to macro '" + macro.word +
+                               "' (an identifier argument is passed by reference; declare it first)");
+  } else if (arg.kind == ExprKind::Index) {
+    Value holder;
+    Slot& s = indexed_slot(arg, holder);
+    if (!s) throw_error(arg.loc, "an uninitialized array element cannot be passed to macro '" + macro.word + "'");
+    if (!holder.array) return s;  // an element of a variable's array: by reference
+  }
+  return std::make_shared<Value>(eval(arg));
 }
 
 // A macro called inside an expression: the value of the last expression or block its body
@@ -299,6 +337,16 @@ const std::vector<Item>& Evaluator::included_tree(const std::string& path, const
 
 // #declare's value: an expression, a block, or texture layers (texture { A } texture { B }).
 Value Evaluator::declared_value(const Item& it) {
+  if (it.value_from_items) {  // the last expression or block the conditional yields
+    std::optional<Value> result;
+    walk(it.body, [&](const Item& x) {
+      if (x.kind == ItemKind::Expr) result = eval(*x.args[0]);
+      else if (x.kind == ItemKind::Block) result = eval_declared_block(*x.block);
+      else not_allowed(x, "#declare " + it.word);
+    });
+    if (!result) throw_error(it.loc, "'#declare " + it.word + "' gets no value from its directive");
+    return *result;
+  }
   if (!it.block) return eval(*it.args[0]);
   if (it.body.empty()) return eval_declared_block(*it.block);
   std::vector<const Block*> layers{it.block.get()};
@@ -364,6 +412,10 @@ Value Evaluator::eval_declared_block(const Block& b) {
       v.map = std::make_shared<MapValue>(eval_map(b));
       break;
     }
+    case Ctx::Transform:
+      v.kind = ValueKind::Transform;
+      v.transform = std::make_shared<const Transform>(eval_transform_block(b));
+      break;
     default:  // the parser lets only objects through otherwise
       v.kind = ValueKind::Object;
       v.object = eval_object(b);

@@ -30,8 +30,12 @@ const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
 // The top-level statements a #declare may hold (camera { Name }, fog { Name }, ...).
 const char* const kDeclarableTop[] = {"camera", "sky_sphere", "fog"};
 
-const Entry kTransforms[] = {
-    {"translate", Arg::Expr}, {"rotate", Arg::Expr}, {"scale", Arg::Expr}, {"matrix", Arg::Expr}};
+const Entry kTransforms[] = {{"translate", Arg::Expr}, {"rotate", Arg::Expr},
+                             {"scale", Arg::Expr},     {"matrix", Arg::Expr},
+                             {"transform", Arg::ExprOrBlock, Ctx::Transform}};
+
+// transform { ... inverse }: what a transform block takes besides transforms.
+const Entry kTransformBody[] = {{"inverse", Arg::None}};
 
 const Entry kModifiers[] = {
     {"texture", Arg::Block, Ctx::Texture},   {"pigment", Arg::Block, Ctx::Pigment},
@@ -52,7 +56,8 @@ const Entry kDeclarable[] = {
     {"normal", Arg::Block, Ctx::Normal},    {"material", Arg::Block, Ctx::Material},
     {"color_map", Arg::Block, Ctx::Map},    {"colour_map", Arg::Block, Ctx::Map},
     {"pigment_map", Arg::Block, Ctx::Map},  {"normal_map", Arg::Block, Ctx::Map},
-    {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map}};
+    {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map},
+    {"transform", Arg::Block, Ctx::Transform}};
 
 // The projections (perspective, fisheye, cylinder N, ...) come from the camera registry
 // (core/cameras/registry.cpp).
@@ -93,7 +98,8 @@ const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"adc_bailout", Arg::Expr},
                           {"assumed_gamma", Arg::Expr},
                           {"ambient_light", Arg::Expr},
-                          {"noise_generator", Arg::Expr}};
+                          {"noise_generator", Arg::Expr},
+                          {"charset", Arg::Word}};
 
 const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"normal", Arg::Block, Ctx::Normal},
@@ -259,6 +265,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kIrid, word, out);
     case Ctx::Clip:
       return look(kClip, word, out);
+    case Ctx::Transform:
+      return look(kTransforms, word, out) || look(kTransformBody, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:
@@ -399,7 +407,12 @@ bool is_expression_keyword(const std::string& w) {
       "ln", "radians", "degrees", "vlength", "vnormalize", "vcross", "vdot", "vrotate", "select",
       "sqr", "str", "concat", "strlen", "chr", "val", "defined", "image_width", "image_height",
       // user functions (parser/function/) and the built-ins only their bodies know
-      "function", "internal", "prod", "sum", "acosh", "asinh", "atanh"};
+      "function", "internal", "prod", "sum", "acosh", "asinh", "atanh",
+      // parser/language/
+      "clock_delta", "clock_on", "frame_number", "initial_frame", "final_frame", "initial_clock",
+      "final_clock", "seed", "rand", "dimensions", "dimension_size", "strupr", "strlwr", "substr",
+      "vstr", "asc", "strcmp", "file_exists", "vaxis_rotate", "bitwise_and", "bitwise_or",
+      "bitwise_xor", "min_extent", "max_extent", "inside", "trace", "vturbulence"};
   return words.count(w) > 0 || is_color_keyword(w);
 }
 
@@ -412,7 +425,7 @@ bool is_supported_keyword(const std::string& word) {
     };
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
-    add(kIrid), add(kImage), add(kSkySphere), add(kFog), add(kRainbow);
+    add(kIrid), add(kImage), add(kSkySphere), add(kFog), add(kRainbow), add(kTransformBody);
     w.insert("gamma"), w.insert("premultiplied");
     for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);

@@ -13,7 +13,8 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Default,  // #default { texture | pigment | finish | normal }
                  Clip,     // clipped_by { objects | bounded_by }, bounded_by { objects | clipped_by }
                  Image,    // image_map, bump_map, image_pattern: [type] "file" [gamma g] mods
-                 MacroExpr };  // a macro called inside an expression: its body yields a value
+                 MacroExpr,  // a macro called inside an expression: its body yields a value
+                 Transform };  // transform { transforms, transform identifiers, inverse }
 
 // How a keyword's argument is written.
 enum class Arg {

@@ -46,8 +46,10 @@ class Lexer {
       } else if (c == '#') {
         advance();
         while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t')) advance();
+        // POV-Ray ignores a '#' with no name after it (measured; Orthographic_scene.pov has
+        // `look_at <0,2,0>#`).
         if (pos_ >= s_.size() || !(std::isalpha(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
-          throw_error(t.loc, "expected a directive name after '#'");
+          continue;
         t.kind = TokenKind::Directive;
         t.text = lex_word();
       } else {
@@ -142,9 +144,10 @@ class Lexer {
   void lex_string(Token& t) {
     advance();  // opening quote
     t.kind = TokenKind::String;
-    while (pos_ < s_.size() && s_[pos_] != '"' && s_[pos_] != '\n') {
+    // POV-Ray strings may span lines (measured; shapes3.inc has one).
+    while (pos_ < s_.size() && s_[pos_] != '"') {
       char c = s_[pos_];
-      if (c == '\\' && pos_ + 1 < s_.size() && s_[pos_ + 1] != '\n') {
+      if (c == '\\' && pos_ + 1 < s_.size()) {
         advance();
         c = s_[pos_];
         switch (c) {

@@ -30,8 +30,8 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
     it.word = cur().text;
     it.loc = cur().loc;
     advance();
-    if (cur().is_punct("[")) throw_error(cur().loc, "unsupported: arrays");
-    expect_punct("=", "'=' after '#" + d + " " + it.word + "'");
+    subscripts(it.subscripts);  // #declare A[i][j] = ...: an array element
+    expect_punct("=", "'=' after '#" + d + " " + it.word + (it.subscripts.empty() ? "" : "[...]") + "'");
     declare_value(it);
     optional_semicolon();
   } else if (d == "undef") {
@@ -140,11 +140,13 @@ void Parser::if_directive(const BodyCtx& bc, Item& it, const Token& open) {
     if (cur().kind != TokenKind::Word) fail_expected("an identifier");
     it.word = cur().text;
     advance();
+    subscripts(it.subscripts);  // #ifdef (A[i]): is the element given
     expect_close(")", "#" + open.text + " (", paren);
   }
   it.body = conditional_body(bc);
   const Token& t = cur();
-  if (t.kind == TokenKind::Directive && t.text == "elseif" && !it.defined_test) {
+  // POV-Ray takes #elseif after #ifdef and #ifndef too (measured).
+  if (t.kind == TokenKind::Directive && t.text == "elseif") {
     const Token elseif = t;
     advance();
     Item nested;
@@ -216,8 +218,8 @@ void Parser::macro_call(const BodyCtx& bc, std::vector<Item>& out) {
   const FileLoc open = cur().loc;
   advance();  // '('
   if (!cur().is_punct(")")) {
-    it.args.push_back(expr());
-    while (accept_punct(",")) it.args.push_back(expr());
+    it.args.push_back(rvalue());
+    while (accept_punct(",")) it.args.push_back(rvalue());
   }
   expect_close(")", it.word + "(", open);
   out.push_back(std::move(it));
@@ -233,11 +235,12 @@ void Parser::skip_macro(Item& it) {
   advance();
   const FileLoc paren = cur().loc;
   expect_punct("(", "'(' after '#macro " + it.word + "'");
+  // POV-Ray takes a missing or trailing comma between parameters (shapes3.inc has both).
   while (!cur().is_punct(")")) {
     if (cur().kind != TokenKind::Word) fail_expected("a parameter name");
     it.params.push_back(cur().text);
     advance();
-    if (!accept_punct(",")) break;
+    accept_punct(",");
   }
   expect_close(")", "#macro " + it.word + " (", paren);
   auto body = std::make_shared<std::vector<Token>>();
@@ -268,6 +271,14 @@ void Parser::skip_macro(Item& it) {
 //                | map block | expr
 void Parser::declare_value(Item& it) {
   const Token& t = cur();
+  // #declare X = #if (c) value #else value #end: POV-Ray takes a directive as the value
+  // (whiltile.pov); its branches are read as a macro's value is.
+  if (t.kind == TokenKind::Directive &&
+      (t.text == "if" || t.text == "ifdef" || t.text == "ifndef" || t.text == "switch")) {
+    it.value_from_items = true;
+    directive({Ctx::MacroExpr, "", "#declare " + it.word, t.loc}, it.body);
+    return;
+  }
   if (t.kind == TokenKind::Word && next_tok().is_punct("{")) {
     const std::string& w = t.text;
     Ctx c = Ctx::Top;

@@ -39,6 +39,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::Interior:
     case Ctx::Irid:
     case Ctx::MacroExpr:
+    case Ctx::Transform:
       return true;
     default:
       return false;
@@ -129,6 +130,7 @@ void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
   if (allows_expressions(bc.ctx) && starts_expression(bc)) {
     out.push_back(expr_item());
     if (bc.ctx == Ctx::Reflection) accept_punct(",");  // reflection { min, max }
+    if (bc.ctx == Ctx::MacroExpr) accept_punct(";");   // a macro's value `Q;` (tracevines.pov)
     return;
   }
   if (t.kind == TokenKind::Word && is_reserved(t.text) && !is_supported_keyword(t.text))
@@ -147,7 +149,10 @@ Item Parser::expr_item() {
   it.kind = ItemKind::Expr;
   it.loc = cur().loc;
   ExprPtr e = expr();
-  if (cur().kind == TokenKind::Word && is_color_modifier(cur().text) && cur().text.rfind("rgb", 0) != 0) {
+  // Only a colour identifier takes modifiers this way: in `[0.00 blue 0.4]` (whiltile.pov) the
+  // number is the entry's value and `blue 0.4` a colour of its own.
+  const bool named = e->kind == ExprKind::Ident || e->kind == ExprKind::Index || e->kind == ExprKind::Call;
+  if (named && cur().kind == TokenKind::Word && is_color_modifier(cur().text) && cur().text.rfind("rgb", 0) != 0) {
     auto c = std::make_unique<Expr>();
     c->kind = ExprKind::Color;
     c->loc = e->loc;

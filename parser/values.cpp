@@ -25,6 +25,8 @@ const char* kind_name(ValueKind k) {
     case ValueKind::Camera: return "a camera";
     case ValueKind::SkySphere: return "a sky_sphere";
     case ValueKind::Fog: return "a fog";
+    case ValueKind::Array: return "an array";
+    case ValueKind::Transform: return "a transform";
   }
   return "a value";
 }

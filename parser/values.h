@@ -23,10 +23,11 @@
 namespace pss {
 
 struct ObjectDesc;
+struct ArrayValue;  // parser/language/array_value.h
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
                        Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
-                       Function, Camera, SkySphere, Fog };
+                       Function, Camera, SkySphere, Fog, Array, Transform };
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {
@@ -66,6 +67,10 @@ struct Value {
   std::shared_ptr<const Camera> camera;    // Camera (resolved: vectors final)
   std::shared_ptr<const SkySphere> sky;    // SkySphere
   std::shared_ptr<const Fog> fog;          // Fog
+  // Array: shared only while a value is passed along; a variable holding it owns it alone
+  // (an assignment copies a shared array, as POV-Ray copies arrays on #declare).
+  std::shared_ptr<ArrayValue> array;
+  std::shared_ptr<const Transform> transform;  // Transform
 
   static Value of(ValueKind k) {
     Value v;
