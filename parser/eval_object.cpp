@@ -100,6 +100,9 @@ void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string
     d.hollow = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
   } else if (w == "inverse") {
     d.inverse = !d.inverse;
+  } else if (w == "sturm") {
+    // object { Quartic sturm }: accepted anywhere, as POV-Ray does; our polynomial root finder
+    // always brackets every sign change, so there is nothing to switch.
   } else if (w == "clipped_by" || w == "bounded_by") {
     clip_or_bound(d, it);
   } else {

@@ -121,8 +121,9 @@ TEST_CASE("parser objects: cubic, quartic and poly take a coefficient vector of 
 poly { 2, C }
 cubic { <1,0,0,0, 0,0,0,0,0,0, 1,0,0,0,0,0, 1,0,0,-1> sturm }
 quartic { <1,0,0,0,0,0,0,0,0,0, 0,0,0,0,0,0,0,0,0,0, 1,0,0,0,0,0,0,0,0,0, 1,0,0,0,-1> }
+object { poly { 2, C } sturm }  // sturm is taken on any object, as POV-Ray takes it
 )");
-  REQUIRE(s.objects.size() == 3);
+  REQUIRE(s.objects.size() == 4);
   CHECK(prim(s, 0).inside(Vec3(0.5, 0.5, 0.5)));
   CHECK_FALSE(prim(s, 0).inside(Vec3(0.6, 0.6, 0.6)));
   CHECK(prim(s, 1).inside(Vec3(0.6, 0.6, 0.6)));   // x^3 + y^3 + z^3 < 1

@@ -113,8 +113,8 @@ constexpr Gate kGates[] = {
     // shapes (46-)
     {"46_quadric", 0, 0},
     {"47_poly", 0, 0},
-    {"49_clipped", 0, 0},
     {"48_functions", 0, 0},
+    {"49_clipped", 0, 0},
     // image maps, bump maps, image patterns, uv mapping (50-53)
     {"50_image_map", 0, 0}, {"51_bump_map", 3, 1398}, {"52_image_pattern", 5, 2426}, {"53_uv_mapping", 87, 8},
     // atmosphere, lights, cameras (60-79)
@@ -233,8 +233,8 @@ TEST_CASE("render reference: 44_layered") { check_scene("44_layered"); }
 TEST_CASE("render reference: 45_texture_map") { check_scene("45_texture_map"); }
 TEST_CASE("render reference: 46_quadric") { check_scene("46_quadric"); }
 TEST_CASE("render reference: 47_poly") { check_scene("47_poly"); }
-TEST_CASE("render reference: 49_clipped") { check_scene("49_clipped"); }
 TEST_CASE("render reference: 48_functions") { check_scene("48_functions"); }
+TEST_CASE("render reference: 49_clipped") { check_scene("49_clipped"); }
 TEST_CASE("render reference: 50_image_map") { check_scene("50_image_map"); }
 TEST_CASE("render reference: 51_bump_map") { check_scene("51_bump_map"); }
 TEST_CASE("render reference: 52_image_pattern") { check_scene("52_image_pattern"); }

@@ -150,6 +150,12 @@ void FunctionBody::expr(const Expr& e) {
       throw_error(e.loc, "functions compute floats: found a vector");
     case ExprKind::Function:
       throw_error(e.loc, "a function cannot be defined inside a function");
+    case ExprKind::Index:  // A[i]: an element of a scene array, fixed when the function is defined
+      return constant_from_scene(e);
+    case ExprKind::Array:
+    case ExprKind::List:
+    case ExprKind::Block:
+      throw_error(e.loc, "functions compute floats: found an array or a block");
   }
 }
 
