@@ -60,16 +60,6 @@ void ClippedObject::intersect(const Ray& ray, double tmin, double tmax, Crossing
   ctx.lists.release(ctx.lists.mark() - mark);
 }
 
-bool ClippedObject::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {
-  const size_t mark = ctx.lists.mark();
-  CrossingList& list = ctx.lists.acquire();
-  intersect(ray, tmin, tmax, list, ctx);
-  bool hit = false;
-  for (const Crossing& c : list.crossings) hit = hit || c.surface;
-  ctx.lists.release(ctx.lists.mark() - mark);
-  return hit;
-}
-
 bool ClippedObject::inside(const Vec3& p) const {
   if (!object_->inside(p)) return false;
   for (const auto& c : clips_)

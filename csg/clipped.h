@@ -25,7 +25,7 @@ class ClippedObject final : public Object {
 
   void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                  RenderContext& ctx) const override;
-  bool occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const override;
+  // occludes(): Object's, which already skips surface-less crossings.
   bool inside(const Vec3& p) const override;
   AABB bounds() const override { return bounds_; }
   bool blocks_all_light() const override { return object_->blocks_all_light(); }
