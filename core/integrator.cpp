@@ -37,7 +37,8 @@ RGB Integrator::trace(const Ray& ray, int level, double weight, InteriorStack& s
                       RenderContext& ctx, TraceResult* first_hit) const {
   const GlobalSettings& g = scene_.globals;
   if (level > g.max_trace_level || weight < g.adc_bailout) return RGB::Zero();
-  const Hit hit = bvh_.closest(ray, kMinHitDistance, kInfinity, ctx);
+  const RaySight sight = ctx.after_reflection ? RaySight::Reflection : RaySight::Camera;
+  const Hit hit = bvh_.closest(ray, kMinHitDistance, kInfinity, ctx, sight);
   if (!hit.found()) {
     const RGB c = scene_.sky ? sky(ray, ctx) : scene_.background.rgb;
     return atmosphere_ ? fogged(ray, kFogMissDistance, stack, c) : c;
@@ -179,7 +180,10 @@ RGB Integrator::reflect(const SurfacePoint& s, const Vec3& n, double exponent, c
     r.normalize();
   }
   ++ctx.stats.reflected_rays;
+  const bool was_reflected = ctx.after_reflection;
+  ctx.after_reflection = true;
   const RGB c = trace({s.p, r, s.crossing}, depth.level, depth.weight, stack, ctx, nullptr);
+  ctx.after_reflection = was_reflected;
   if (exponent == 1.0) return c;
   return c.max(0.0).pow(1.0 / exponent);  // POV-Ray raises to 1/exponent (measured)
 }

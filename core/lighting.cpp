@@ -57,9 +57,11 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
       dist = std::abs(depth);  // fading too is by the distance from the plane (measured)
     }
     const double n_dot_l = n.dot(to_light);
-    // A light behind the surface lights it only through a backside diffuse value.
+    // A light behind the surface lights it only through a backside diffuse value, or with its
+    // diffuse under double_illuminate (no highlights either way: measured on POV-Ray 3.7).
     const bool back = n_dot_l < kEpsilon;
-    if (back && f.diffuse_back == 0) continue;
+    const double back_diffuse = s.crossing->prim->visibility.double_illuminate ? f.diffuse : f.diffuse_back;
+    if (back && back_diffuse == 0) continue;
     RGB lc = light.color * light.attenuation(dist);
     if (light.kind != Light::Kind::Point) {
       const double beam = light.beam(s.p);
@@ -74,7 +76,7 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
     if (light.media_attenuation && !scene_.fogs.empty())
       lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
     if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
-    const double diffuse = (back ? f.diffuse_back : f.diffuse) * diffuse_scale(f);
+    const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
     if (diffuse > 0) {
       const double c = std::abs(n_dot_l);
       const double intensity = f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c;

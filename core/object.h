@@ -32,7 +32,27 @@ struct RenderContext : ThreadContext {
   CrossingListPool lists;
   std::vector<LocalCrossing> local;  // scratch for Primitive::intersect
   int continued_depth = 0;           // nested continued rays (they use no trace level)
+  bool after_reflection = false;     // the ray being traced descends from a reflected ray
 };
+
+// Object modifiers that hide a surface from some rays or light its back: POV-Ray's no_image
+// (camera rays and what they see through transparent surfaces), no_reflection (rays after a
+// reflection) and double_illuminate (lights behind the surface light it with its diffuse).
+// A CSG's flags apply to every primitive in it.
+struct Visibility {
+  bool no_image = false;
+  bool no_reflection = false;
+  bool double_illuminate = false;
+
+  Visibility with(const Visibility& inner) const {
+    return {no_image || inner.no_image, no_reflection || inner.no_reflection,
+            double_illuminate || inner.double_illuminate};
+  }
+};
+
+// Which rays a surface must be visible to: rays on the camera's path (no reflection yet), and
+// rays after a reflection; shadow and query rays see everything.
+enum class RaySight { All, Camera, Reflection };
 
 class Object {
  public:
@@ -79,6 +99,12 @@ class Primitive final : public Object {
   std::shared_ptr<const Interior> interior;  // null = no interior given (ior 1)
   bool no_shadow = false;
   bool hollow = false;
+  Visibility visibility;
+
+  bool hidden_from(RaySight sight) const {
+    return (sight == RaySight::Camera && visibility.no_image) ||
+           (sight == RaySight::Reflection && visibility.no_reflection);
+  }
 
   const Shape& shape() const { return *shape_; }
   const Transform& transform() const { return xf_; }

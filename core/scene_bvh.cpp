@@ -67,7 +67,7 @@ int SceneBvh::build(int first, int count, int depth) {
   return index;
 }
 
-Hit SceneBvh::closest(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {
+Hit SceneBvh::closest(const Ray& ray, double tmin, double tmax, RenderContext& ctx, RaySight sight) const {
   Hit best;
   best.t = tmax;
   bool found = false;
@@ -77,6 +77,7 @@ Hit SceneBvh::closest(const Ray& ray, double tmin, double tmax, RenderContext& c
     o.intersect(ray, tmin, best.t, list, ctx);
     for (const Crossing& c : list.crossings) {
       if (!c.surface) continue;  // a clipping object's boundary
+      if (sight != RaySight::All && c.prim && c.prim->hidden_from(sight)) continue;
       if (c.t < best.t) {
         best.crossing = c;
         best.t = c.t;

@@ -18,8 +18,8 @@ class SceneBvh {
  public:
   explicit SceneBvh(const std::vector<std::unique_ptr<Object>>& objects);
 
-  // Nearest crossing with t in (tmin, tmax).
-  Hit closest(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const;
+  // Nearest crossing with t in (tmin, tmax) of a surface visible to `sight`.
+  Hit closest(const Ray& ray, double tmin, double tmax, RenderContext& ctx, RaySight sight = RaySight::All) const;
 
   // Calls fn(object, blocks_all_light) for every object whose bounds the ray segment
   // (tmin, tmax) touches, in no particular order (shadow rays). fn returns false to stop.

@@ -70,6 +70,7 @@ struct Inherited {
   std::shared_ptr<const Interior> interior;
   bool no_shadow = false;
   bool hollow = false;
+  Visibility visibility;
 };
 
 class Builder {
@@ -90,6 +91,7 @@ class Builder {
     if (d.interior) mine.interior = d.interior;
     mine.no_shadow = in.no_shadow || d.no_shadow;
     mine.hollow = in.hollow || d.hollow;
+    mine.visibility = in.visibility.with(d.visibility);
     switch (d.kind) {
       case ObjectDesc::Kind::Light: {
         Light l = d.light;
@@ -126,6 +128,7 @@ class Builder {
         prim->interior = mine.interior;
         prim->no_shadow = mine.no_shadow;
         prim->hollow = mine.hollow;
+        prim->visibility = mine.visibility;
         if (d.inverse) prim->invert();
         out.push_back(clipped_and_bounded(d, world, std::move(prim)));
         return;

@@ -72,7 +72,8 @@ void Evaluator::apply_transform(ObjectDesc& d, const Transform& t) {
 }
 
 // modifier -> transform | texture | pigment | normal | finish | material | interior
-//           | interior_texture | no_shadow | hollow | inverse
+//           | interior_texture | no_shadow | hollow | inverse | no_image | no_reflection
+//           | double_illuminate | no_radiosity
 void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string& owner) {
   const std::string& w = it.word;
   if (is_transform_keyword(w)) {
@@ -98,6 +99,15 @@ void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string
     d.no_shadow = true;
   } else if (w == "hollow") {
     d.hollow = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
+  } else if (w == "no_image") {
+    d.visibility.no_image = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
+  } else if (w == "no_reflection") {
+    d.visibility.no_reflection = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
+  } else if (w == "double_illuminate") {
+    d.visibility.double_illuminate = it.has_arg ? eval_float(*it.args[0]) != 0 : true;
+  } else if (w == "no_radiosity") {
+    // Accepted: pssray has no radiosity rays to hide the object from.
+    if (it.has_arg) eval_float(*it.args[0]);
   } else if (w == "inverse") {
     d.inverse = !d.inverse;
   } else if (w == "sturm") {

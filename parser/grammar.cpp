@@ -44,7 +44,9 @@ const Entry kModifiers[] = {
     {"interior_texture", Arg::Block, Ctx::Texture},
     {"no_shadow", Arg::None},                {"hollow", Arg::OptExpr},
     {"inverse", Arg::None},                  {"clipped_by", Arg::Block, Ctx::Clip},
-    {"bounded_by", Arg::Block, Ctx::Clip},   {"sturm", Arg::None}};
+    {"bounded_by", Arg::Block, Ctx::Clip},   {"sturm", Arg::None},
+    {"no_image", Arg::OptExpr},              {"no_reflection", Arg::OptExpr},
+    {"double_illuminate", Arg::OptExpr},     {"no_radiosity", Arg::OptExpr}};
 
 // Inside clipped_by / bounded_by, besides objects: the other one's objects.
 const Entry kClip[] = {{"clipped_by", Arg::None}, {"bounded_by", Arg::None}};

@@ -14,6 +14,7 @@
 #include "core/atmosphere/sky_sphere.h"
 #include "core/camera.h"
 #include "core/light.h"
+#include "core/object.h"
 #include "core/texture/texture.h"
 #include "core/transform.h"
 #include "csg/combine.h"
@@ -132,6 +133,7 @@ struct ObjectDesc {
   bool no_shadow = false;
   bool hollow = false;
   bool inverse = false;
+  Visibility visibility;  // no_image, no_reflection, double_illuminate
   // clipped_by / bounded_by objects, each already carrying the inverse of xf as it was when the
   // modifier was read, so only the transforms written after it move them with the object.
   std::vector<std::shared_ptr<const ObjectDesc>> clipped_by, bounded_by;

@@ -12,9 +12,12 @@ using namespace pss;
 
 namespace {
 
-// ThreadSanitizer makes the rays about 20 times slower: .ci/run's TSan step traces fewer.
+// ThreadSanitizer makes the rays about 20 times slower and ASan+UBSan about 10 times (31 s for
+// 6000 rays in .ci/run): the sanitizer steps trace fewer.
 #ifdef PSSRAY_TSAN_BUILD
 constexpr int kRays = 500;
+#elif defined(__SANITIZE_ADDRESS__)
+constexpr int kRays = 1500;
 #else
 constexpr int kRays = 6000;
 #endif

@@ -117,6 +117,8 @@ constexpr Gate kGates[] = {
     {"49_clipped", 0, 0},
     // image maps, bump maps, image patterns, uv mapping (50-53)
     {"50_image_map", 0, 0}, {"51_bump_map", 3, 1398}, {"52_image_pattern", 5, 2426}, {"53_uv_mapping", 87, 8},
+    // object modifiers: no_image, no_reflection, double_illuminate (59)
+    {"59_visibility", 0, 0},
     // atmosphere, lights, cameras (60-79)
     {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
     {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
@@ -239,6 +241,7 @@ TEST_CASE("render reference: 50_image_map") { check_scene("50_image_map"); }
 TEST_CASE("render reference: 51_bump_map") { check_scene("51_bump_map"); }
 TEST_CASE("render reference: 52_image_pattern") { check_scene("52_image_pattern"); }
 TEST_CASE("render reference: 53_uv_mapping") { check_scene("53_uv_mapping"); }
+TEST_CASE("render reference: 59_visibility") { check_scene("59_visibility"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
 // reference image.

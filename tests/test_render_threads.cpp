@@ -13,8 +13,12 @@ namespace {
 // ThreadSanitizer makes this scene about 14 times slower; .ci/run's TSan step (a 3-minute
 // budget, build included) renders it at 12 x 9 in tiles of 3: still 12 tiles taken in
 // turns by both threads on a cold cache.
+// ASan+UBSan makes it about 8 times slower (113 s at 40 x 30 in .ci/run): 20 x 15 in tiles of
+// 4, still 20 tiles on a cold cache.
 #ifdef PSSRAY_TSAN_BUILD
 constexpr int kWidth = 12, kHeight = 9, kTile = 3;
+#elif defined(__SANITIZE_ADDRESS__)
+constexpr int kWidth = 20, kHeight = 15, kTile = 4;
 #else
 constexpr int kWidth = 40, kHeight = 30, kTile = 8;
 #endif
