@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages pssray builds against (as root), skipping apt when all are
 # present. --no-install-recommends matters: PCL's recommends pull in systemd, GTK and more.
 set -euo pipefail
-packages=(cmake g++ make pkg-config libeigen3-dev libpcl-dev libopenexr-dev libimath-dev
+packages=(cmake g++ make ninja-build pkg-config libeigen3-dev libpcl-dev libopenexr-dev libimath-dev
   libtinygltf-dev doctest-dev libtbb-dev libembree-dev libstb-dev libnanoflann-dev
   libcli11-dev nlohmann-json3-dev povray-includes povray-doc)
 missing=()
