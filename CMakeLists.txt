@@ -148,12 +148,13 @@ foreach(case_file ${PSSRAY_BAD_INPUT_CASES})
 endforeach()
 # The ThreadSanitizer selection: the threaded render and the point-set ball cache filled by
 # several threads at once, nothing else, so the TSan step of .ci/run builds and runs in
-# minutes. Not registered with ctest: .ci/run runs the binary with tests/tsan.supp.
+# minutes (its scene is built in code: no parser). Not registered with ctest: .ci/run runs
+# the binary with tests/tsan.supp.
 if(PSSRAY_TSAN)
   add_executable(pssray_tsan_tests tests/test_pss_threads.cpp tests/test_render_threads.cpp tests/test_support.cpp)
   target_compile_options(pssray_tsan_tests PRIVATE ${PSSRAY_WARNINGS})
   target_compile_definitions(pssray_tsan_tests PRIVATE PSSRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(pssray_tsan_tests PRIVATE pssray_doctest_main pssray_parser)
+  target_link_libraries(pssray_tsan_tests PRIVATE pssray_doctest_main pssray_pss pssray_csg pssray_shapes)
   pssray_precompile(pssray_tsan_tests <doctest/doctest.h>)
 endif()
 set(PSSRAY_DEV_MODULE "" CACHE STRING "module whose tests alone go into dev_tests")
