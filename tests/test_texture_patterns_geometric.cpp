@@ -89,6 +89,16 @@ TEST_CASE("patterns: formulas against POV-Ray") {
   check_against_povray("marble", make_test_pattern("marble", kNone), 1, 0);
   check_against_povray("wood", make_test_pattern("wood", kNone), 1, 0);
   check_against_povray("spiral1", make_test_pattern("spiral1", TestPatternArgs().set("arms", {3})), 1, 0);
+  // Any number of arms: the angle's quarter-turn start shifts the bands by arms / 4.
+  check_against_povray("spiral1_5", make_test_pattern("spiral1", TestPatternArgs().set("arms", {5}), with_space(scaled(0.6))),
+                       1, 0);
+  // A fractional number of arms is truncated, as POV-Ray does (no seam).
+  check_against_povray("spiral1_frac", make_test_pattern("spiral1", TestPatternArgs().set("arms", {2.5})), 1, 0);
+  check_against_povray("quilted", make_test_pattern("quilted", kNone), 1, 0);
+  check_against_povray("quilted_controls",
+                       make_test_pattern("quilted", TestPatternArgs().set("control0", {0.3}).set("control1", {0.8}),
+                                         with_space(translated(Vec3(0, 0, 0.3)))),
+                       1, 0);
 }
 
 TEST_CASE("patterns: wave shapes against POV-Ray") {

@@ -41,18 +41,20 @@ class Wood final : public PatternFunction {
   WaveType default_wave() const override { return WaveType::Triangle; }
 };
 
-// spiral1: arms winding around z like a screw thread, the band at z + r + arms * angle / 2 pi
-// (measured pixel-exact, angle = atan2(y, x), a quarter-turn offset). spiral2 (two sets of
-// arms winding in opposite directions) is not matched yet: it keeps the opposite winding.
+// spiral1: arms winding around z like a screw thread, the band at z + r + arms * phi / 2 pi,
+// phi the angle from -y in [0, 2 pi) (r3_4; measured pixel-exact for 1, 2, 3, 5 arms: the angle
+// starts a quarter turn before atan2's, so the offset is arms / 4). spiral2 (two sets of arms
+// winding in opposite directions) is not matched yet: it keeps the opposite winding.
 class Spiral final : public PatternFunction {
  public:
   Spiral(double arms, bool crossed) : arms_(arms), crossed_(crossed) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    const double turn = arms_ * std::atan2(p.y(), p.x()) / (2 * kPi);
     const double r = std::hypot(p.x(), p.y());
+    const double phi = r == 0 ? 0 : p.x() < 0 ? 1.5 * kPi - std::asin(p.y() / r) : 0.5 * kPi + std::asin(p.y() / r);
+    const double turn = arms_ * phi / (2 * kPi);
     const double t = band_turbulence(p, m);
-    if (!crossed_) return frac(p.z() + r + turn + 0.75 + t);
-    return frac(p.z() + r - turn + 0.75 + t);
+    if (!crossed_) return frac(p.z() + r + turn + t);
+    return frac(p.z() + r - turn + t);
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
@@ -86,10 +88,11 @@ std::shared_ptr<const PatternFunction> make_agate(const PatternArgs& a) {
   return std::make_shared<Agate>(a.number("agate_turb", 1.0));
 }
 std::shared_ptr<const PatternFunction> make_spiral1(const PatternArgs& a) {
-  return std::make_shared<Spiral>(a.number("arms", 1), false);
+  // POV-Ray keeps the number of arms as an integer (measured: spiral1 2.5 draws 2 arms).
+  return std::make_shared<Spiral>(std::trunc(a.number("arms", 1)), false);
 }
 std::shared_ptr<const PatternFunction> make_spiral2(const PatternArgs& a) {
-  return std::make_shared<Spiral>(a.number("arms", 1), true);
+  return std::make_shared<Spiral>(std::trunc(a.number("arms", 1)), true);
 }
 
 }  // namespace pss

@@ -60,24 +60,24 @@ class Ripples final : public PatternFunction {
   bool waves_;
 };
 
-// The seam profile across a cube: a cubic Bezier from 0 at the face to 1 at the centre;
-// control0 and control1 0 make it a straight slope, 1 an S curve (r3_4 "Quilted Pattern").
-double quilt_profile(double t, double c0, double c1) {
-  const double a = (1 - c0) / 3, b = (2 + c1) / 3, s = 1 - t;
-  return 3 * s * s * t * a + 3 * s * t * t * b + t * t * t;
+// quilted (r3_4 "Quilted Pattern"): the offset d of the point from the centre of its unit
+// cube is scaled by a cubic Bezier of its length, 0 at the centre and 1 at length 1, with
+// control0 and control1 its inner control points; the value is the sum of the scaled offset's
+// absolute components over 1.5 sqrt(3) (measured pixel-exact on POV-Ray 3.7 renders; a mean,
+// sum / 3, reads 2 / sqrt(3) too dark everywhere).
+double quilt_cubic(double t, double c0, double c1) {
+  const double s = 1 - t;
+  return t * t * t + 3 * t * s * s * c0 + 3 * t * t * s * c1;
 }
 
 class Quilted final : public PatternFunction {
  public:
   Quilted(double c0, double c1) : c0_(c0), c1_(c1) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
-    double v = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double f = p[k] - std::floor(p[k]);
-      const double t = 1 - 2 * std::fabs(f - 0.5);  // 0 at a face, 1 at the centre
-      v += quilt_profile(t, c0_, c1_);
-    }
-    return std::clamp(v / 3, 0.0, 1.0);
+    Vec3 d;
+    for (int k = 0; k < 3; ++k) d[k] = p[k] - std::floor(p[k]) - 0.5;
+    const double scale = quilt_cubic(d.norm(), c0_, c1_);
+    return scale * (std::fabs(d.x()) + std::fabs(d.y()) + std::fabs(d.z())) / (1.5 * std::sqrt(3.0));
   }
 
  private:
