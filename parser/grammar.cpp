@@ -117,7 +117,8 @@ const Entry kPatternModifiers[] = {
     {"ramp_wave", Arg::None},    {"triangle_wave", Arg::None}, {"sine_wave", Arg::None},
     {"scallop_wave", Arg::None}, {"cubic_wave", Arg::None},    {"poly_wave", Arg::OptExpr},
     {"noise_generator", Arg::Expr}, {"warp", Arg::Block, Ctx::Warp},
-    {"uv_mapping", Arg::None},   {"image_pattern", Arg::Block, Ctx::Image}};
+    {"uv_mapping", Arg::None},   {"image_pattern", Arg::Block, Ctx::Image},
+    {"pigment_pattern", Arg::Block, Ctx::Pigment}};
 
 const Entry kPigment[] = {{"color_map", Arg::Block, Ctx::Map},  {"colour_map", Arg::Block, Ctx::Map},
                           {"pigment_map", Arg::Block, Ctx::Map}, {"quick_color", Arg::Expr},

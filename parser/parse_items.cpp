@@ -225,7 +225,7 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
       it.kind = ItemKind::Block;
       it.block = block(it.word, it.loc, inner);
       // normal { image_pattern { } 0.5 }: the bump amount, as after any pattern.
-      if (it.word == "image_pattern" && bc.ctx == Ctx::Normal && (starts_expression(bc) || cur().is_punct(","))) {
+      if ((it.word == "image_pattern" || it.word == "pigment_pattern") && bc.ctx == Ctx::Normal && (starts_expression(bc) || cur().is_punct(","))) {
         accept_punct(",");
         Item amount;
         amount.kind = ItemKind::Keyword;

@@ -47,6 +47,12 @@ std::shared_ptr<const Normal> Evaluator::eval_normal(const Block& b, std::shared
       given = true;
       map = average = false;
       cur->list.clear();
+    } else if (w == "pigment_pattern") {
+      pb.set_function(make_pigment_pattern(eval_pigment(*it.block, nullptr)));
+      cur->image = nullptr;
+      given = true;
+      map = average = false;
+      cur->list.clear();
     } else if (w == "bump_size") {
       cur->amount = number();
     } else if (w == "accuracy") {

@@ -89,6 +89,12 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
       map = image_map ? Pigment::Kind::Image : Pigment::Kind::Solid;
       average = false;
       cur->list.clear();
+    } else if (it.word == "pigment_pattern") {
+      pb.set_function(make_pigment_pattern(eval_pigment(*it.block, nullptr)));
+      cur->image = nullptr;
+      map = Pigment::Kind::Solid;
+      average = false;
+      cur->list.clear();
     } else if (it.word == "quick_color" || it.word == "quick_colour") {
       eval_color(*it.args[0]);  // for POV-Ray's quick previews; nothing to do here
     } else if (it.word == "average") {

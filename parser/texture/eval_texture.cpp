@@ -59,8 +59,9 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
       map = average = false;
       cur->list.clear();
       for (const Item& e : it.body) cur->list.push_back(eval_texture(*e.block, nullptr));
-    } else if (w == "image_pattern") {
-      pb.set_function(make_image_pattern(eval_image(*it.block, ImageUse::ImagePattern)));
+    } else if (w == "image_pattern" || w == "pigment_pattern") {
+      pb.set_function(w == "image_pattern" ? make_image_pattern(eval_image(*it.block, ImageUse::ImagePattern))
+                                           : make_pigment_pattern(eval_pigment(*it.block, nullptr)));
       map = average = false;
       cur->list.clear();
     } else if (w == "texture_map") {

@@ -77,11 +77,14 @@ class Brick final : public PatternFunction {
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     // Measured: the mortar lies on the upper side of each cell in x, y and z; odd rows are
     // shifted half a brick in x, even rows half a brick in z.
-    const double row = std::floor(p.y() / size_.y());
+    // The tiny offset (as in checker) puts faces lying exactly on a mortar boundary (a box side
+    // at x = 0.75 with scale 0.1: 7.5 = 8 - 0.5) on the mortar side, as POV-Ray does.
+    const Vec3 q = p.array() + 1e-10;
+    const double row = std::floor(q.y() / size_.y());
     const bool odd = mod(row, 2) == 1;
-    const double x = mod(p.x() + (odd ? size_.x() / 2 : 0), size_.x());
-    const double y = mod(p.y(), size_.y());
-    const double z = mod(p.z() + (odd ? 0 : size_.z() / 2), size_.z());
+    const double x = mod(q.x() + (odd ? size_.x() / 2 : 0), size_.x());
+    const double y = mod(q.y(), size_.y());
+    const double z = mod(q.z() + (odd ? 0 : size_.z() / 2), size_.z());
     const bool in_mortar = x >= size_.x() - mortar_ || y >= size_.y() - mortar_ || z >= size_.z() - mortar_;
     return in_mortar ? 0 : 1;
   }

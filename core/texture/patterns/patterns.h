@@ -29,5 +29,7 @@ PatternMaker make_function_pattern;                                            /
 // image_pattern { } (and the pattern of image_map and bump_map): made by the parser from the
 // image block, which the registry's parameters cannot express (image_pattern.cpp).
 std::shared_ptr<const PatternFunction> make_image_pattern(std::shared_ptr<const ImageMap> image);
+class Pigment;
+std::shared_ptr<const PatternFunction> make_pigment_pattern(std::shared_ptr<const Pigment> pigment);  // pigment_pattern.cpp
 
 }  // namespace pss
