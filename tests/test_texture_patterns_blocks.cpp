@@ -2,6 +2,7 @@
 // POV-Ray's renders (tests/reference/patterns), and their parameter errors.
 #include <doctest/doctest.h>
 
+#include "core/thread_context.h"
 #include "tests/texture_pattern_support.h"
 
 using namespace pss;
@@ -22,6 +23,18 @@ TEST_CASE("patterns: list patterns against POV-Ray") {
   check_against_povray("square", make_test_pattern("square", kNone, with_space(xz)), 1, 0);
   check_against_povray("triangular", make_test_pattern("triangular", kNone, with_space(xz)), 1, 0);
   check_against_povray("brick", make_test_pattern("brick", kNone, with_space(scaled(0.1))), 1, 0);
+}
+
+TEST_CASE("patterns: a face lying on brick's mortar boundary is mortar") {
+  // POV-Ray draws a box side at x = 0.75 under brick scale 0.1 (7.5 = 8 - mortar 0.5) as mortar
+  // on every row (measured on a rotated box); the hit point comes back a rounding error short.
+  const Pattern brick = make_test_pattern("brick", kNone);
+  ThreadContext ctx;
+  PatternPoint at;
+  at.p = Vec3(7.5 - 1e-12, 1, 1);
+  CHECK(brick.value(at, ctx) == 0);
+  at.p = Vec3(7.4, 1, 1);
+  CHECK(brick.value(at, ctx) == 1);
 }
 
 TEST_CASE("patterns: fractals against POV-Ray") {
