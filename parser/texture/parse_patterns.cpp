@@ -22,9 +22,26 @@ const char* entry_word(Ctx c) {
 // pattern -> keyword positional-parameters [list entries] [bump amount (normal only)]
 void Parser::pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out) {
   const PatternEntry& entry = *find_pattern(it.word);
+  // POV-Ray 3.7's own form: slope { <dir> [, lo, hi] [altitude <a> [, lo, hi]] }.
+  const bool braced = it.word == "slope" && cur().is_punct("{");
+  const FileLoc open_loc = cur().loc;
+  if (braced) advance();
   pattern_positional(bc, entry, it);
   if (!entry.default_list.empty()) list_entries(bc, entry.default_list.size(), it);
   out.push_back(std::move(it));
+  if (braced) {
+    if (cur().is_word("altitude")) {
+      Item altitude;
+      altitude.kind = ItemKind::Keyword;
+      altitude.loc = cur().loc;
+      altitude.word = "altitude";
+      advance();
+      altitude.args.push_back(expr());
+      while (accept_punct(",")) altitude.args.push_back(expr());
+      out.push_back(std::move(altitude));
+    }
+    expect_close("}", "slope", open_loc);
+  }
   // normal { bumps 0.5 }: the amount after the pattern, as if written `bump_size 0.5`.
   if (bc.ctx == Ctx::Normal && (starts_expression(bc) || cur().is_punct(","))) {
     accept_punct(",");
