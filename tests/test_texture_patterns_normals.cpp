@@ -57,3 +57,14 @@ TEST_CASE("patterns: normal perturbations against POV-Ray's statistics") {
   check_normal("normal_waves", make_test_pattern("waves", kNone, scaled_mods(0.5)), 0.5, 6, 7);
   check_normal("normal_facets", make_test_pattern("facets", TestPatternArgs().set("coords", {0.5})), 0.3, 9, 4);
 }
+
+TEST_CASE("patterns: quilted's own normal against POV-Ray pixel by pixel") {
+  // POV-Ray adds amount x the cubic-scaled cube offset to the normal (not the value's slope).
+  // Measured: within 5.2 levels, most pixels 1-5 levels off (the exact combination with the
+  // unperturbed normal is not found yet); quilt2.pov went from 27.9 to 43.8 dB with it.
+  const Pattern quilted = make_test_pattern("quilted", TestPatternArgs().set("control0", {0.3}).set("control1", {0.8}));
+  const LevelComparison c = compare_levels(lit_plane(quilted, 0.6), read_reference("normal_quilted"));
+  MESSAGE("normal_quilted: max " << c.max_levels << " levels, " << c.differing << " of 4096 pixels differ");
+  CHECK(c.max_levels <= 6);
+  CHECK(c.differing <= 3600);
+}

@@ -74,13 +74,23 @@ class Quilted final : public PatternFunction {
  public:
   Quilted(double c0, double c1) : c0_(c0), c1_(c1) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
-    Vec3 d;
-    for (int k = 0; k < 3; ++k) d[k] = p[k] - std::floor(p[k]) - 0.5;
-    const double scale = quilt_cubic(d.norm(), c0_, c1_);
-    return scale * (std::fabs(d.x()) + std::fabs(d.y()) + std::fabs(d.z())) / (1.5 * std::sqrt(3.0));
+    return offset(p).cwiseAbs().sum() / (1.5 * std::sqrt(3.0));
+  }
+  // As a normal, POV-Ray adds the scaled offset times the amount to the normal (r3_4: quilted
+  // has its own normal, not the pattern's slope).
+  bool perturb_normal(const Vec3& p, const PatternModifiers&, double amount, Vec3& n, ThreadContext&) const override {
+    const Vec3 out = n + amount * offset(p);
+    if (out.squaredNorm() > 0) n = out.normalized();
+    return true;
   }
 
  private:
+  // The point's offset d from the centre of its unit cube, scaled by the cubic of its length.
+  Vec3 offset(const Vec3& p) const {
+    Vec3 d;
+    for (int k = 0; k < 3; ++k) d[k] = p[k] - std::floor(p[k]) - 0.5;
+    return quilt_cubic(d.norm(), c0_, c1_) * d;
+  }
   double c0_, c1_;
 };
 
