@@ -43,6 +43,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(OpenEXR 3.1 REQUIRED CONFIG)
 find_package(TinyGLTF REQUIRED CONFIG)
+find_package(tinyobjloader REQUIRED CONFIG)
 find_package(doctest 2.4 REQUIRED CONFIG)
 include(doctest)
 find_package(TBB 2021 REQUIRED CONFIG)
@@ -101,11 +102,16 @@ target_link_libraries(pssray_pointcloud PUBLIC pssray_core
 pssray_library(pssray_pss "core/pss/*.cpp")
 target_link_libraries(pssray_pss PUBLIC pssray_pointcloud pssray_core PRIVATE embree nanoflann::nanoflann)
 
+# Meshes: triangles, polygon, the mesh BVH and mesh files (PLY, OBJ via tinyobjloader, glTF).
+pssray_library(pssray_mesh "core/shapes/mesh/*.cpp")
+target_link_libraries(pssray_mesh PUBLIC pssray_core PRIVATE pssray_pointcloud TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+
 pssray_library(pssray_csg "csg/*.cpp")
 target_link_libraries(pssray_csg PUBLIC pssray_core)
 
-pssray_library(pssray_parser "parser/*.cpp;parser/function/*.cpp;parser/texture/*.cpp;parser/language/*.cpp")
+pssray_library(pssray_parser "parser/*.cpp;parser/function/*.cpp;parser/texture/*.cpp;parser/language/*.cpp;parser/shapes/*.cpp")
 target_link_libraries(pssray_parser PUBLIC pssray_csg pssray_shapes pssray_pss pssray_core)
+target_link_libraries(pssray_parser PUBLIC pssray_mesh)
 
 # ---------------------------------------------------------------- the command
 add_executable(pssray app/main.cpp app/cli.cpp app/interrupt.cpp app/stats_report.cpp)

@@ -3,7 +3,8 @@
 vertex_indices faces) as a POV-Ray mesh2 with per-vertex normals (area-weighted face normals),
 declared as `Bunny`, a solid for CSG (inside_vector), for bench/compare.sh's POV-Ray side.
 
-usage: make_bunny_mesh2.py bunny_mesh.ply out.inc
+usage: make_bunny_mesh2.py [--flat] bunny_mesh.ply out.inc
+  --flat: no normal_vectors (flat triangles), as tests/reference/scenes/54_mesh_bunny.pov uses
 """
 import math
 import struct
@@ -74,22 +75,27 @@ def vertex_normals(verts, faces):
     return out
 
 
-def main(src, dst):
+def main(src, dst, flat=False):
     verts, faces = read_ply(src)
-    normals = vertex_normals(verts, faces)
+    normals = [] if flat else vertex_normals(verts, faces)
     vec = lambda p: "<%.7g,%.7g,%.7g>" % tuple(p)
     with open(dst, "w") as o:
         o.write("// %s: %d vertices, %d triangles (bench/make_bunny_mesh2.py)\n" % (src, len(verts), len(faces)))
         o.write("#declare Bunny = mesh2 {\n  vertex_vectors { %d,\n" % len(verts))
         o.write(",\n".join(vec(p) for p in verts))
-        o.write("\n  }\n  normal_vectors { %d,\n" % len(normals))
-        o.write(",\n".join(vec(n) for n in normals))
+        if normals:
+            o.write("\n  }\n  normal_vectors { %d,\n" % len(normals))
+            o.write(",\n".join(vec(n) for n in normals))
         o.write("\n  }\n  face_indices { %d,\n" % len(faces))
         o.write(",\n".join("<%d,%d,%d>" % f for f in faces))
         o.write("\n  }\n  inside_vector <0, 0, 1>\n}\n")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    flat = args[:1] == ["--flat"]
+    if flat:
+        args = args[1:]
+    if len(args) != 2:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main(args[0], args[1], flat)

@@ -53,6 +53,8 @@ AABB Primitive::bounds() const { return bounds_; }
 
 bool Primitive::blocks_all_light() const {
   if (no_shadow) return false;
+  for (const auto& t : surface_textures)
+    if (!t->opaque()) return false;
   return !texture || texture->opaque();
 }
 

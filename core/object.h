@@ -97,6 +97,8 @@ class Primitive final : public Object {
   // interior_texture { }: the texture seen from inside the object; null = `texture` there too.
   std::shared_ptr<const Texture> interior_texture;
   std::shared_ptr<const Interior> interior;  // null = no interior given (ior 1)
+  // Per-surface textures (mesh triangles' own), chosen by Shape::texture_slot.
+  std::vector<std::shared_ptr<const Texture>> surface_textures;
   bool no_shadow = false;
   bool hollow = false;
   Visibility visibility;
@@ -104,6 +106,12 @@ class Primitive final : public Object {
   bool hidden_from(RaySight sight) const {
     return (sight == RaySight::Camera && visibility.no_image) ||
            (sight == RaySight::Reflection && visibility.no_reflection);
+  }
+
+  // The texture shown at a crossing with this surface_id: a triangle's own, else `texture`.
+  const Texture& texture_at(int surface_id) const {
+    const int slot = shape_->texture_slot(surface_id);
+    return slot >= 0 && size_t(slot) < surface_textures.size() ? *surface_textures[size_t(slot)] : *texture;
   }
 
   const Shape& shape() const { return *shape_; }

@@ -60,6 +60,13 @@ class Shape {
     return false;
   }
 
+  // Which of its object's per-surface textures (mesh triangles' own textures) a crossing with
+  // this surface_id shows; -1: the object's texture.
+  virtual int texture_slot(int surface_id) const {
+    (void)surface_id;
+    return -1;
+  }
+
  private:
   struct OccludedScratch {
     std::vector<LocalCrossing> crossings;

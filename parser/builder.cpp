@@ -109,8 +109,9 @@ class Builder {
       case ObjectDesc::Kind::Shape: {
         // Copies of one declared object share its evaluated arguments, and so its shape.
         std::shared_ptr<const Shape>& shape = shapes_[d.args.get()];
+        if (!shape) shape = d.args->built;  // meshes: made by the evaluator
         try {
-          if (!d.shape->factory) throw ShapeError("this primitive is not available in this build");
+          if (!shape && !d.shape->factory) throw ShapeError("this primitive is not available in this build");
           if (!shape) {
             const auto t0 = std::chrono::steady_clock::now();
             EvaluatedShapeArgs args(d, find_, scene_.warnings);
@@ -125,6 +126,8 @@ class Builder {
         auto prim = std::make_unique<Primitive>(shape, world);
         prim->texture = mine.texture ? mine.texture : default_texture_;
         prim->interior_texture = mine.interior_texture;
+        for (const auto& tex : d.surface_textures)
+          prim->surface_textures.push_back(parent.is_identity() ? tex : transformed(tex, parent));
         prim->interior = mine.interior;
         prim->no_shadow = mine.no_shadow;
         prim->hollow = mine.hollow;

@@ -7,6 +7,7 @@
 
 #include "parser/evaluator.h"
 #include "parser/grammar.h"
+#include "parser/shapes/eval_mesh.h"
 
 namespace pss {
 
@@ -69,6 +70,7 @@ void Evaluator::apply_transform(ObjectDesc& d, const Transform& t) {
   d.xf = d.xf.then(t);
   if (d.texture) d.texture = transformed(d.texture, t);
   if (d.interior_texture) d.interior_texture = transformed(d.interior_texture, t);
+  for (auto& tex : d.surface_textures) tex = transformed(tex, t);
 }
 
 // modifier -> transform | texture | pigment | normal | finish | material | interior
@@ -172,6 +174,8 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
     eval_shape(b, *entry, *d);
   } else if (b.word == "object") {
     eval_object_ref(b, *d);
+  } else if (is_mesh_keyword(b.word)) {
+    eval_mesh_object(*this, b, *d);
   } else {  // union | merge | intersection | difference
     d->kind = ObjectDesc::Kind::Csg;
     d->op = b.word == "merge" ? CsgOp::Merge : b.word == "union" ? CsgOp::Union : CsgOp::Intersection;

@@ -79,6 +79,7 @@ class Evaluator {
  private:
   friend class PatternBuild;  // walks warp { } bodies
   friend class FunctionCompiler;  // parser/function/: looks names up, evaluates pattern and pigment bodies
+  friend class MeshEvaluation;  // parser/shapes/eval_mesh.cpp: mesh, mesh2, polygon
   // Where functions run while parsing (calls in scene expressions, constant folding).
   ThreadContext function_ctx_;
   using ItemFn = std::function<void(const Item&)>;

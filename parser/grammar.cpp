@@ -20,7 +20,9 @@ struct Entry {
 // registry.
 const Entry kObjects[] = {{"union", Arg::Block, Ctx::Csg},          {"merge", Arg::Block, Ctx::Csg},
                           {"intersection", Arg::Block, Ctx::Csg},   {"difference", Arg::Block, Ctx::Csg},
-                          {"object", Arg::Block, Ctx::ObjectRef},   {"light_source", Arg::Block, Ctx::Light}};
+                          {"object", Arg::Block, Ctx::ObjectRef},   {"light_source", Arg::Block, Ctx::Light},
+                          {"mesh", Arg::Block, Ctx::Mesh},          {"mesh2", Arg::Block, Ctx::Mesh2},
+                          {"polygon", Arg::Block, Ctx::Polygon}};
 const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
                             {"background", Arg::Block, Ctx::Background},
                             {"global_settings", Arg::Block, Ctx::Globals},
@@ -47,6 +49,15 @@ const Entry kModifiers[] = {
     {"bounded_by", Arg::Block, Ctx::Clip},   {"sturm", Arg::None},
     {"no_image", Arg::OptExpr},              {"no_reflection", Arg::OptExpr},
     {"double_illuminate", Arg::OptExpr},     {"no_radiosity", Arg::OptExpr}};
+
+// mesh and mesh2 (parser/shapes/eval_mesh.cpp): their own keywords, besides modifiers.
+const Entry kMesh[] = {{"inside_vector", Arg::Expr}, {"hierarchy", Arg::OptExpr}};
+const Entry kMesh2[] = {{"vertex_vectors", Arg::Block, Ctx::MeshList}, {"normal_vectors", Arg::Block, Ctx::MeshList},
+                        {"uv_vectors", Arg::Block, Ctx::MeshList},     {"texture_list", Arg::Block, Ctx::MeshList},
+                        {"face_indices", Arg::Block, Ctx::MeshList},   {"normal_indices", Arg::Block, Ctx::MeshList},
+                        {"uv_indices", Arg::Block, Ctx::MeshList},     {"inside_vector", Arg::Expr},
+                        {"hierarchy", Arg::OptExpr}};
+const Entry kMeshList[] = {{"texture", Arg::Block, Ctx::Texture}};
 
 // Inside clipped_by / bounded_by, besides objects: the other one's objects.
 const Entry kClip[] = {{"clipped_by", Arg::None}, {"bounded_by", Arg::None}};
@@ -226,7 +237,14 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kTransforms, word, out) || look(kModifiers, word, out);
     case Ctx::Csg:
     case Ctx::ObjectRef:
+    case Ctx::Polygon:
       return look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::Mesh:
+      return look(kMesh, word, out) || look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::Mesh2:
+      return look(kMesh2, word, out) || look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::MeshList:
+      return look(kMeshList, word, out);
     case Ctx::Camera:
       if (const CameraType* t = find_camera_type(word)) {
         out = {t->takes_number ? Arg::Expr : Arg::None, Ctx::Top};
@@ -431,6 +449,7 @@ bool is_supported_keyword(const std::string& word) {
     w.insert("gamma"), w.insert("premultiplied");
     for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
+    add(kMesh), add(kMesh2);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {
       w.insert(p.keyword);

@@ -14,7 +14,11 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Clip,     // clipped_by { objects | bounded_by }, bounded_by { objects | clipped_by }
                  Image,    // image_map, bump_map, image_pattern: [type] "file" [gamma g] mods
                  MacroExpr,  // a macro called inside an expression: its body yields a value
-                 Transform };  // transform { transforms, transform identifiers, inverse }
+                 Transform,  // transform { transforms, transform identifiers, inverse }
+                 Mesh,       // mesh { ["file"] triangle { } smooth_triangle { } inside_vector modifiers }
+                 Mesh2,      // mesh2 { vertex_vectors { } ... face_indices { } inside_vector modifiers }
+                 MeshList,   // vertex_vectors { N, v1, ... } and the other mesh2 lists; texture_list
+                 Polygon };  // polygon { N, p1, ... modifiers }
 
 // How a keyword's argument is written.
 enum class Arg {

@@ -18,7 +18,8 @@ bool ends_item_list(const Token& t) {
 }
 
 bool allows_objects(Ctx c) {
-  return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr || c == Ctx::Clip;
+  return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr || c == Ctx::Clip ||
+         c == Ctx::Mesh;  // mesh { triangle { } }: the evaluator refuses other objects there
 }
 
 bool allows_expressions(Ctx c) {
@@ -40,6 +41,8 @@ bool allows_expressions(Ctx c) {
     case Ctx::Irid:
     case Ctx::MacroExpr:
     case Ctx::Transform:
+    case Ctx::MeshList:
+    case Ctx::Polygon:
       return true;
     default:
       return false;
@@ -91,6 +94,7 @@ void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
   while (!ends_item_list(cur())) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
     else item(bc, out);
+    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) accept_punct(",");  // vertex_vectors { 3, <..>, <..> }
   }
 }
 
@@ -299,6 +303,9 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
     accept_punct(",");
   } else if (bc.ctx == Ctx::Image) {
     image_file_args(b);
+  } else if (bc.ctx == Ctx::Mesh) {  // mesh { "file.ply" }; not mesh { MakeTriangles() }
+    const bool macro = cur().kind == TokenKind::Word && !is_reserved(cur().text) && next_tok().is_punct("(");
+    if (!macro && starts_expression(bc)) b.positional.push_back(expr());
   } else if (bc.ctx == Ctx::ObjectRef) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());

@@ -2,6 +2,7 @@
 
 #include "core/pss/point_set.h"
 #include "core/shapes/shapes.h"
+#include "core/shapes/mesh/mesh_shape.h"
 
 namespace pss {
 
@@ -25,6 +26,8 @@ const std::vector<ShapeEntry>& all_shapes() {
       {"quartic", {{A::Coefficients}}, {{"sturm", K::Flag}}, &make_quartic, true},
       {"poly", {{A::Float}, {A::Coefficients}}, {{"sturm", K::Flag}}, &make_poly, true},
       {"disc", {{A::Vector}, {A::Vector}, {A::Float}, {A::Float, "hole_radius"}}, {}, &make_disc},
+      {"triangle", {{A::Vector}, {A::Vector}, {A::Vector}}, {}, &make_triangle, true},
+      {"smooth_triangle", {{A::Vector}, {A::Vector}, {A::Vector}, {A::Vector}, {A::Vector}, {A::Vector}}, {}, &make_smooth_triangle, true},
       {"point_set",
        {{A::String}},
        {{"feature_size", K::Float},

@@ -107,6 +107,8 @@ struct ShapeValues {
   std::map<std::string, double> numbers;  // keyword numbers (and named optional positionals)
   std::map<std::string, std::string> words;
   std::set<std::string> flags;
+  // A shape the evaluator already made (mesh, mesh2, polygon: their data is not positional).
+  std::shared_ptr<const Shape> built;
 };
 
 struct ObjectDesc {
@@ -130,6 +132,9 @@ struct ObjectDesc {
   std::shared_ptr<const Texture> texture;    // null: none of its own
   std::shared_ptr<const Texture> interior_texture;  // inside surfaces; null: none of its own
   std::shared_ptr<const Interior> interior;  // null: none of its own
+  // Per-surface textures (a mesh's triangles' own), indexed by Shape::texture_slot; kept in
+  // the frame after xf like `texture`.
+  std::vector<std::shared_ptr<const Texture>> surface_textures;
   bool no_shadow = false;
   bool hollow = false;
   bool inverse = false;

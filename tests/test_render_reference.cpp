@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -24,6 +25,7 @@
 #include "core/image.h"
 #include "core/render.h"
 #include "core/scene.h"
+#include "core/shapes/mesh/mesh_file.h"
 #include "parser/load_scene.h"
 #include "tests/test_support.h"
 
@@ -117,6 +119,8 @@ constexpr Gate kGates[] = {
     {"49_clipped", 0, 0},
     // image maps, bump maps, image patterns, uv mapping (50-53)
     {"50_image_map", 0, 0}, {"51_bump_map", 3, 1398}, {"52_image_pattern", 5, 2426}, {"53_uv_mapping", 87, 8},
+    // meshes (54-57)
+    {"54_mesh_bunny", 0, 0}, {"55_mesh_shapes", 0, 0},
     // object modifiers: no_image, no_reflection, double_illuminate (59)
     {"59_visibility", 0, 0},
     // atmosphere, lights, cameras (60-79)
@@ -175,12 +179,12 @@ void write_failure_images(const std::string& name, const pss::Image& render, con
   MESSAGE("render written to " << (dir / (name + ".png")).string());
 }
 
-void check_scene(const std::string& name) {
+void check_scene(const std::string& name, const pss::ParseOptions& parse = {}) {
   const std::string scene_path = pss::test::source_path("tests/reference/scenes/" + name + ".pov");
   const std::string ref_path = pss::test::source_path("tests/reference/images/" + name + ".png");
   const Rgb8Image ref = read_png_rgb8(ref_path);
 
-  const pss::Scene scene = pss::load_scene_file(scene_path);
+  const pss::Scene scene = pss::load_scene_file(scene_path, parse);
   pss::RenderOptions opt;
   opt.width = ref.width;
   opt.height = ref.height;
@@ -241,6 +245,36 @@ TEST_CASE("render reference: 50_image_map") { check_scene("50_image_map"); }
 TEST_CASE("render reference: 51_bump_map") { check_scene("51_bump_map"); }
 TEST_CASE("render reference: 52_image_pattern") { check_scene("52_image_pattern"); }
 TEST_CASE("render reference: 53_uv_mapping") { check_scene("53_uv_mapping"); }
+// 54 as it stands reads the bunny as a file mesh; given bunny_mesh2_flat.inc (the mesh2 that
+// make_references.sh has POV-Ray read, written here the same way as bench/make_bunny_mesh2.py
+// --flat writes it) it reads that mesh2: both must match POV-Ray's image.
+TEST_CASE("render reference: 54_mesh_bunny") { check_scene("54_mesh_bunny"); }
+TEST_CASE("render reference: 54_mesh_bunny as mesh2") {
+  const auto mesh = pss::read_mesh_file(pss::test::source_path("bench/data/bunny_mesh.ply"));
+  const auto dir = std::filesystem::temp_directory_path() / "pssray_test_54_mesh2";
+  std::filesystem::create_directories(dir);
+  {
+    std::FILE* f = std::fopen((dir / "bunny_mesh2_flat.inc").string().c_str(), "w");
+    REQUIRE(f);
+    std::fprintf(f, "#declare Bunny = mesh2 {\n  vertex_vectors { %zu,\n", mesh->vertices.size());
+    for (size_t i = 0; i < mesh->vertices.size(); ++i) {
+      const pss::Vec3& p = mesh->vertices[i];
+      std::fprintf(f, "%s<%.7g,%.7g,%.7g>", i ? ",\n" : "", p.x(), p.y(), p.z());
+    }
+    std::fprintf(f, "\n  }\n  face_indices { %zu,\n", mesh->triangles.size());
+    for (size_t i = 0; i < mesh->triangles.size(); ++i) {
+      const auto& v = mesh->triangles[i].v;
+      std::fprintf(f, "%s<%d,%d,%d>", i ? ",\n" : "", v[0], v[1], v[2]);
+    }
+    std::fprintf(f, "\n  }\n  inside_vector <0, 0, 1>\n}\n");
+    std::fclose(f);
+  }
+  pss::ParseOptions parse;
+  parse.include_paths = {dir.string()};
+  check_scene("54_mesh_bunny", parse);
+  std::filesystem::remove_all(dir);
+}
+TEST_CASE("render reference: 55_mesh_shapes") { check_scene("55_mesh_shapes"); }
 TEST_CASE("render reference: 59_visibility") { check_scene("59_visibility"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed

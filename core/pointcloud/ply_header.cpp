@@ -160,6 +160,7 @@ class PlyHeaderParser {
       if (!is_integer_type(count_type)) fail("list count type '" + count_type + "' is not an integer type");
       if (type_bytes(p.type) == 0) fail("unknown PLY property type '" + p.type + "'");
       p.list = true;
+      p.count_type = count_type;
       bytes = type_bytes(count_type);
     } else {
       p.type = type;

@@ -19,6 +19,7 @@ struct PlyProperty {
   std::string name;
   std::string type;  // scalar type, or the element type of a list
   bool list = false;
+  std::string count_type;  // a list's count type
 };
 
 struct PlyElement {

@@ -9,6 +9,11 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 BIG="10_area_light"
 mkdir -p "$here/images"
+# 54_mesh_bunny reads the bunny as the mesh2 bench/make_bunny_mesh2.py writes from
+# bench/data/bunny_mesh.ply (2.5 MB of text, so made here rather than committed).
+gen=$(mktemp -d)
+trap 'rm -rf "$gen"' EXIT
+python3 "$here/../../bench/make_bunny_mesh2.py" --flat "$here/../../bench/data/bunny_mesh.ply" "$gen/bunny_mesh2_flat.inc"
 if [ $# -gt 0 ]; then
   set -- $(for n in "$@"; do echo "$here/scenes/$n.pov"; done)
 else
@@ -23,7 +28,7 @@ for scene in "$@"; do
   # -D: no display (headless); -V: no progress lines; +WT2: thread count does not change
   # non-AA output but keeps logs comparable.
   # +L: image files (scenes/maps/) resolve from the scenes folder, as pssray resolves them.
-  if ! povray -D -V +FN +W$w +H$h -A +WT2 +L"$here/scenes" +I"$scene" +O"$here/images/$name.png" \
+  if ! povray -D -V +FN +W$w +H$h -A +WT2 +L"$here/scenes" +L"$gen" +I"$scene" +O"$here/images/$name.png" \
       >"$here/images/$name.log" 2>&1; then
     cat "$here/images/$name.log" >&2
     echo "make_references: povray failed on $scene" >&2

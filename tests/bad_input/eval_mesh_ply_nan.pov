@@ -1,0 +1,5 @@
+// expect: PLACEHOLDER
+// a vertex with x = NaN
+camera { location <0, 0, -5> look_at 0 }
+light_source { <5, 5, -5> color rgb 1 }
+mesh { "data/mesh_nan.ply" }
