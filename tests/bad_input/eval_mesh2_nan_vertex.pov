@@ -1,4 +1,4 @@
-// expect: PLACEHOLDER
+// expect: tests/bad_input/eval_mesh2_nan_vertex.pov:6:9: error: 'vertex_vectors' entry must be finite
 // a NaN vertex in vertex_vectors
 camera { location <0, 0, -5> look_at 0 }
 light_source { <5, 5, -5> color rgb 1 }

@@ -59,7 +59,7 @@ struct GltfMeshReader {
     const std::size_t element = std::size_t(size * comps);
     if (stride < int(element)) fail(where + "invalid byteStride");
     if (acc.count == 0) return;
-    if (acc.count > std::size_t(kMaxMeshElements) * 3) fail(where + "too many elements");
+    if (acc.count > std::size_t(kMaxMeshElements) * 3) fail(where + "claims " + std::to_string(acc.count) + " elements (at most " + std::to_string(3 * kMaxMeshElements) + ")");
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset ||
         acc.byteOffset > view.byteLength || element > view.byteLength - acc.byteOffset ||
         acc.count - 1 > (view.byteLength - acc.byteOffset - element) / std::size_t(stride))

@@ -165,7 +165,7 @@ std::string check_mesh(const MeshData& m) {
     for (int k : idx)
       if (k < 0 || std::size_t(k) >= size)
         return "face " + std::to_string(face) + ": " + what + " index " + std::to_string(k) + " out of range (" +
-               std::to_string(size) + " " + what + (size == 1 ? "" : "s") + ")";
+               std::to_string(size) + " " + (size == 1 ? what : std::string(what) == "vertex" ? "vertices" : what + std::string("s")) + ")";
     return std::string();
   };
   for (std::size_t i = 0; i < m.triangles.size(); ++i) {

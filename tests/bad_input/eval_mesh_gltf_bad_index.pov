@@ -1,0 +1,5 @@
+// expect: tests/bad_input/eval_mesh_gltf_bad_index.pov:5:8: error: mesh: tests/bad_input/data/mesh_bad_index.gltf: index 5 out of range (3 vertices)
+// a glTF triangle indexes vertex 5 of 3
+camera { location <0, 0, -5> look_at 0 }
+light_source { <5, 5, -5> color rgb 1 }
+mesh { "data/mesh_bad_index.gltf" }
