@@ -65,9 +65,12 @@ object { M translate 5*x }
 }
 
 TEST_CASE("parser mesh2 and polygon: located errors") {
-  auto err = [](const std::string& body) { return error_of(scene37(body), "m.pov"); };
+  auto err = [](const std::string& body) {
+    const std::string e = error_of(scene37(body), "m.pov");
+    return e.substr(0, e.find('\n'));
+  };
   CHECK(err("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0> } face_indices { 1, <0,1,2> } }") ==
-        "m.pov:3:10: error: 'vertex_vectors' declares 3 entries, found 2");
+        "m.pov:3:9: error: 'vertex_vectors' declares 3 entries, found 2");
   CHECK(err("mesh2 { vertex_vectors { 1e12, <0,0,0> } face_indices { 1, <0,1,2> } }") ==
         "m.pov:3:26: error: 'vertex_vectors' count must be a whole number from 0 to 50000000, got 1000000000000");
   CHECK(err("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,7> } }") ==
@@ -75,7 +78,7 @@ TEST_CASE("parser mesh2 and polygon: located errors") {
   CHECK(err("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2>, 2 } }") ==
         "m.pov:3:1: error: 'mesh2': face 0: texture index 2 out of range (0 textures)");
   CHECK(err("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 2, <0,1,2> } }") ==
-        "m.pov:3:58: error: 'face_indices' declares 2 faces, found 1");
+        "m.pov:3:57: error: 'face_indices' declares 2 faces, found 1");
   CHECK(err("mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> } }") == "m.pov:3:1: error: 'mesh2' needs face_indices");
   CHECK(err("mesh { sphere { 0, 1 } }") == "m.pov:3:8: error: 'mesh' holds only triangle and smooth_triangle, found 'sphere'");
   CHECK(err("mesh { triangle { 0, x, y pigment { rgb 1 } } }") ==
@@ -116,7 +119,10 @@ TEST_CASE("parser mesh files: PLY (ASCII, per-vertex normals), OBJ, glTF, and ba
   CHECK(prim(s, 1).uv_at(Vec3(0.7, 0.2, 0), 0, u, v));
   CHECK(u == doctest::Approx(0.7));
   CHECK(v == doctest::Approx(0.2));
-  auto err = [&](const std::string& file) { return error_of(scene37("mesh { \"" + file + "\" }"), "m.pov", opt); };
+  auto err = [&](const std::string& file) {
+    const std::string e = error_of(scene37("mesh { \"" + file + "\" }"), "m.pov", opt);
+    return e.substr(0, e.find('\n'));
+  };
   const std::string at = "m.pov:3:8: error: mesh: " + (dir / "").string();
   CHECK(err("bad_index.ply") == at + "bad_index.ply: face 0: vertex index 5 out of range (3 vertices)");
   CHECK(err("nan.ply") == at + "nan.ply: vertex 1 is not finite: <nan, 0, 0>");

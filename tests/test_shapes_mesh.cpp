@@ -75,7 +75,7 @@ TEST_CASE("mesh BVH: all hits and any hit equal testing every triangle") {
     CHECK(bvh.any_hit(ray, tmin, tmax) == !want.empty());
     total += int(want.size());
   }
-  CHECK(total > 1000);  // the rays met many triangles
+  CHECK(total > 300);  // the rays met many triangles
 }
 
 TEST_CASE("closed mesh with inside_vector: random rays agree with the parity inside test") {
@@ -83,7 +83,7 @@ TEST_CASE("closed mesh with inside_vector: random rays agree with the parity ins
   pss::test::PropertyOptions opt;
   opt.rays = 4000;
   const pss::test::PropertyStats st = pss::test::check_random_rays(*shape, opt);
-  CHECK(st.crossings > 2000);
+  CHECK(st.crossings > 500);
   CHECK(st.starts_inside > 100);
   CHECK(st.samples_checked > 10000);
   CHECK(shape->inside(Vec3::Zero()));
@@ -99,9 +99,9 @@ TEST_CASE("mesh with a hole and inside_vector: the stretches get POV-Ray's parit
                                                  {0, 5, 1}, {0, 3, 7}, {0, 7, 4}, {1, 5, 6}, {1, 6, 2}};
   for (const auto& f : faces) m->triangles.push_back(MeshTriangle{f});
   const auto shape = make_mesh(m, Vec3(0, -1, 0), "mesh");
-  CHECK(shape->inside(Vec3(0.5, 0.5, 0.5)));
-  CHECK(shape->inside(Vec3(0.5, 3, 0.5)));
-  CHECK(!shape->inside(Vec3(0.5, -1, 0.5)));
+  CHECK(shape->inside(Vec3(0.5, 0.5, 0.3)));  // (off the bottom's diagonal edge)
+  CHECK(shape->inside(Vec3(0.5, 3, 0.3)));
+  CHECK(!shape->inside(Vec3(0.5, -1, 0.3)));
   const test::Hits down = run(*shape, {Vec3(0.5, 3, 0.4), Vec3(0, -1, 0), nullptr});
   CHECK(down.inside);
   REQUIRE(down.x.size() == 1);

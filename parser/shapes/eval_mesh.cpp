@@ -1,6 +1,8 @@
 #include "parser/shapes/eval_mesh.h"
 
+#include <cmath>
 #include <map>
+#include <sstream>
 
 #include "core/shapes/mesh/mesh_file.h"
 #include "core/shapes/mesh/mesh_shape.h"
@@ -16,8 +18,18 @@ const ShapeEntry kMeshEntry{"mesh", {}, {}, nullptr, true};
 const ShapeEntry kMesh2Entry{"mesh2", {}, {}, nullptr, true};
 const ShapeEntry kPolygonEntry{"polygon", {}, {}, nullptr, true};
 
+// A count as written: whole numbers without decimals (1e12 as 1000000000000).
 std::string count_text(double n) {
-  return n == double(static_cast<long long>(n)) ? std::to_string(static_cast<long long>(n)) : std::to_string(n);
+  if (std::isfinite(n) && std::abs(n) < 9e18 && n == std::floor(n)) return std::to_string(static_cast<long long>(n));
+  std::ostringstream s;
+  s << n;
+  return s.str();
+}
+
+// mesh2's list blocks (their keywords in parser/grammar.cpp's kMesh2).
+bool is_mesh2_list(const std::string& w) {
+  return w == "vertex_vectors" || w == "normal_vectors" || w == "uv_vectors" || w == "texture_list" ||
+         w == "face_indices" || w == "normal_indices" || w == "uv_indices";
 }
 
 }  // namespace
@@ -86,6 +98,11 @@ void MeshEvaluation::mesh_triangle(const Item& it) {
   ev_.walk(t.items, [&](const Item& sub) {
     if (sub.kind != ItemKind::Block || sub.word != "texture")
       throw_error(sub.loc, "a triangle in a mesh takes only 'texture', found '" + sub.word + "'");
+    // texture { Identifier } (what POV-Ray allows here): the declared texture itself, so the
+    // triangles that name it share one slot.
+    const std::vector<Item>& body = sub.block->items;
+    if (body.size() == 1 && body[0].kind == ItemKind::Expr && body[0].args[0]->kind == ExprKind::Ident)
+      if (const Value v = ev_.eval(*body[0].args[0]); v.kind == ValueKind::Texture) return void(tri.texture = texture_slot(v.texture));
     tri.texture = texture_slot(ev_.eval_texture(*sub.block, nullptr));
   });
   if (static_cast<long long>(data_->triangles.size()) >= kMaxMeshElements)
@@ -136,7 +153,7 @@ std::vector<Value> MeshEvaluation::list_values(const Block& list, size_t& count)
     Value v = ev_.eval(*it.args[0]);
     if (!have_count) {
       const double n = ev_.to_float(v, it.args[0]->loc);
-      if (!(n >= 0 && n <= double(kMaxMeshElements) && n == double(static_cast<long long>(n))))
+      if (!(n >= 0 && n <= double(kMaxMeshElements) && n == std::floor(n)))
         throw_error(it.args[0]->loc, "'" + list.word + "' count must be a whole number from 0 to " +
                                          std::to_string(kMaxMeshElements) + ", got " + count_text(n));
       count = size_t(n);
@@ -190,9 +207,7 @@ void MeshEvaluation::mesh2() {
   bool have_normal_faces = false, have_uv_faces = false;
   ev_.walk(b_.items, [&](const Item& it) {
     if (mesh_keyword(it)) return;
-    if (it.kind != ItemKind::Block || (it.word.find("_vectors") == std::string::npos && it.word.find("_ind") == std::string::npos &&
-                                       it.word != "texture_list"))
-      return ev_.object_modifier(d_, it, "mesh2");
+    if (it.kind != ItemKind::Block || !is_mesh2_list(it.word)) return ev_.object_modifier(d_, it, "mesh2");
     const Block& list = *it.block;
     size_t count = 0;
     if (it.word == "face_indices") return face_list(list, faces, &face_textures);
