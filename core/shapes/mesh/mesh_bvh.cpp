@@ -131,6 +131,7 @@ void MeshBvh::build() {
     todo.push_back({left, r.begin, m, r.depth + 1});
     todo.push_back({left + 1, m, r.end, r.depth + 1});
   }
+  nodes_.shrink_to_fit();
   tris_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& v = mesh_.triangles[order_[i]].v;

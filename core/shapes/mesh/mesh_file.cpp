@@ -19,6 +19,7 @@ std::shared_ptr<MeshData> read_mesh_file(const std::string& path) {
   if (mesh->triangles.empty()) throw ShapeError(path + ": the file holds no triangles");
   const std::string problem = check_mesh(*mesh);
   if (!problem.empty()) throw ShapeError(path + ": " + problem);
+  mesh->vertices.shrink_to_fit(), mesh->normals.shrink_to_fit(), mesh->uvs.shrink_to_fit(), mesh->triangles.shrink_to_fit();
   return mesh;
 }
 
