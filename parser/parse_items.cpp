@@ -91,6 +91,14 @@ std::vector<Item> Parser::file() {
 // items -> { item }, up to '}', end of file, #end, #else or #elseif
 void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
   const DepthGuard guard(*this);
+  // vertex_vectors { 14 <-1, -1, -1>, ... } (objects/mesh2.pov): as in a map entry, a bare '<'
+  // begins a vector (POV-Ray compares only inside parentheses).
+  struct EntryFlag {
+    bool& flag;
+    const bool saved;
+    ~EntryFlag() { flag = saved; }
+  } entry_flag{in_map_entry_, in_map_entry_};
+  if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) in_map_entry_ = true;
   while (!ends_item_list(cur())) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
     else item(bc, out);

@@ -64,6 +64,14 @@ object { M translate 5*x }
   CHECK(v == doctest::Approx(0.5));
 }
 
+TEST_CASE("parser mesh2 and polygon: a count followed by a vector without a comma (objects/mesh2.pov)") {
+  Scene s = load37("mesh2 { vertex_vectors { 3 <0,0,0> <1,0,0> <0,1,0> } face_indices { 1 <0,1,2> } }\n"
+                   "polygon { 3 <0,0> <1,0> <0,1> }\n");
+  REQUIRE(s.objects.size() == 2);
+  CHECK(prim(s, 0).shape().bounds().hi.isApprox(Vec3(1, 1, 0)));
+  CHECK(prim(s, 1).shape().bounds().hi.isApprox(Vec3(1, 1, 0)));
+}
+
 TEST_CASE("parser mesh2 and polygon: located errors") {
   auto err = [](const std::string& body) {
     const std::string e = error_of(scene37(body), "m.pov");
