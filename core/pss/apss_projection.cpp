@@ -12,13 +12,13 @@ LocalSurface ApssProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   double W = 0, pp = 0, pn = 0;
   Vec3 sp = Vec3::Zero(), sn = Vec3::Zero();
   int count = 0;
-  for (size_t i = 0; i < nb.points.size(); ++i) {
-    const Vec3 r = nb.points[i] - xr;
+  for (size_t i = 0; i < nb.size; ++i) {
+    const Vec3 r = nb.point(i) - xr;
     const double d2 = r.squaredNorm();
     if (d2 >= R2) continue;
     const double w = weight(d2);
     const Vec3 y = r * inv_h;
-    const Vec3& ni = nb.normals[i];
+    const Vec3 ni = nb.normal(i);
     W += w;
     sp += w * y;
     sn += w * ni;

@@ -1,5 +1,7 @@
 #include "core/pss/mls_projection.h"
 
+#include "core/pss/simd.h"
+
 #include <cmath>
 #include <vector>
 
@@ -64,42 +66,53 @@ struct HeightFit {
 // plane alone (the weighted mean height), solved = false.
 bool fit_height(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
                 double inv_h, HeightFit& fit) {
-  double mo[15] = {};  // 1 x y xx xy yy xxx xxy xyy yyy xxxx xxxy xxyy xyyy yyyy
-  Vec6 bz = Vec6::Zero();
-  double W = 0, zz = 0;
-  int count = 0;
-  for (size_t i = 0; i < nb.points.size(); ++i) {
-    const double w = nb.weights[i];
-    if (w == 0) continue;
-    const Vec3 r = nb.points[i] - q;
-    const double px = r.dot(u) * inv_h, py = r.dot(v) * inv_h, pz = r.dot(n);
-    const double xx = px * px, xy = px * py, yy = py * py;
-    mo[0] += w;
-    mo[1] += w * px;
-    mo[2] += w * py;
-    mo[3] += w * xx;
-    mo[4] += w * xy;
-    mo[5] += w * yy;
-    mo[6] += w * xx * px;
-    mo[7] += w * xx * py;
-    mo[8] += w * xy * py;
-    mo[9] += w * yy * py;
-    mo[10] += w * xx * xx;
-    mo[11] += w * xx * xy;
-    mo[12] += w * xx * yy;
-    mo[13] += w * xy * yy;
-    mo[14] += w * yy * yy;
-    const double wz = w * pz;
-    bz[0] += wz;
-    bz[1] += wz * px;
-    bz[2] += wz * py;
-    bz[3] += wz * xx;
-    bz[4] += wz * xy;
-    bz[5] += wz * yy;
-    W += w;
-    zz += wz * pz;
-    ++count;
+  using namespace simd;
+  // Per lane: 1 x y xx xy yy xxx xxy xyy yyy xxxx xxxy xxyy xyyy yyyy, then z z.x z.y z.xx
+  // z.xy z.yy (the right-hand side) and zz.
+  Vd acc[22] = {};
+  Vm nonzero = {};
+  const Vd qx = splat(q.x()), qy = splat(q.y()), qz = splat(q.z()), ih = splat(inv_h);
+  const Vd ux = splat(u.x()), uy = splat(u.y()), uz = splat(u.z());
+  const Vd vx = splat(v.x()), vy = splat(v.y()), vz = splat(v.z());
+  const Vd nx = splat(n.x()), ny = splat(n.y()), nz = splat(n.z());
+  for (size_t i = 0; i < nb.padded(); i += kLanes) {
+    const Vd w = load(&nb.weights[i]);
+    const Vd rx = load(&nb.px[i]) - qx, ry = load(&nb.py[i]) - qy, rz = load(&nb.pz[i]) - qz;
+    const Vd px = (rx * ux + ry * uy + rz * uz) * ih, py = (rx * vx + ry * vy + rz * vz) * ih;
+    const Vd pz = rx * nx + ry * ny + rz * nz;
+    const Vd xx = px * px, xy = px * py, yy = py * py;
+    const Vd wx = w * px, wy = w * py, wxx = w * xx, wxy = w * xy, wyy = w * yy;
+    acc[0] += w;
+    acc[1] += wx;
+    acc[2] += wy;
+    acc[3] += wxx;
+    acc[4] += wxy;
+    acc[5] += wyy;
+    acc[6] += wxx * px;
+    acc[7] += wxx * py;
+    acc[8] += wxy * py;
+    acc[9] += wyy * py;
+    acc[10] += wxx * xx;
+    acc[11] += wxx * xy;
+    acc[12] += wxx * yy;
+    acc[13] += wxy * yy;
+    acc[14] += wyy * yy;
+    const Vd wz = w * pz;
+    acc[15] += wz;
+    acc[16] += wz * px;
+    acc[17] += wz * py;
+    acc[18] += wz * xx;
+    acc[19] += wz * xy;
+    acc[20] += wz * yy;
+    acc[21] += wz * pz;
+    nonzero += w != splat(0.0);
   }
+  double mo[15];
+  for (int k = 0; k < 15; ++k) mo[k] = sum(acc[k]);
+  Vec6 bz;
+  for (int k = 0; k < 6; ++k) bz[k] = sum(acc[15 + k]);
+  const double W = mo[0], zz = sum(acc[21]);
+  const int64_t count = simd::count(nonzero);
   Mat6 A;
   A << mo[0], mo[1], mo[2], mo[3], mo[4], mo[5],     //
       mo[1], mo[3], mo[4], mo[6], mo[7], mo[8],      //
@@ -139,22 +152,31 @@ void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const 
   Vec6 e0 = Vec6::Zero();
   e0[0] = 1;
   const Vec6 y = fit.ldlt.solve(e0);
-  double su = 0, sv = 0;
-  for (size_t i = 0; i < nb.points.size(); ++i) {
-    if (nb.weights[i] == 0 || nb.weight_slopes[i] == 0) continue;
-    const Vec3 r = nb.points[i] - q;
-    const double px = r.dot(u) * inv_h, py = r.dot(v) * inv_h, pz = r.dot(n);
-    const double xx = px * px, xy = px * py, yy = py * py;
-    const double ym = y[0] + y[1] * px + y[2] * py + y[3] * xx + y[4] * xy + y[5] * yy;
-    const double res = pz - (coef[0] + coef[1] * px + coef[2] * py + coef[3] * xx + coef[4] * xy + coef[5] * yy);
-    const double k = nb.weight_slopes[i] * res * ym;
+  using namespace simd;
+  Vd su = {}, sv = {};
+  const Vd qx = splat(q.x()), qy = splat(q.y()), qz = splat(q.z()), ih = splat(inv_h);
+  const Vd ux = splat(u.x()), uy = splat(u.y()), uz = splat(u.z());
+  const Vd vx = splat(v.x()), vy = splat(v.y()), vz = splat(v.z());
+  const Vd nx = splat(n.x()), ny = splat(n.y()), nz = splat(n.z());
+  // A neighbour outside the support has weight and slope 0 (plane_sums), so it adds 0.
+  for (size_t i = 0; i < nb.padded(); i += kLanes) {
+    const Vd rx = load(&nb.px[i]) - qx, ry = load(&nb.py[i]) - qy, rz = load(&nb.pz[i]) - qz;
+    const Vd px = (rx * ux + ry * uy + rz * uz) * ih, py = (rx * vx + ry * vy + rz * vz) * ih;
+    const Vd pz = rx * nx + ry * ny + rz * nz;
+    const Vd xx = px * px, xy = px * py, yy = py * py;
+    const Vd ym = splat(y[0]) + splat(y[1]) * px + splat(y[2]) * py + splat(y[3]) * xx + splat(y[4]) * xy +
+                  splat(y[5]) * yy;
+    const Vd res = pz - (splat(coef[0]) + splat(coef[1]) * px + splat(coef[2]) * py + splat(coef[3]) * xx +
+                         splat(coef[4]) * xy + splat(coef[5]) * yy);
+    const Vd k = load(&nb.weight_slopes[i]) * res * ym;
     su += k * px;
     sv += k * py;
   }
+  const double sum_u = sum(su), sum_v = sum(sv);
   // d(d_i^2)/dq along u is -2 (p_i - q).u = -2 h px_i; in units of h for the coefficient.
-  if (std::isfinite(su) && std::isfinite(sv)) {
-    fit.coef[1] += -2 * h * h * su;
-    fit.coef[2] += -2 * h * h * sv;
+  if (std::isfinite(sum_u) && std::isfinite(sum_v)) {
+    fit.coef[1] += -2 * h * h * sum_u;
+    fit.coef[2] += -2 * h * h * sum_v;
   }
 }
 
@@ -162,52 +184,61 @@ void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const 
 
 MlsProjector::PlaneSums MlsProjector::plane_sums(Neighbourhood& nb, const Vec3& q, const Vec3& n,
                                                  bool agree) const {
-  const double agree_lo = params_.normal_agreement - 0.25, agree_span = 0.5;
-  const double R2 = support2();
+  using namespace simd;
+  const Vd agree_lo = splat(params_.normal_agreement - 0.25), agree_span = splat(0.5);
   // The weights are kept for the polynomial pass: its centre differs from the final q by
   // less than the plane's tolerance, and exp() is the largest single cost of a projection.
   // So are their derivatives with respect to d2 = |p_i - q|^2 (the normal-agreement factor
   // held fixed), for the fit's derivative with respect to q (correct_slope).
-  std::vector<double>& ws = nb.weights;
-  std::vector<double>& wd = nb.weight_slopes;
-  const size_t m = nb.points.size();
-  ws.resize(m);
-  wd.resize(m);
-  PlaneSums s;
-  for (size_t i = 0; i < m; ++i) {
-    const Vec3 r = nb.points[i] - q;
-    const double d2 = r.squaredNorm();
-    if (d2 >= R2) {
-      ws[i] = 0;
-      continue;
-    }
-    double dw;
-    double w = weight(d2, dw);
+  const Vd qx = splat(q.x()), qy = splat(q.y()), qz = splat(q.z());
+  const Vd mx = splat(n.x()), my = splat(n.y()), mz = splat(n.z());
+  const Vd zero = splat(0.0), one = splat(1.0), R2 = splat(support2());
+  // Per lane: W, s1 (3), xx xy xz yy yz zz, sn (3).
+  Vd acc[13] = {};
+  Vm inside = {};
+  for (size_t i = 0; i < nb.padded(); i += kLanes) {
+    const Vd rx = load(&nb.px[i]) - qx, ry = load(&nb.py[i]) - qy, rz = load(&nb.pz[i]) - qz;
+    const Vd d2 = rx * rx + ry * ry + rz * rz;
+    Vd w, dw;
+    weights(d2, w, dw);
+    Vm counted = d2 < R2;
+    const Vd nx = load(&nb.nx[i]), ny = load(&nb.ny[i]), nz = load(&nb.nz[i]);
     if (agree) {
-      const double a = (nb.normals[i].dot(n) - agree_lo) / agree_span;
-      if (a <= 0) {
-        ws[i] = 0;
-        continue;
-      }
-      if (a < 1) {
-        const double f = a * a * (3 - 2 * a);
-        w *= f;
-        dw *= f;
-      }
+      const Vd a = (nx * mx + ny * my + nz * mz - agree_lo) / agree_span;
+      const Vd f = select(a <= zero, zero, select(a < one, a * a * (splat(3.0) - splat(2.0) * a), one));
+      counted &= a > zero;
+      w *= f;
+      dw *= f;
     }
-    ws[i] = w;
-    wd[i] = dw;
-    s.W += w;
-    s.s1 += w * r;
-    s.sxx += w * r.x() * r.x();
-    s.sxy += w * r.x() * r.y();
-    s.sxz += w * r.x() * r.z();
-    s.syy += w * r.y() * r.y();
-    s.syz += w * r.y() * r.z();
-    s.szz += w * r.z() * r.z();
-    s.sn += w * nb.normals[i];
-    ++s.count;
+    store(&nb.weights[i], w);
+    store(&nb.weight_slopes[i], dw);
+    const Vd wx = w * rx, wy = w * ry;
+    acc[0] += w;
+    acc[1] += wx;
+    acc[2] += wy;
+    acc[3] += w * rz;
+    acc[4] += wx * rx;
+    acc[5] += wx * ry;
+    acc[6] += wx * rz;
+    acc[7] += wy * ry;
+    acc[8] += wy * rz;
+    acc[9] += w * rz * rz;
+    acc[10] += w * nx;
+    acc[11] += w * ny;
+    acc[12] += w * nz;
+    inside += counted;
   }
+  PlaneSums s;
+  s.W = sum(acc[0]);
+  s.s1 = Vec3(sum(acc[1]), sum(acc[2]), sum(acc[3]));
+  s.sxx = sum(acc[4]);
+  s.sxy = sum(acc[5]);
+  s.sxz = sum(acc[6]);
+  s.syy = sum(acc[7]);
+  s.syz = sum(acc[8]);
+  s.szz = sum(acc[9]);
+  s.sn = Vec3(sum(acc[10]), sum(acc[11]), sum(acc[12]));
+  s.count = static_cast<int>(count(inside));
   return s;
 }
 

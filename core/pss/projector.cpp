@@ -1,6 +1,9 @@
 #include "core/pss/projector.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/pss/simd.h"
 
 #include "core/pss/apss_projection.h"
 #include "core/pss/mls_projection.h"
@@ -25,11 +28,28 @@ void Projector::gather(const Vec3& centre, double radius, Neighbourhood& nb) con
   tree_.radius_search(centre, radius, nb.indices);
   nb.anchor = centre;
   nb.radius = radius;
-  nb.points.resize(nb.indices.size());
-  nb.normals.resize(nb.indices.size());
-  for (size_t i = 0; i < nb.indices.size(); ++i) {
-    nb.points[i] = points_[nb.indices[i]] - centre;
-    nb.normals[i] = normals_[nb.indices[i]];
+  nb.size = nb.indices.size();
+  const size_t padded = (nb.size + simd::kLanes - 1) / simd::kLanes * simd::kLanes;
+  // Padding: far outside the support of any centre within the gathered sphere, yet at the
+  // neighbourhood's own scale, so its powers in the polynomial's moments stay finite.
+  const double far = 1e3 * std::max(radius, params_.support());
+  for (std::vector<double>* a : {&nb.px, &nb.py, &nb.pz}) a->resize(padded, far);
+  for (std::vector<double>* a : {&nb.nx, &nb.ny, &nb.nz}) a->resize(padded, 0.0);
+  nb.weights.resize(padded);
+  nb.weight_slopes.resize(padded);
+  for (size_t i = 0; i < nb.size; ++i) {
+    const Vec3& p = points_[nb.indices[i]];
+    const Vec3& n = normals_[nb.indices[i]];
+    nb.px[i] = p.x() - centre.x();
+    nb.py[i] = p.y() - centre.y();
+    nb.pz[i] = p.z() - centre.z();
+    nb.nx[i] = n.x();
+    nb.ny[i] = n.y();
+    nb.nz[i] = n.z();
+  }
+  for (size_t i = nb.size; i < padded; ++i) {
+    nb.px[i] = nb.py[i] = nb.pz[i] = far;
+    nb.nx[i] = nb.ny[i] = nb.nz[i] = 0;
   }
 }
 

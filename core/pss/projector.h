@@ -12,22 +12,29 @@
 #include "core/pss/kd_tree.h"
 #include "core/pss/local_surface.h"
 #include "core/pss/pss_params.h"
+#include "core/pss/simd.h"
 
 namespace pss {
 
 // Neighbours gathered once around `anchor` (e.g. a ball centre) and reused by every projection
 // whose weight support lies inside the gathered sphere. Positions relative to the anchor keep
-// the sums well conditioned for clouds far from the origin.
+// the sums well conditioned for clouds far from the origin. Structure of arrays, padded to a
+// whole number of SIMD lanes (simd.h) with points far outside any support (weight 0), so the
+// projections' loops run over whole vectors.
 struct Neighbourhood {
   Vec3 anchor = Vec3::Zero();
-  double radius = -1;             // gathered radius; < 0 = nothing gathered
-  std::vector<Vec3> points;       // p_i - anchor
-  std::vector<Vec3> normals;      // unit, outward
-  std::vector<uint32_t> indices;  // scratch of the kd-tree search
-  // Scratch of a fit, one per gathered point: MLS keeps its last plane pass's weights and
+  double radius = -1;  // gathered radius; < 0 = nothing gathered
+  size_t size = 0;     // gathered points; the arrays hold padded() entries
+  std::vector<double> px, py, pz;  // p_i - anchor
+  std::vector<double> nx, ny, nz;  // unit, outward
+  std::vector<uint32_t> indices;   // scratch of the kd-tree search
+  // Scratch of a fit, one per padded point: MLS keeps its last plane pass's weights and
   // their derivatives for the polynomial pass.
   std::vector<double> weights, weight_slopes;
 
+  size_t padded() const { return px.size(); }
+  Vec3 point(size_t i) const { return {px[i], py[i], pz[i]}; }
+  Vec3 normal(size_t i) const { return {nx[i], ny[i], nz[i]}; }
   bool covers(const Vec3& centre, double support) const {
     return radius >= 0 && (centre - anchor).norm() + support <= radius;
   }
@@ -94,6 +101,25 @@ class Projector {
     const double t2 = t * t;
     slope = -4 * t2 * t / support2_;
     return t2 * t2;
+  }
+  // The same weight and slope for four squared distances at once; lanes at or beyond the
+  // support get 0 for both.
+  void weights(simd::Vd d2, simd::Vd& w, simd::Vd& slope) const {
+    using namespace simd;
+    if (params_.weight == WeightKind::gaussian) {
+      const Vd u = d2 * splat(inv_h2_);
+      const Vd e = exp_neg(u);
+      slope = (splat(tail_) - e) * splat(inv_h2_);
+      w = e - splat(tail_) * (splat(tail_at_) - u);
+    } else {
+      const Vd t = splat(1.0) - d2 / splat(support2_);
+      const Vd t2 = t * t;
+      slope = splat(-4.0) * t2 * t / splat(support2_);
+      w = t2 * t2;
+    }
+    const Vm in = d2 < splat(support2_);
+    w = select(in, w, splat(0.0));
+    slope = select(in, slope, splat(0.0));
   }
   double support2() const { return support2_; }
 
