@@ -34,6 +34,12 @@ double converging_projections_per_hit(const TraceStats& t) {
   return hits ? double(weighted) / double(hits) : 0.0;
 }
 
+// Passes over the neighbours per fit (every projection and every ball-centre fit).
+double plane_passes_per_fit(const TraceStats& t) {
+  const uint64_t fits = t.pss_projections + t.pss_cache_misses;
+  return fits ? double(t.pss_plane_passes) / double(fits) : 0.0;
+}
+
 }  // namespace
 
 std::string stats_summary(const RenderStats& s, const RunTimes& times) {
@@ -48,7 +54,8 @@ std::string stats_summary(const RenderStats& s, const RunTimes& times) {
     o << "point sets: rays " << t.pss_rays << ", hits " << t.pss_hits << ", projections " << t.pss_projections
       << ", per hit " << projections_per_hit(t) << " (" << converging_projections_per_hit(t)
       << " in the converging balls), cache hits " << t.pss_cache_hits << ", misses "
-      << t.pss_cache_misses << ", non-converged " << t.pss_non_converged << "\n";
+      << t.pss_cache_misses << ", non-converged " << t.pss_non_converged << ", plane passes per fit "
+      << plane_passes_per_fit(t) << "\n";
     o << "projections per hit histogram:";
     for (int i = 0; i < TraceStats::kProjHistogram; ++i)
       o << " " << i << (i + 1 == TraceStats::kProjHistogram ? "+" : "") << ":" << t.pss_projections_per_hit[size_t(i)];
@@ -83,7 +90,9 @@ void write_stats_json(const std::string& path, const RenderStats& s, const RunTi
                      {"projections_per_hit_histogram", t.pss_projections_per_hit},
                      {"cache_hits", t.pss_cache_hits},
                      {"cache_misses", t.pss_cache_misses},
-                     {"non_converged", t.pss_non_converged}};
+                     {"non_converged", t.pss_non_converged},
+                     {"plane_passes", t.pss_plane_passes},
+                     {"plane_passes_per_fit", plane_passes_per_fit(t)}};
   j["seconds"] = {{"parse", times.parse_seconds}, {"shape_setup", times.shape_setup_seconds}, {"prepare", s.seconds_prepare}, {"render", s.seconds_render},
                   {"write", times.write_seconds}};
   j["peak_memory_bytes"] = peak_memory_kib() * 1024L;

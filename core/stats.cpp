@@ -18,6 +18,7 @@ void TraceStats::add(const TraceStats& o) {
   pss_cache_hits += o.pss_cache_hits;
   pss_cache_misses += o.pss_cache_misses;
   pss_non_converged += o.pss_non_converged;
+  pss_plane_passes += o.pss_plane_passes;
   for (int i = 0; i < kProjHistogram; ++i) pss_projections_per_hit[i] += o.pss_projections_per_hit[i];
 }
 

@@ -26,6 +26,8 @@ struct TraceStats {
   uint64_t pss_cache_hits = 0;      // ball-centre polynomials reused from the cache
   uint64_t pss_cache_misses = 0;    // ball-centre polynomials computed
   uint64_t pss_non_converged = 0;   // balls that hit the iteration bound
+  uint64_t pss_plane_passes = 0;    // passes over the neighbours of every fit (projections and
+                                    // cache misses): MLS plane iterations, 1 per APSS fit
   // projections per hit: 0,1,2,...,kProjHistogram-2, and "that many or more" in the last bin
   static constexpr int kProjHistogram = 10;
   std::array<uint64_t, kProjHistogram> pss_projections_per_hit{};

@@ -4,6 +4,7 @@ namespace pss {
 
 LocalSurface ApssProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   LocalSurface out;
+  out.plane_passes = 1;
   const double h = params_.h, inv_h = 1.0 / h;
   ensure(x, nb);
   const Vec3 xr = x - nb.anchor;
@@ -12,13 +13,13 @@ LocalSurface ApssProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   double W = 0, pp = 0, pn = 0;
   Vec3 sp = Vec3::Zero(), sn = Vec3::Zero();
   int count = 0;
-  for (size_t i = 0; i < nb.size; ++i) {
-    const Vec3 r = nb.point(i) - xr;
+  for (size_t i = 0; i < nb.all.size; ++i) {
+    const Vec3 r = nb.all.point(i) - xr;
     const double d2 = r.squaredNorm();
     if (d2 >= R2) continue;
     const double w = weight(d2);
     const Vec3 y = r * inv_h;
-    const Vec3 ni = nb.normal(i);
+    const Vec3 ni = nb.all.normal(i);
     W += w;
     sp += w * y;
     sn += w * ni;
@@ -50,6 +51,7 @@ LocalSurface ApssProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   out.offset = -s * h;
   out.projected = x + (s * h) * g;
   out.residual = 0;
+  out.plane_passes = 1;
   return out;
 }
 

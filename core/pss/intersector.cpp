@@ -105,7 +105,9 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, Scratch& s, TraceStats& s
       ball, centres_[ball], 1.0 / params_.h,
       [&] {
         ball_neighbours(ball, s);
-        return projector_.fit(centres_[ball], s.nb);
+        LocalSurface computed = projector_.fit(centres_[ball], s.nb);
+        stats.pss_plane_passes += static_cast<uint64_t>(computed.plane_passes);
+        return computed;
       },
       hit);
   ++(hit ? stats.pss_cache_hits : stats.pss_cache_misses);
@@ -185,6 +187,7 @@ bool PssIntersector::solve(const Ray& ray, const Segment& seg, double t_start, L
     const LocalSurface fit = projector_.fit(x, s.nb);
     ++proj;
     ++stats.pss_projections;
+    stats.pss_plane_passes += static_cast<uint64_t>(fit.plane_passes);
     if (!fit.valid()) break;
     if (std::abs(fit.offset) < eps) {
       converged = true;
@@ -315,6 +318,7 @@ PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, Scrat
   s.start_nb.radius = -1;  // gathered afresh around the origin, as every projection of a point
   const LocalSurface at = projector_.fit(o, s.start_nb);
   ++stats.pss_projections;
+  stats.pss_plane_passes += static_cast<uint64_t>(at.plane_passes);
   if (at.valid() && std::abs(at.offset) < kStartSurface * params_.eps()) {
     start.skip_to = 0.1 * params_.h / len;
     start.exiting = at.normal.dot(ray.dir) > 0;
@@ -445,6 +449,7 @@ bool PssIntersector::inside(const Vec3& p, ThreadContext& ctx) const {
   s.start_nb.radius = -1;  // gathered afresh: the fit is a function of p alone
   const LocalSurface at = projector_.fit(p, s.start_nb);
   ++ctx.stats.pss_projections;
+  ctx.stats.pss_plane_passes += static_cast<uint64_t>(at.plane_passes);
   if (at.valid() && std::abs(at.offset) < kInsideByOffset * params_.h) return at.offset < 0;
   // Three fixed directions away from the axes (axis-aligned scans hit lattice-like clouds
   // along their rows); a majority vote rides over a single ray slipping through a pinhole.

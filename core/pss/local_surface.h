@@ -28,6 +28,7 @@ struct LocalSurface {
   Vec3 normal = Vec3::UnitZ();    // outward unit normal of the local surface at rho(x)
   double offset = 0;              // signed distance x - rho(x) along normal (> 0 outside)
   double residual = 0;            // weighted RMS residual of the fit (units of length)
+  int plane_passes = 0;           // passes over the neighbours the fit took (statistics)
 
   bool valid() const { return kind != Kind::invalid; }
 

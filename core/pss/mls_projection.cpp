@@ -64,7 +64,7 @@ struct HeightFit {
 // monomials (1, x, y, x^2, xy, y^2) is made of the 15 weighted moments x^a y^b, a + b <= 4.
 // False when the weights vanish. Too few or degenerate neighbours for a quadric give the
 // plane alone (the weighted mean height), solved = false.
-bool fit_height(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
+bool fit_height(const NeighbourArrays& pts, const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
                 double inv_h, HeightFit& fit) {
   using namespace simd;
   // Per lane: 1 x y xx xy yy xxx xxy xyy yyy xxxx xxxy xxyy xyyy yyyy, then z z.x z.y z.xx
@@ -75,9 +75,10 @@ bool fit_height(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec
   const Vd ux = splat(u.x()), uy = splat(u.y()), uz = splat(u.z());
   const Vd vx = splat(v.x()), vy = splat(v.y()), vz = splat(v.z());
   const Vd nx = splat(n.x()), ny = splat(n.y()), nz = splat(n.z());
-  for (size_t i = 0; i < nb.padded(); i += kLanes) {
-    const Vd w = load(&nb.weights[i]);
-    const Vd rx = load(&nb.px[i]) - qx, ry = load(&nb.py[i]) - qy, rz = load(&nb.pz[i]) - qz;
+  const double *wp = nb.weights.data(), *xp = pts.px.data(), *yp = pts.py.data(), *zp = pts.pz.data();
+  for (size_t i = 0; i < pts.padded(); i += kLanes) {
+    const Vd w = load(wp + i);
+    const Vd rx = load(xp + i) - qx, ry = load(yp + i) - qy, rz = load(zp + i) - qz;
     const Vd px = (rx * ux + ry * uy + rz * uz) * ih, py = (rx * vx + ry * vy + rz * vz) * ih;
     const Vd pz = rx * nx + ry * ny + rz * nz;
     const Vd xx = px * px, xy = px * py, yy = py * py;
@@ -145,7 +146,7 @@ bool fit_height(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec
 // own normal is 0.04 rad (median) off the surface's; cutting the ray with the corrected
 // polynomial converges in about one projection fewer, and the shading normal is the
 // surface's own.
-void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
+void correct_slope(const NeighbourArrays& pts, const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
                    double h, HeightFit& fit) {
   const double inv_h = 1.0 / h;
   const Vec6& coef = fit.coef;
@@ -159,8 +160,9 @@ void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const 
   const Vd vx = splat(v.x()), vy = splat(v.y()), vz = splat(v.z());
   const Vd nx = splat(n.x()), ny = splat(n.y()), nz = splat(n.z());
   // A neighbour outside the support has weight and slope 0 (plane_sums), so it adds 0.
-  for (size_t i = 0; i < nb.padded(); i += kLanes) {
-    const Vd rx = load(&nb.px[i]) - qx, ry = load(&nb.py[i]) - qy, rz = load(&nb.pz[i]) - qz;
+  const double *sp = nb.weight_slopes.data(), *xp = pts.px.data(), *yp = pts.py.data(), *zp = pts.pz.data();
+  for (size_t i = 0; i < pts.padded(); i += kLanes) {
+    const Vd rx = load(xp + i) - qx, ry = load(yp + i) - qy, rz = load(zp + i) - qz;
     const Vd px = (rx * ux + ry * uy + rz * uz) * ih, py = (rx * vx + ry * vy + rz * vz) * ih;
     const Vd pz = rx * nx + ry * ny + rz * nz;
     const Vd xx = px * px, xy = px * py, yy = py * py;
@@ -168,7 +170,7 @@ void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const 
                   splat(y[5]) * yy;
     const Vd res = pz - (splat(coef[0]) + splat(coef[1]) * px + splat(coef[2]) * py + splat(coef[3]) * xx +
                          splat(coef[4]) * xy + splat(coef[5]) * yy);
-    const Vd k = load(&nb.weight_slopes[i]) * res * ym;
+    const Vd k = load(sp + i) * res * ym;
     su += k * px;
     sv += k * py;
   }
@@ -182,8 +184,8 @@ void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const 
 
 }  // namespace
 
-MlsProjector::PlaneSums MlsProjector::plane_sums(Neighbourhood& nb, const Vec3& q, const Vec3& n,
-                                                 bool agree) const {
+MlsProjector::PlaneSums MlsProjector::plane_sums(const NeighbourArrays& pts, Neighbourhood& nb, const Vec3& q,
+                                                 const Vec3& n, bool agree) const {
   using namespace simd;
   const Vd agree_lo = splat(params_.normal_agreement - 0.25), agree_span = splat(0.5);
   // The weights are kept for the polynomial pass: its centre differs from the final q by
@@ -196,13 +198,18 @@ MlsProjector::PlaneSums MlsProjector::plane_sums(Neighbourhood& nb, const Vec3& 
   // Per lane: W, s1 (3), xx xy xz yy yz zz, sn (3).
   Vd acc[13] = {};
   Vm inside = {};
-  for (size_t i = 0; i < nb.padded(); i += kLanes) {
-    const Vd rx = load(&nb.px[i]) - qx, ry = load(&nb.py[i]) - qy, rz = load(&nb.pz[i]) - qz;
+  nb.weights.resize(pts.padded());
+  nb.weight_slopes.resize(pts.padded());
+  double *wp = nb.weights.data(), *sp = nb.weight_slopes.data();
+  const double *xp = pts.px.data(), *yp = pts.py.data(), *zp = pts.pz.data();
+  const double *nxp = pts.nx.data(), *nyp = pts.ny.data(), *nzp = pts.nz.data();
+  for (size_t i = 0; i < pts.padded(); i += kLanes) {
+    const Vd rx = load(xp + i) - qx, ry = load(yp + i) - qy, rz = load(zp + i) - qz;
     const Vd d2 = rx * rx + ry * ry + rz * rz;
     Vd w, dw;
     weights(d2, w, dw);
     Vm counted = d2 < R2;
-    const Vd nx = load(&nb.nx[i]), ny = load(&nb.ny[i]), nz = load(&nb.nz[i]);
+    const Vd nx = load(nxp + i), ny = load(nyp + i), nz = load(nzp + i);
     if (agree) {
       const Vd a = (nx * mx + ny * my + nz * mz - agree_lo) / agree_span;
       const Vd f = select(a <= zero, zero, select(a < one, a * a * (splat(3.0) - splat(2.0) * a), one));
@@ -210,8 +217,8 @@ MlsProjector::PlaneSums MlsProjector::plane_sums(Neighbourhood& nb, const Vec3& 
       w *= f;
       dw *= f;
     }
-    store(&nb.weights[i], w);
-    store(&nb.weight_slopes[i], dw);
+    store(wp + i, w);
+    store(sp + i, dw);
     const Vd wx = w * rx, wy = w * ry;
     acc[0] += w;
     acc[1] += wx;
@@ -242,7 +249,30 @@ MlsProjector::PlaneSums MlsProjector::plane_sums(Neighbourhood& nb, const Vec3& 
   return s;
 }
 
-bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q, Vec3& n) const {
+namespace {
+
+// The points of `all` within `radius` of centre, into `near` (in order).
+void compact_near(const NeighbourArrays& all, const Vec3& centre, double radius, NeighbourArrays& near) {
+  near.far = all.far;
+  near.reserve_points(all.size);
+  const double r2 = radius * radius;
+  size_t k = 0;
+  for (size_t i = 0; i < all.size; ++i) {
+    const double dx = all.px[i] - centre.x(), dy = all.py[i] - centre.y(), dz = all.pz[i] - centre.z();
+    if (dx * dx + dy * dy + dz * dz >= r2) continue;
+    near.px[k] = all.px[i], near.py[k] = all.py[i], near.pz[k] = all.pz[i];
+    near.nx[k] = all.nx[i], near.ny[k] = all.ny[i], near.nz[k] = all.nz[i];
+    ++k;
+  }
+  near.finish(k);
+}
+
+}  // namespace
+
+bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, PlaneFit& out) const {
+  Vec3& xr = out.xr;
+  Vec3& q = out.q;
+  Vec3& n = out.n;
   // Convergence of the plane's fixed point: a small fraction of the projection epsilon, with
   // a floor at roundoff level of the cloud's scale.
   const double tol = std::max(0.5 * params_.eps(), 1e-15 * params_.h);
@@ -251,6 +281,11 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q
   q = xr;
   n = Vec3::UnitZ();
   bool have_n = false;
+  // After the first pass q moves little: later passes run over the points near it only (the
+  // others have weight 0 while q stays within kNearMargin h of where they were picked).
+  const NeighbourArrays* pts = &nb.all;
+  Vec3 near_centre = Vec3::Zero();
+  const double margin = kNearMargin * params_.h;
   // The plane iteration always starts from q = x (the paper's definition, which makes rho a
   // function of x alone). No warm start from an earlier fit: starting q on a nearby plane
   // saves about one plane iteration but lands on a different fixed point where two sheets
@@ -263,9 +298,17 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q
       gather(qa, params_.support() + params_.ball(), nb);
       xr = x - nb.anchor;
       q = qa - nb.anchor;
+      pts = &nb.all;
+    }
+    if (it > 0 && (pts == &nb.all || (q - near_centre).norm() > margin)) {
+      near_centre = q;
+      compact_near(nb.all, q, params_.support() + margin, nb.near);
+      pts = &nb.near;
     }
     // Normal agreement not in the first pass: its normal is not yet this fit's own.
-    const PlaneSums s = plane_sums(nb, q, n, agreement && it > 0);
+    const PlaneSums s = plane_sums(*pts, nb, q, n, agreement && it > 0);
+    out.passes = it + 1;
+    out.points = pts;
     if (s.count < 3 || !(s.W > 1e-300)) return false;  // outside the support
     const Vec3 mean = s.s1 / s.W;
     Mat3 cov;
@@ -290,14 +333,17 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q
 
 LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   LocalSurface out;
-  Vec3 xr, q, n;
-  if (!fit_plane(x, nb, xr, q, n)) return out;
+  PlaneFit plane;
+  const bool have_plane = fit_plane(x, nb, plane);
+  out.plane_passes = plane.passes;
+  if (!have_plane) return out;
+  const Vec3 &xr = plane.xr, &q = plane.q, &n = plane.n;
   Vec3 u, v;
   tangent_frame(n, u, v);
   const double h = params_.h, inv_h = 1.0 / h;
   HeightFit height;
-  if (!fit_height(nb, q, u, v, n, inv_h, height)) return out;
-  if (height.solved) correct_slope(nb, q, u, v, n, h, height);
+  if (!fit_height(*plane.points, nb, q, u, v, n, inv_h, height)) return out;
+  if (height.solved) correct_slope(*plane.points, nb, q, u, v, n, h, height);
   const Vec6& coef = height.coef;
 
   out.kind = LocalSurface::Kind::height;

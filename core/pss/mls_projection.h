@@ -17,12 +17,22 @@ class MlsProjector final : public Projector {
  private:
   struct PlaneSums;  // one plane pass's weighted moments (mls_projection.cpp)
   // The reference plane: its fixed point q and normal n, iterated from q = x; q and xr (x)
-  // are relative to nb.anchor, which a re-gather may move. Leaves the last pass's weights in
-  // nb for the polynomial. False where x has too few neighbours (outside the support).
-  bool fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q, Vec3& n) const;
-  // The neighbours' weights around q, with the normal-agreement factor against n when
-  // `agree`, into nb, and the moments they give.
-  PlaneSums plane_sums(Neighbourhood& nb, const Vec3& q, const Vec3& n, bool agree) const;
+  // are relative to nb.anchor, which a re-gather may move. The last pass's weights are left
+  // in nb, for the points it ran over (`points`: nb.all or nb.near).
+  struct PlaneFit {
+    Vec3 xr, q, n;
+    int passes = 0;  // plane passes taken (statistics)
+    const NeighbourArrays* points = nullptr;
+  };
+  // Passes after the first run over the points within the support plus this margin (in h)
+  // of the plane's centre, picked again when the centre moves farther.
+  static constexpr double kNearMargin = 0.1;
+  // False where x has too few neighbours (outside the support).
+  bool fit_plane(const Vec3& x, Neighbourhood& nb, PlaneFit& out) const;
+  // The weights of `pts` around q, with the normal-agreement factor against n when `agree`,
+  // into nb, and the moments they give.
+  PlaneSums plane_sums(const NeighbourArrays& pts, Neighbourhood& nb, const Vec3& q, const Vec3& n,
+                       bool agree) const;
 };
 
 // An orthonormal tangent frame (u, v) for unit n, a fixed function of n.

@@ -24,33 +24,41 @@ Projector::Projector(const std::vector<Vec3>& points, const std::vector<Vec3>& n
   }
 }
 
+void NeighbourArrays::reserve_points(size_t n) {
+  const size_t padded = (n + simd::kLanes - 1) / simd::kLanes * simd::kLanes;
+  for (std::vector<double>* a : {&px, &py, &pz, &nx, &ny, &nz}) a->resize(padded);
+}
+
+void NeighbourArrays::finish(size_t n) {
+  size = n;
+  reserve_points(n);
+  for (size_t i = n; i < padded(); ++i) {
+    px[i] = py[i] = pz[i] = far;
+    nx[i] = ny[i] = nz[i] = 0;
+  }
+}
+
 void Projector::gather(const Vec3& centre, double radius, Neighbourhood& nb) const {
   tree_.radius_search(centre, radius, nb.indices);
   nb.anchor = centre;
   nb.radius = radius;
-  nb.size = nb.indices.size();
-  const size_t padded = (nb.size + simd::kLanes - 1) / simd::kLanes * simd::kLanes;
+  NeighbourArrays& a = nb.all;
   // Padding: far outside the support of any centre within the gathered sphere, yet at the
   // neighbourhood's own scale, so its powers in the polynomial's moments stay finite.
-  const double far = 1e3 * std::max(radius, params_.support());
-  for (std::vector<double>* a : {&nb.px, &nb.py, &nb.pz}) a->resize(padded, far);
-  for (std::vector<double>* a : {&nb.nx, &nb.ny, &nb.nz}) a->resize(padded, 0.0);
-  nb.weights.resize(padded);
-  nb.weight_slopes.resize(padded);
-  for (size_t i = 0; i < nb.size; ++i) {
+  a.far = 1e3 * std::max(radius, params_.support());
+  a.reserve_points(nb.indices.size());
+  for (size_t i = 0; i < nb.indices.size(); ++i) {
     const Vec3& p = points_[nb.indices[i]];
     const Vec3& n = normals_[nb.indices[i]];
-    nb.px[i] = p.x() - centre.x();
-    nb.py[i] = p.y() - centre.y();
-    nb.pz[i] = p.z() - centre.z();
-    nb.nx[i] = n.x();
-    nb.ny[i] = n.y();
-    nb.nz[i] = n.z();
+    a.px[i] = p.x() - centre.x();
+    a.py[i] = p.y() - centre.y();
+    a.pz[i] = p.z() - centre.z();
+    a.nx[i] = n.x();
+    a.ny[i] = n.y();
+    a.nz[i] = n.z();
   }
-  for (size_t i = nb.size; i < padded; ++i) {
-    nb.px[i] = nb.py[i] = nb.pz[i] = far;
-    nb.nx[i] = nb.ny[i] = nb.nz[i] = 0;
-  }
+  a.finish(nb.indices.size());
+  nb.near.size = 0;
 }
 
 LocalSurface Projector::fit(const Vec3& x) const {

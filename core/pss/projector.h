@@ -16,25 +16,38 @@
 
 namespace pss {
 
-// Neighbours gathered once around `anchor` (e.g. a ball centre) and reused by every projection
-// whose weight support lies inside the gathered sphere. Positions relative to the anchor keep
-// the sums well conditioned for clouds far from the origin. Structure of arrays, padded to a
-// whole number of SIMD lanes (simd.h) with points far outside any support (weight 0), so the
+// Points of a neighbourhood, relative to its anchor, as structure of arrays padded to a whole
+// number of SIMD lanes (simd.h) with points far outside any support (weight 0), so the
 // projections' loops run over whole vectors.
-struct Neighbourhood {
-  Vec3 anchor = Vec3::Zero();
-  double radius = -1;  // gathered radius; < 0 = nothing gathered
-  size_t size = 0;     // gathered points; the arrays hold padded() entries
+struct NeighbourArrays {
+  size_t size = 0;                 // real points; the arrays hold padded() entries
   std::vector<double> px, py, pz;  // p_i - anchor
   std::vector<double> nx, ny, nz;  // unit, outward
-  std::vector<uint32_t> indices;   // scratch of the kd-tree search
-  // Scratch of a fit, one per padded point: MLS keeps its last plane pass's weights and
-  // their derivatives for the polynomial pass.
-  std::vector<double> weights, weight_slopes;
+  double far = 0;                  // the padding's coordinates
 
   size_t padded() const { return px.size(); }
   Vec3 point(size_t i) const { return {px[i], py[i], pz[i]}; }
   Vec3 normal(size_t i) const { return {nx[i], ny[i], nz[i]}; }
+  // Room for n points (contents unspecified) ...
+  void reserve_points(size_t n);
+  // ... then, once `n` are written, the size and the padding after them.
+  void finish(size_t n);
+};
+
+// Neighbours gathered once around `anchor` (e.g. a ball centre) and reused by every projection
+// whose weight support lies inside the gathered sphere. Positions relative to the anchor keep
+// the sums well conditioned for clouds far from the origin.
+struct Neighbourhood {
+  Vec3 anchor = Vec3::Zero();
+  double radius = -1;  // gathered radius; < 0 = nothing gathered
+  NeighbourArrays all;
+  // Scratch of an MLS fit: the points of `all` near its plane's centre (mls_projection.cpp).
+  NeighbourArrays near;
+  std::vector<uint32_t> indices;  // scratch of the kd-tree search
+  // Scratch of a fit, one per padded point of the arrays its last pass used: MLS keeps its
+  // last plane pass's weights and their derivatives for the polynomial pass.
+  std::vector<double> weights, weight_slopes;
+
   bool covers(const Vec3& centre, double support) const {
     return radius >= 0 && (centre - anchor).norm() + support <= radius;
   }

@@ -19,12 +19,12 @@ using Vm = int64_t __attribute__((vector_size(16)));  // a comparison's lanes: -
 inline constexpr size_t kLanes = sizeof(Vd) / sizeof(double);
 
 inline Vd splat(double x) { return Vd{x, x}; }
-inline Vd load(const double* p) {
-  Vd v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store(double* p, Vd v) { std::memcpy(p, &v, sizeof v); }
+// Loads and stores at any double's alignment. Through a vector of doubles, not memcpy: a
+// char-typed copy may alias anything, and the compiler would then reload every pointer and
+// constant of the loop after each store.
+using VdUnaligned = double __attribute__((vector_size(16), aligned(alignof(double))));
+inline Vd load(const double* p) { return *reinterpret_cast<const VdUnaligned*>(p); }
+inline void store(double* p, Vd v) { *reinterpret_cast<VdUnaligned*>(p) = v; }
 inline Vd select(Vm mask, Vd yes, Vd no) { return mask ? yes : no; }
 inline Vd max(Vd a, Vd b) { return a > b ? a : b; }
 inline Vd min(Vd a, Vd b) { return a < b ? a : b; }
