@@ -1,5 +1,7 @@
 #include "core/pss/ball_cache.h"
 
+#include "core/pss/mls_projection.h"
+
 namespace pss {
 
 namespace {
@@ -15,9 +17,11 @@ CompactFit CompactFit::pack(const LocalSurface& fit, const Vec3& centre) {
   CompactFit out;
   out.kind = fit.kind;
   if (!fit.valid()) return out;
-  out.origin = to_float(fit.origin - centre);
-  out.n = to_float(fit.n);
-  out.u = to_float(fit.u);
+  if (fit.kind == LocalSurface::Kind::height) {
+    out.along = static_cast<float>((fit.origin - centre).dot(fit.n));
+    out.n = to_float(fit.n);
+    out.axis = static_cast<uint8_t>(tangent_axis(fit.n));
+  }
   for (size_t i = 0; i < out.c.size(); ++i) out.c[i] = static_cast<float>(fit.c[i]);
   return out;
 }
@@ -26,15 +30,15 @@ LocalSurface CompactFit::unpack(const Vec3& centre, double inv_h) const {
   LocalSurface s;
   s.kind = kind;
   if (kind == LocalSurface::Kind::invalid) return s;
-  s.origin = centre + to_double(origin);
+  s.origin = centre;
   s.inv_h = inv_h;
   for (size_t i = 0; i < c.size(); ++i) s.c[i] = c[i];
   if (kind == LocalSurface::Kind::height) {
-    // Re-orthonormalised: the frame only has to be the one the coefficients were fitted in
-    // to float precision.
+    // The frame only has to be the one the coefficients were fitted in to float precision:
+    // the fit's own axis on the float normal.
     s.n = to_double(n).normalized();
-    s.u = (to_double(u) - to_double(u).dot(s.n) * s.n).normalized();
-    s.v = s.n.cross(s.u);
+    tangent_frame(s.n, axis, s.u, s.v);
+    s.origin += double(along) * s.n;
     s.projected = s.origin + s.c[0] * s.n;
     s.normal = (s.n - s.c[1] * inv_h * s.u - s.c[2] * inv_h * s.v).normalized();
   } else {

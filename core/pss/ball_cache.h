@@ -7,7 +7,7 @@
 // slot only when it is ready. A thread that loses the race (or sees "writing") uses its own
 // copy, which is identical because the fit is a pure function of the ball: nobody waits.
 //
-// Slots are compact (CompactFit, 64 bytes instead of LocalSurface's 216): one per point of a
+// Slots are compact (CompactFit, 44 bytes instead of LocalSurface's 216): one per point of a
 // scan of millions. Every caller, the computing thread included, gets the unpacked compact
 // form, so all rays see the same fit whichever thread filled the slot.
 #pragma once
@@ -25,12 +25,17 @@ namespace pss {
 // A cached fit in floats, its origin relative to the ball's centre. The cached fits only seed
 // the iteration (first points, signs along the ray); projections refine those to epsilon, so
 // float precision (1e-7 of h here) is far below what they need (first points are ~1e-3 h off).
+// A height fit at the centre has its origin on the centre's normal line (the plane's fixed
+// point q is the centre projected on the plane), so one float along n places it, and its
+// tangent u is a fixed function of n and a coordinate axis: 44 bytes a ball.
 struct CompactFit {
-  std::array<float, 3> origin{};  // fit origin minus the ball's centre
-  std::array<float, 3> n{}, u{};  // height fits: the plane's normal and first tangent
+  float along = 0;            // height fits: (origin - the ball's centre) . n
+  std::array<float, 3> n{};   // height fits: the plane's normal
   std::array<float, 6> c{};
   LocalSurface::Kind kind = LocalSurface::Kind::invalid;
+  uint8_t axis = 0;           // height fits: tangent_axis of the fitted n
 
+  // fit: the fit made at `centre` (a projection of the centre itself).
   static CompactFit pack(const LocalSurface& fit, const Vec3& centre);
   // The local surface for ray cutting (projected, normal and offset describe the fit point
   // itself and are not kept: projected and normal are recomputed, offset is 0).

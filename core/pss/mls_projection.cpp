@@ -37,11 +37,14 @@ bool inverse_iteration(const Mat3& c, const Vec3& start, Vec3& out) {
 
 }  // namespace
 
-void tangent_frame(const Vec3& n, Vec3& u, Vec3& v) {
-  const Vec3 a = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : (std::abs(n.y()) < 0.6 ? Vec3::UnitY() : Vec3::UnitZ());
-  u = a.cross(n).normalized();
+int tangent_axis(const Vec3& n) { return std::abs(n.x()) < 0.6 ? 0 : (std::abs(n.y()) < 0.6 ? 1 : 2); }
+
+void tangent_frame(const Vec3& n, int axis, Vec3& u, Vec3& v) {
+  u = Vec3::Unit(axis).cross(n).normalized();
   v = n.cross(u);
 }
+
+void tangent_frame(const Vec3& n, Vec3& u, Vec3& v) { tangent_frame(n, tangent_axis(n), u, v); }
 
 // One plane pass's weighted moments of the neighbours around q.
 struct MlsProjector::PlaneSums {

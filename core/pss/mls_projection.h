@@ -37,5 +37,9 @@ class MlsProjector final : public Projector {
 
 // An orthonormal tangent frame (u, v) for unit n, a fixed function of n.
 void tangent_frame(const Vec3& n, Vec3& u, Vec3& v);
+// Its parts: the coordinate axis (0, 1, 2) u is made from, and the frame from a given axis (a
+// cached fit keeps the axis, not u: a float-rounded n may pick another).
+int tangent_axis(const Vec3& n);
+void tangent_frame(const Vec3& n, int axis, Vec3& u, Vec3& v);
 
 }  // namespace pss
