@@ -1,5 +1,7 @@
 #include "core/pss/mls_projection.h"
 
+#include "core/pss/simd.h"
+
 #include <cmath>
 #include <vector>
 
@@ -35,11 +37,14 @@ bool inverse_iteration(const Mat3& c, const Vec3& start, Vec3& out) {
 
 }  // namespace
 
-void tangent_frame(const Vec3& n, Vec3& u, Vec3& v) {
-  const Vec3 a = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : (std::abs(n.y()) < 0.6 ? Vec3::UnitY() : Vec3::UnitZ());
-  u = a.cross(n).normalized();
+int tangent_axis(const Vec3& n) { return std::abs(n.x()) < 0.6 ? 0 : (std::abs(n.y()) < 0.6 ? 1 : 2); }
+
+void tangent_frame(const Vec3& n, int axis, Vec3& u, Vec3& v) {
+  u = Vec3::Unit(axis).cross(n).normalized();
   v = n.cross(u);
 }
+
+void tangent_frame(const Vec3& n, Vec3& u, Vec3& v) { tangent_frame(n, tangent_axis(n), u, v); }
 
 // One plane pass's weighted moments of the neighbours around q.
 struct MlsProjector::PlaneSums {
@@ -62,44 +67,56 @@ struct HeightFit {
 // monomials (1, x, y, x^2, xy, y^2) is made of the 15 weighted moments x^a y^b, a + b <= 4.
 // False when the weights vanish. Too few or degenerate neighbours for a quadric give the
 // plane alone (the weighted mean height), solved = false.
-bool fit_height(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
+bool fit_height(const NeighbourArrays& pts, const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
                 double inv_h, HeightFit& fit) {
-  double mo[15] = {};  // 1 x y xx xy yy xxx xxy xyy yyy xxxx xxxy xxyy xyyy yyyy
-  Vec6 bz = Vec6::Zero();
-  double W = 0, zz = 0;
-  int count = 0;
-  for (size_t i = 0; i < nb.points.size(); ++i) {
-    const double w = nb.weights[i];
-    if (w == 0) continue;
-    const Vec3 r = nb.points[i] - q;
-    const double px = r.dot(u) * inv_h, py = r.dot(v) * inv_h, pz = r.dot(n);
-    const double xx = px * px, xy = px * py, yy = py * py;
-    mo[0] += w;
-    mo[1] += w * px;
-    mo[2] += w * py;
-    mo[3] += w * xx;
-    mo[4] += w * xy;
-    mo[5] += w * yy;
-    mo[6] += w * xx * px;
-    mo[7] += w * xx * py;
-    mo[8] += w * xy * py;
-    mo[9] += w * yy * py;
-    mo[10] += w * xx * xx;
-    mo[11] += w * xx * xy;
-    mo[12] += w * xx * yy;
-    mo[13] += w * xy * yy;
-    mo[14] += w * yy * yy;
-    const double wz = w * pz;
-    bz[0] += wz;
-    bz[1] += wz * px;
-    bz[2] += wz * py;
-    bz[3] += wz * xx;
-    bz[4] += wz * xy;
-    bz[5] += wz * yy;
-    W += w;
-    zz += wz * pz;
-    ++count;
+  using namespace simd;
+  // Per lane: 1 x y xx xy yy xxx xxy xyy yyy xxxx xxxy xxyy xyyy yyyy, then z z.x z.y z.xx
+  // z.xy z.yy (the right-hand side) and zz.
+  Vd acc[22] = {};
+  Vm nonzero = {};
+  const Vd qx = splat(q.x()), qy = splat(q.y()), qz = splat(q.z()), ih = splat(inv_h);
+  const Vd ux = splat(u.x()), uy = splat(u.y()), uz = splat(u.z());
+  const Vd vx = splat(v.x()), vy = splat(v.y()), vz = splat(v.z());
+  const Vd nx = splat(n.x()), ny = splat(n.y()), nz = splat(n.z());
+  const double *wp = nb.weights.data(), *xp = pts.px.data(), *yp = pts.py.data(), *zp = pts.pz.data();
+  for (size_t i = 0; i < pts.padded(); i += kLanes) {
+    const Vd w = load(wp + i);
+    const Vd rx = load(xp + i) - qx, ry = load(yp + i) - qy, rz = load(zp + i) - qz;
+    const Vd px = (rx * ux + ry * uy + rz * uz) * ih, py = (rx * vx + ry * vy + rz * vz) * ih;
+    const Vd pz = rx * nx + ry * ny + rz * nz;
+    const Vd xx = px * px, xy = px * py, yy = py * py;
+    const Vd wx = w * px, wy = w * py, wxx = w * xx, wxy = w * xy, wyy = w * yy;
+    acc[0] += w;
+    acc[1] += wx;
+    acc[2] += wy;
+    acc[3] += wxx;
+    acc[4] += wxy;
+    acc[5] += wyy;
+    acc[6] += wxx * px;
+    acc[7] += wxx * py;
+    acc[8] += wxy * py;
+    acc[9] += wyy * py;
+    acc[10] += wxx * xx;
+    acc[11] += wxx * xy;
+    acc[12] += wxx * yy;
+    acc[13] += wxy * yy;
+    acc[14] += wyy * yy;
+    const Vd wz = w * pz;
+    acc[15] += wz;
+    acc[16] += wz * px;
+    acc[17] += wz * py;
+    acc[18] += wz * xx;
+    acc[19] += wz * xy;
+    acc[20] += wz * yy;
+    acc[21] += wz * pz;
+    nonzero += w != splat(0.0);
   }
+  double mo[15];
+  for (int k = 0; k < 15; ++k) mo[k] = sum(acc[k]);
+  Vec6 bz;
+  for (int k = 0; k < 6; ++k) bz[k] = sum(acc[15 + k]);
+  const double W = mo[0], zz = sum(acc[21]);
+  const int64_t count = simd::count(nonzero);
   Mat6 A;
   A << mo[0], mo[1], mo[2], mo[3], mo[4], mo[5],     //
       mo[1], mo[3], mo[4], mo[6], mo[7], mo[8],      //
@@ -132,86 +149,133 @@ bool fit_height(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec
 // own normal is 0.04 rad (median) off the surface's; cutting the ray with the corrected
 // polynomial converges in about one projection fewer, and the shading normal is the
 // surface's own.
-void correct_slope(const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
+void correct_slope(const NeighbourArrays& pts, const Neighbourhood& nb, const Vec3& q, const Vec3& u, const Vec3& v, const Vec3& n,
                    double h, HeightFit& fit) {
   const double inv_h = 1.0 / h;
   const Vec6& coef = fit.coef;
   Vec6 e0 = Vec6::Zero();
   e0[0] = 1;
   const Vec6 y = fit.ldlt.solve(e0);
-  double su = 0, sv = 0;
-  for (size_t i = 0; i < nb.points.size(); ++i) {
-    if (nb.weights[i] == 0 || nb.weight_slopes[i] == 0) continue;
-    const Vec3 r = nb.points[i] - q;
-    const double px = r.dot(u) * inv_h, py = r.dot(v) * inv_h, pz = r.dot(n);
-    const double xx = px * px, xy = px * py, yy = py * py;
-    const double ym = y[0] + y[1] * px + y[2] * py + y[3] * xx + y[4] * xy + y[5] * yy;
-    const double res = pz - (coef[0] + coef[1] * px + coef[2] * py + coef[3] * xx + coef[4] * xy + coef[5] * yy);
-    const double k = nb.weight_slopes[i] * res * ym;
+  using namespace simd;
+  Vd su = {}, sv = {};
+  const Vd qx = splat(q.x()), qy = splat(q.y()), qz = splat(q.z()), ih = splat(inv_h);
+  const Vd ux = splat(u.x()), uy = splat(u.y()), uz = splat(u.z());
+  const Vd vx = splat(v.x()), vy = splat(v.y()), vz = splat(v.z());
+  const Vd nx = splat(n.x()), ny = splat(n.y()), nz = splat(n.z());
+  // A neighbour outside the support has weight and slope 0 (plane_sums), so it adds 0.
+  const double *sp = nb.weight_slopes.data(), *xp = pts.px.data(), *yp = pts.py.data(), *zp = pts.pz.data();
+  for (size_t i = 0; i < pts.padded(); i += kLanes) {
+    const Vd rx = load(xp + i) - qx, ry = load(yp + i) - qy, rz = load(zp + i) - qz;
+    const Vd px = (rx * ux + ry * uy + rz * uz) * ih, py = (rx * vx + ry * vy + rz * vz) * ih;
+    const Vd pz = rx * nx + ry * ny + rz * nz;
+    const Vd xx = px * px, xy = px * py, yy = py * py;
+    const Vd ym = splat(y[0]) + splat(y[1]) * px + splat(y[2]) * py + splat(y[3]) * xx + splat(y[4]) * xy +
+                  splat(y[5]) * yy;
+    const Vd res = pz - (splat(coef[0]) + splat(coef[1]) * px + splat(coef[2]) * py + splat(coef[3]) * xx +
+                         splat(coef[4]) * xy + splat(coef[5]) * yy);
+    const Vd k = load(sp + i) * res * ym;
     su += k * px;
     sv += k * py;
   }
+  const double sum_u = sum(su), sum_v = sum(sv);
   // d(d_i^2)/dq along u is -2 (p_i - q).u = -2 h px_i; in units of h for the coefficient.
-  if (std::isfinite(su) && std::isfinite(sv)) {
-    fit.coef[1] += -2 * h * h * su;
-    fit.coef[2] += -2 * h * h * sv;
+  if (std::isfinite(sum_u) && std::isfinite(sum_v)) {
+    fit.coef[1] += -2 * h * h * sum_u;
+    fit.coef[2] += -2 * h * h * sum_v;
   }
 }
 
 }  // namespace
 
-MlsProjector::PlaneSums MlsProjector::plane_sums(Neighbourhood& nb, const Vec3& q, const Vec3& n,
-                                                 bool agree) const {
-  const double agree_lo = params_.normal_agreement - 0.25, agree_span = 0.5;
-  const double R2 = support2();
+MlsProjector::PlaneSums MlsProjector::plane_sums(const NeighbourArrays& pts, Neighbourhood& nb, const Vec3& q,
+                                                 const Vec3& n, bool agree) const {
+  using namespace simd;
+  const Vd agree_lo = splat(params_.normal_agreement - 0.25), agree_span = splat(0.5);
   // The weights are kept for the polynomial pass: its centre differs from the final q by
   // less than the plane's tolerance, and exp() is the largest single cost of a projection.
   // So are their derivatives with respect to d2 = |p_i - q|^2 (the normal-agreement factor
   // held fixed), for the fit's derivative with respect to q (correct_slope).
-  std::vector<double>& ws = nb.weights;
-  std::vector<double>& wd = nb.weight_slopes;
-  const size_t m = nb.points.size();
-  ws.resize(m);
-  wd.resize(m);
-  PlaneSums s;
-  for (size_t i = 0; i < m; ++i) {
-    const Vec3 r = nb.points[i] - q;
-    const double d2 = r.squaredNorm();
-    if (d2 >= R2) {
-      ws[i] = 0;
-      continue;
-    }
-    double dw;
-    double w = weight(d2, dw);
+  const Vd qx = splat(q.x()), qy = splat(q.y()), qz = splat(q.z());
+  const Vd mx = splat(n.x()), my = splat(n.y()), mz = splat(n.z());
+  const Vd zero = splat(0.0), one = splat(1.0), R2 = splat(support2());
+  // Per lane: W, s1 (3), xx xy xz yy yz zz, sn (3).
+  Vd acc[13] = {};
+  Vm inside = {};
+  nb.weights.resize(pts.padded());
+  nb.weight_slopes.resize(pts.padded());
+  double *wp = nb.weights.data(), *sp = nb.weight_slopes.data();
+  const double *xp = pts.px.data(), *yp = pts.py.data(), *zp = pts.pz.data();
+  const double *nxp = pts.nx.data(), *nyp = pts.ny.data(), *nzp = pts.nz.data();
+  for (size_t i = 0; i < pts.padded(); i += kLanes) {
+    const Vd rx = load(xp + i) - qx, ry = load(yp + i) - qy, rz = load(zp + i) - qz;
+    const Vd d2 = rx * rx + ry * ry + rz * rz;
+    Vd w, dw;
+    weights(d2, w, dw);
+    Vm counted = d2 < R2;
+    const Vd nx = load(nxp + i), ny = load(nyp + i), nz = load(nzp + i);
     if (agree) {
-      const double a = (nb.normals[i].dot(n) - agree_lo) / agree_span;
-      if (a <= 0) {
-        ws[i] = 0;
-        continue;
-      }
-      if (a < 1) {
-        const double f = a * a * (3 - 2 * a);
-        w *= f;
-        dw *= f;
-      }
+      const Vd a = (nx * mx + ny * my + nz * mz - agree_lo) / agree_span;
+      const Vd f = select(a <= zero, zero, select(a < one, a * a * (splat(3.0) - splat(2.0) * a), one));
+      counted &= a > zero;
+      w *= f;
+      dw *= f;
     }
-    ws[i] = w;
-    wd[i] = dw;
-    s.W += w;
-    s.s1 += w * r;
-    s.sxx += w * r.x() * r.x();
-    s.sxy += w * r.x() * r.y();
-    s.sxz += w * r.x() * r.z();
-    s.syy += w * r.y() * r.y();
-    s.syz += w * r.y() * r.z();
-    s.szz += w * r.z() * r.z();
-    s.sn += w * nb.normals[i];
-    ++s.count;
+    store(wp + i, w);
+    store(sp + i, dw);
+    const Vd wx = w * rx, wy = w * ry;
+    acc[0] += w;
+    acc[1] += wx;
+    acc[2] += wy;
+    acc[3] += w * rz;
+    acc[4] += wx * rx;
+    acc[5] += wx * ry;
+    acc[6] += wx * rz;
+    acc[7] += wy * ry;
+    acc[8] += wy * rz;
+    acc[9] += w * rz * rz;
+    acc[10] += w * nx;
+    acc[11] += w * ny;
+    acc[12] += w * nz;
+    inside += counted;
   }
+  PlaneSums s;
+  s.W = sum(acc[0]);
+  s.s1 = Vec3(sum(acc[1]), sum(acc[2]), sum(acc[3]));
+  s.sxx = sum(acc[4]);
+  s.sxy = sum(acc[5]);
+  s.sxz = sum(acc[6]);
+  s.syy = sum(acc[7]);
+  s.syz = sum(acc[8]);
+  s.szz = sum(acc[9]);
+  s.sn = Vec3(sum(acc[10]), sum(acc[11]), sum(acc[12]));
+  s.count = static_cast<int>(count(inside));
   return s;
 }
 
-bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q, Vec3& n) const {
+namespace {
+
+// The points of `all` within `radius` of centre, into `near` (in order).
+void compact_near(const NeighbourArrays& all, const Vec3& centre, double radius, NeighbourArrays& near) {
+  near.far = all.far;
+  near.reserve_points(all.size);
+  const double r2 = radius * radius;
+  size_t k = 0;
+  for (size_t i = 0; i < all.size; ++i) {
+    const double dx = all.px[i] - centre.x(), dy = all.py[i] - centre.y(), dz = all.pz[i] - centre.z();
+    if (dx * dx + dy * dy + dz * dz >= r2) continue;
+    near.px[k] = all.px[i], near.py[k] = all.py[i], near.pz[k] = all.pz[i];
+    near.nx[k] = all.nx[i], near.ny[k] = all.ny[i], near.nz[k] = all.nz[i];
+    ++k;
+  }
+  near.finish(k);
+}
+
+}  // namespace
+
+bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, PlaneFit& out) const {
+  Vec3& xr = out.xr;
+  Vec3& q = out.q;
+  Vec3& n = out.n;
   // Convergence of the plane's fixed point: a small fraction of the projection epsilon, with
   // a floor at roundoff level of the cloud's scale.
   const double tol = std::max(0.5 * params_.eps(), 1e-15 * params_.h);
@@ -220,6 +284,11 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q
   q = xr;
   n = Vec3::UnitZ();
   bool have_n = false;
+  // After the first pass q moves little: later passes run over the points near it only (the
+  // others have weight 0 while q stays within kNearMargin h of where they were picked).
+  const NeighbourArrays* pts = &nb.all;
+  Vec3 near_centre = Vec3::Zero();
+  const double margin = kNearMargin * params_.h;
   // The plane iteration always starts from q = x (the paper's definition, which makes rho a
   // function of x alone). No warm start from an earlier fit: starting q on a nearby plane
   // saves about one plane iteration but lands on a different fixed point where two sheets
@@ -232,9 +301,17 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q
       gather(qa, params_.support() + params_.ball(), nb);
       xr = x - nb.anchor;
       q = qa - nb.anchor;
+      pts = &nb.all;
+    }
+    if (it > 0 && (pts == &nb.all || (q - near_centre).norm() > margin)) {
+      near_centre = q;
+      compact_near(nb.all, q, params_.support() + margin, nb.near);
+      pts = &nb.near;
     }
     // Normal agreement not in the first pass: its normal is not yet this fit's own.
-    const PlaneSums s = plane_sums(nb, q, n, agreement && it > 0);
+    const PlaneSums s = plane_sums(*pts, nb, q, n, agreement && it > 0);
+    out.passes = it + 1;
+    out.points = pts;
     if (s.count < 3 || !(s.W > 1e-300)) return false;  // outside the support
     const Vec3 mean = s.s1 / s.W;
     Mat3 cov;
@@ -259,14 +336,17 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, Vec3& xr, Vec3& q
 
 LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb) const {
   LocalSurface out;
-  Vec3 xr, q, n;
-  if (!fit_plane(x, nb, xr, q, n)) return out;
+  PlaneFit plane;
+  const bool have_plane = fit_plane(x, nb, plane);
+  out.plane_passes = plane.passes;
+  if (!have_plane) return out;
+  const Vec3 &xr = plane.xr, &q = plane.q, &n = plane.n;
   Vec3 u, v;
   tangent_frame(n, u, v);
   const double h = params_.h, inv_h = 1.0 / h;
   HeightFit height;
-  if (!fit_height(nb, q, u, v, n, inv_h, height)) return out;
-  if (height.solved) correct_slope(nb, q, u, v, n, h, height);
+  if (!fit_height(*plane.points, nb, q, u, v, n, inv_h, height)) return out;
+  if (height.solved) correct_slope(*plane.points, nb, q, u, v, n, h, height);
   const Vec6& coef = height.coef;
 
   out.kind = LocalSurface::Kind::height;
