@@ -73,7 +73,7 @@ void add_options(CLI::App& app, CliOptions& opt, std::string& format) {
   app.add_option("--allow-read", opt.allow_read, "let the scene read files under this folder too (repeatable)")
       ->allow_extra_args(false);
   app.add_option("--allow-write", opt.allow_write,
-                 "folder for file writes from the scene language (repeatable; the language has none yet)")
+                 "let #fopen write and append files under this folder (repeatable; default: none)")
       ->allow_extra_args(false);
   app.add_flag("--no-partial", opt.no_partial, "when interrupted, write no image");
   app.add_option("--format", format, "output format when -o has no known extension: png or exr")

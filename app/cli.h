@@ -20,7 +20,7 @@ struct CliOptions {
   std::vector<std::string> include_paths;
   bool no_default_include = false;     // do not search POV-Ray's include folder
   std::vector<std::string> allow_read;   // folders the scene may read beyond the default ones
-  std::vector<std::string> allow_write;  // folders language file writes may use (none exist yet)
+  std::vector<std::string> allow_write;  // folders #fopen may write files under (default: none)
   bool no_partial = false;     // interrupted: write no image at all
   bool want_depth() const;
   bool want_normal() const;

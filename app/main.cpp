@@ -20,8 +20,21 @@ constexpr int kExitSceneError = 1;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// #debug text as the scene gives it; an error printed after text without its newline starts
+// on a line of its own.
+bool g_debug_line_open = false;
+void print_debug_text(const std::string& text) {
+  std::cerr << text << std::flush;
+  if (!text.empty()) g_debug_line_open = text.back() != '\n';
+}
+void end_debug_line() {
+  if (g_debug_line_open) std::cerr << "\n";
+  g_debug_line_open = false;
+}
+
 pss::ParseOptions parse_options_for(const pss::CliOptions& opt) {
   pss::ParseOptions popt;
+  popt.debug_output = print_debug_text;
   popt.include_paths = opt.include_paths;
   if (opt.no_default_include) popt.default_include_path.clear();
   popt.allow_read = opt.allow_read;
@@ -80,6 +93,7 @@ int run(const pss::CliOptions& opt) {
   pss::RunTimes times;
   const auto t0 = Clock::now();
   const pss::Scene scene = pss::load_scene_file(opt.scene, parse_options_for(opt));
+  end_debug_line();
   times.parse_seconds = seconds_since(t0);
   times.shape_setup_seconds = scene.seconds_shape_setup;
   for (const std::string& w : scene.warnings) std::cerr << w << "\n";
@@ -109,6 +123,7 @@ int main(int argc, char** argv) {
   try {
     return run(opt);
   } catch (const pss::SceneError& e) {
+    end_debug_line();
     std::cerr << e.what() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "pssray: error: " << e.what() << "\n";

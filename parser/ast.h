@@ -66,7 +66,7 @@ enum class ItemKind {
   For,       // #for (word, args[0], args[1] [, args[2]]) body #end
   Version,   // #version args[0]
   Include,   // #include args[0]
-  Message,   // #debug / #warning / #error args[0] (word says which)
+  Message,   // #debug / #warning / #error / #render / #statistics args[0] (word says which)
   Macro,     // #macro word (params) ... #end: the body is kept as tokens (macro_body)
   MacroCall, // word(args...) where an item may stand; parsed in the caller's context
   Switch,    // #switch (args[0]) body = Case items #end
@@ -74,6 +74,7 @@ enum class ItemKind {
   MapEntry,  // [ ... ] in a map body (word: the map): color_map/slope_map: the parts as items in
              // body; pigment/normal/texture_map: args[0] the value (has_arg), block the body
   Default,   // #default { texture | pigment | finish | normal }: block
+  FileIo,    // #fopen / #fclose / #read / #write (word says which; parser/language/parse_file_io.cpp)
   Error,     // a conditional branch that did not parse: word = the diagnostic, given if it runs
 };
 
@@ -98,6 +99,8 @@ struct Item {
   // MacroCall: the context it was written in (grammar.h Ctx as int, and the shape keyword).
   int call_ctx = 0;
   std::string call_shape;
+  // FileIo: the file handle's name; #fopen's mode (read, write, append) in file_mode.
+  std::string file_handle, file_mode;
 };
 
 // word { positional... items... }.

@@ -75,7 +75,9 @@ SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) 
     scopes_.assign(1, {});
     dirs_.assign(1, folder_of(file_name));
     access_ = FileAccess(options_, dirs_.front());
+    for (const auto& [name, value] : options_.declares) store(scopes_.front()[name], Value::number(value), {&main, 1, 1});
     walk(tree, [this](const Item& it) { top_item(it); });
+    close_files_at_end({&main, 1, 1});
   } catch (const SceneError& e) {
     if (desc_.warnings.empty()) throw;
     throw SceneError(std::move(desc_.warnings), e);
@@ -138,8 +140,12 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
     case ItemKind::Declare:
       assign(it, declared_value(it));
       break;
-    case ItemKind::Undef:
-      for (auto& s : scopes_) s.erase(it.word);
+    case ItemKind::Undef:  // the innermost variable of the name only (measured)
+      for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+        if (s->erase(it.word)) break;
+      break;
+    case ItemKind::FileIo:
+      file_io(it);
       break;
     case ItemKind::If: {
       const bool defined = it.defined_test && (it.subscripts.empty()
@@ -165,7 +171,9 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       const std::string msg = eval_string(*it.args[0]);
       if (it.word == "error") throw_error(it.loc, "#error: " + msg);
       if (it.word == "warning") warn(it.loc, msg);
-      break;  // #debug output is not shown
+      // #render and #statistics are POV-Ray's other text streams; all go to the console.
+      if (it.word == "debug" || it.word == "render" || it.word == "statistics") debug_message(msg);
+      break;
     }
     case ItemKind::Macro: {
       Value m;

@@ -19,6 +19,7 @@
 #include "parser/grammar.h"
 #include "parser/load_scene.h"
 #include "parser/language/array_value.h"
+#include "parser/language/scene_files.h"
 #include "parser/values.h"
 
 namespace pss {
@@ -181,6 +182,17 @@ class Evaluator {
   std::map<const ObjectDesc*, std::shared_ptr<QueriedObject>> queried_;  // shared: the type is incomplete here
   // seed(N) streams: POV-Ray's generator, state per stream (language/random.h)
   std::vector<uint32_t> random_streams_;
+  // #fopen #fclose #read #write, #debug (language/eval_file_io.cpp)
+  SceneFiles files_;
+  void file_io(const Item& it);
+  void file_open(const Item& it);
+  void file_close(const std::string& handle_name, int handle, const FileLoc& loc);
+  void file_read(const Item& it, int handle);
+  Value read_literal(SceneFile& f);
+  void store_read_value(const Expr& target, Value v);
+  void file_write(const Item& it, SceneFile& f);
+  void close_files_at_end(const FileLoc& loc);
+  void debug_message(const std::string& text);
   Value eval_call(const Expr& e);
   std::optional<Value> math_call(const Expr& e);  // nullopt: not one of these functions
   std::optional<Value> vector_call(const Expr& e);

@@ -33,6 +33,8 @@ FileAccess::FileAccess(const ParseOptions& options, const std::string& main_fold
   roots.insert(roots.end(), options.allow_read.begin(), options.allow_read.end());
   for (const std::string& r : roots)
     if (fs::path c = resolved(r); !c.empty()) readable_roots_.push_back(c);
+  for (const std::string& w : options.allow_write)
+    if (fs::path c = resolved(w); !c.empty()) writable_roots_.push_back(c);
 }
 
 bool FileAccess::readable(const fs::path& canonical) const {
@@ -68,6 +70,21 @@ FileLookup FileAccess::find(const std::string& name, const std::string& from_dir
     return {{}, "cannot read " + quoted + ": it is outside the folders this scene may read (its own folder, the "
                 "include folders and the working directory; --allow-read DIR adds one)"};
   return {{}, "cannot find " + quoted};
+}
+
+FileLookup FileAccess::writable(const std::string& name, const std::string& what) const {
+  if (name.find('\0') != std::string::npos) return {{}, "cannot write " + what + ": its name contains a NUL byte"};
+  const std::string quoted = what + " \"" + name + "\"";
+  const fs::path canonical = resolved(name);
+  bool inside = false;
+  for (const fs::path& root : writable_roots_) inside = inside || (!canonical.empty() && is_inside(canonical, root));
+  if (!inside)
+    return {{}, "cannot write " + quoted + ": it is outside the folders this scene may write (none unless "
+                "--allow-write DIR gives one)"};
+  std::error_code ec;
+  if (!fs::is_directory(canonical.parent_path(), ec)) return {{}, "cannot write " + quoted + ": no such folder"};
+  if (fs::is_directory(canonical, ec)) return {{}, "cannot write " + quoted + ": it is a folder"};
+  return {name, {}};
 }
 
 }  // namespace pss

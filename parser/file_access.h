@@ -29,10 +29,15 @@ class FileAccess {
   // include folder, then the working directory; an absolute name only as itself. Only regular
   // files inside the readable folders count. `what` names the file in errors ("include file").
   FileLookup find(const std::string& name, const std::string& from_dir, const std::string& what) const;
+  // A file the scene language may write (#fopen write / append): `name` relative to the
+  // working directory, as POV-Ray opens it, and only under a ParseOptions::allow_write folder
+  // (none by default). The folder must exist; the file is not looked at.
+  FileLookup writable(const std::string& name, const std::string& what) const;
 
  private:
   std::vector<std::string> search_after_from_dir_;
   std::vector<std::filesystem::path> readable_roots_;  // canonical
+  std::vector<std::filesystem::path> writable_roots_;  // canonical
   bool readable(const std::filesystem::path& canonical) const;
 };
 

@@ -2,7 +2,9 @@
 // docs/language.md) evaluated into a render-ready Scene.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/scene.h"
@@ -18,9 +20,12 @@ struct ParseOptions {
   // Folders the scene may read beyond its own folder, the include folders and the working
   // directory (parser/file_access.h).
   std::vector<std::string> allow_read;
-  // Folders file writes from the scene language may use. The language has no file writes
-  // yet (#fopen / #write); when they come they are refused outside these folders.
+  // Folders #fopen may write and append files under (none by default: a scene writes nothing).
   std::vector<std::string> allow_write;
+  // Where #debug text goes, as it is parsed (POV-Ray's debug stream). Empty: std::cerr.
+  std::function<void(const std::string&)> debug_output;
+  // Declare=Name=Value of POV-Ray's ini files and command line: globals set before the scene.
+  std::vector<std::pair<std::string, double>> declares;
   // What the image_width / image_height keywords read (the render size, +W +H).
   int image_width = 320;
   int image_height = 240;

@@ -6,6 +6,7 @@ namespace pss {
 
 // directive -> #declare | #local | #undef | #if | #ifdef | #ifndef | #while | #for | #version
 //            | #include | #debug | #warning | #error | #macro | #default
+//            | #fopen | #fclose | #read | #write
 void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
   const Token open = cur();
   const std::string& d = open.text;
@@ -68,9 +69,11 @@ void Parser::directive(const BodyCtx& bc, std::vector<Item>& out) {
   } else if (d == "include") {
     it.kind = ItemKind::Include;
     it.args.push_back(expr());
-  } else if (d == "debug" || d == "warning" || d == "error") {
+  } else if (d == "debug" || d == "warning" || d == "error" || d == "render" || d == "statistics") {
     it.kind = ItemKind::Message;
     it.args.push_back(expr());
+  } else if (d == "fopen" || d == "fclose" || d == "read" || d == "write") {
+    file_io_directive(it);
   } else if (d == "macro") {
     skip_macro(it);
   } else if (d == "default") {

@@ -120,6 +120,7 @@ class Parser {
   void macro_call(const BodyCtx& bc, std::vector<Item>& out);
   void switch_directive(const BodyCtx& bc, Item& it, const Token& open);
   void declare_value(Item& it);
+  void file_io_directive(Item& it);  // #fopen #fclose #read #write (language/parse_file_io.cpp)
   void optional_semicolon() { accept_punct(";"); }
 };
 

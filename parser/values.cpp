@@ -27,6 +27,7 @@ const char* kind_name(ValueKind k) {
     case ValueKind::Fog: return "a fog";
     case ValueKind::Array: return "an array";
     case ValueKind::Transform: return "a transform";
+    case ValueKind::File: return "a file handle";
   }
   return "a value";
 }

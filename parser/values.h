@@ -28,7 +28,8 @@ struct ArrayValue;  // parser/language/array_value.h
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
                        Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
-                       Function, Camera, SkySphere, Fog, Array, Transform };
+                       Function, Camera, SkySphere, Fog, Array, Transform,
+                       File };  // File: an #fopen handle, v[0] its number (parser/language/scene_files.h)
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {

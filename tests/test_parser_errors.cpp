@@ -72,9 +72,9 @@ TEST_CASE("parser errors: unknown identifier, wrong type, unsupported keyword") 
         "scene.pss:1:12: error: expected argument 2 of 'sphere' (a float), found '}'\n"
         "sphere { 0 }\n"
         "           ^");
-  CHECK(error_of("#fopen F \"x\" read") ==
-        "scene.pss:1:1: error: unsupported directive '#fopen'\n"
-        "#fopen F \"x\" read\n"
+  CHECK(error_of("#foo \"x\"") ==
+        "scene.pss:1:1: error: unsupported directive '#foo'\n"
+        "#foo \"x\"\n"
         "^");
   CHECK(error_of("#break") ==
         "scene.pss:1:1: error: '#break' outside a '#switch'\n"
