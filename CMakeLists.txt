@@ -108,7 +108,7 @@ pssray_library(pssray_parser "parser/*.cpp;parser/function/*.cpp;parser/texture/
 target_link_libraries(pssray_parser PUBLIC pssray_csg pssray_shapes pssray_pss pssray_core)
 
 # ---------------------------------------------------------------- the command
-add_executable(pssray app/main.cpp app/cli.cpp app/interrupt.cpp app/stats_report.cpp)
+add_executable(pssray app/main.cpp app/cli.cpp app/interrupt.cpp app/stats_report.cpp app/animation.cpp app/ini_file.cpp)
 target_include_directories(pssray PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pssray PRIVATE ${PSSRAY_WARNINGS})
 target_link_libraries(pssray PRIVATE pssray_parser CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -3,7 +3,10 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "app/animation.h"
 
 namespace pss {
 
@@ -22,6 +25,8 @@ struct CliOptions {
   std::vector<std::string> allow_read;   // folders the scene may read beyond the default ones
   std::vector<std::string> allow_write;  // folders #fopen may write files under (default: none)
   bool no_partial = false;     // interrupted: write no image at all
+  AnimationOptions animation;  // +KFI +KFF +KI +KF +SF +EF +KC +K
+  std::vector<std::pair<std::string, double>> declares;  // Declare=Name=Value
   bool want_depth() const;
   bool want_normal() const;
 };
@@ -31,8 +36,9 @@ struct CliOptions {
 std::optional<int> parse_command_line(int argc, char** argv, CliOptions& opt);
 
 // Rewrites POV-Ray style arguments (+Iscene +Oout +W640 +H480 +A0.3 -A +FN +FE -D +L<dir>
-// +WT2) into the GNU style ones that the option parser understands. Throws
-// std::invalid_argument on a POV-Ray option it does not know.
+// +WT2, the animation switches +KFI +KFF +KI +KF +SF +EF +KC +K, Declare=N=V, and ini files
+// `scene.ini[Section]` or `+Iscene.ini`, expanded in place) into the GNU style ones that the
+// option parser understands. Throws std::invalid_argument on a POV-Ray option it does not know.
 std::vector<std::string> translate_povray_args(const std::vector<std::string>& args);
 
 }  // namespace pss

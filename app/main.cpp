@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/animation.h"
 #include "app/cli.h"
 #include "app/interrupt.h"
 #include "app/stats_report.h"
@@ -41,6 +42,7 @@ pss::ParseOptions parse_options_for(const pss::CliOptions& opt) {
   popt.allow_write = opt.allow_write;
   popt.image_width = opt.width;
   popt.image_height = opt.height;
+  popt.declares = opt.declares;
   return popt;
 }
 
@@ -85,14 +87,13 @@ int finish_interrupted(const pss::CliOptions& opt, const pss::Image& img, const 
   return 128 + sig;
 }
 
-int run(const pss::CliOptions& opt) {
-  // Before the scene is read, so that an unwritable output is not found after a long render.
-  pss::check_writable(opt.output);
-  if (!opt.stats_file.empty()) pss::check_writable(opt.stats_file);
-
+// One frame (a still is one too): the scene parsed afresh with the frame's clock values.
+int run_frame(const pss::CliOptions& opt, const pss::ParseOptions::Animation& values) {
   pss::RunTimes times;
   const auto t0 = Clock::now();
-  const pss::Scene scene = pss::load_scene_file(opt.scene, parse_options_for(opt));
+  pss::ParseOptions popt = parse_options_for(opt);
+  popt.animation = values;
+  const pss::Scene scene = pss::load_scene_file(opt.scene, popt);
   end_debug_line();
   times.parse_seconds = seconds_since(t0);
   times.shape_setup_seconds = scene.seconds_shape_setup;
@@ -111,6 +112,21 @@ int run(const pss::CliOptions& opt) {
   times.write_seconds = seconds_since(t1);
   if (!opt.quiet) std::cerr << pss::stats_summary(stats, times);
   if (!opt.stats_file.empty()) pss::write_stats_json(opt.stats_file, stats, times);
+  return 0;
+}
+
+int run(const pss::CliOptions& opt) {
+  const std::vector<pss::Frame> frames = pss::animation_frames(opt.animation, opt.output);
+  // Before the scene is read, so that an unwritable output is not found after a long render.
+  pss::check_writable(frames.front().output);
+  if (!opt.stats_file.empty()) pss::check_writable(opt.stats_file);
+  for (const pss::Frame& f : frames) {
+    pss::CliOptions frame_opt = opt;
+    frame_opt.output = f.output;
+    if (!opt.quiet && frames.size() > 1)
+      std::cerr << "pssray: frame " << f.values.frame_number << " (clock " << f.values.clock << ") -> " << f.output << "\n";
+    if (const int code = run_frame(frame_opt, f.values); code != 0) return code;
+  }
   return 0;
 }
 
