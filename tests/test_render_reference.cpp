@@ -127,6 +127,8 @@ constexpr Gate kGates[] = {
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
     {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
+    // animation frames (76: +KFI1 +KFF3)
+    {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -175,12 +177,26 @@ void write_failure_images(const std::string& name, const pss::Image& render, con
   MESSAGE("render written to " << (dir / (name + ".png")).string());
 }
 
-void check_scene(const std::string& name) {
-  const std::string scene_path = pss::test::source_path("tests/reference/scenes/" + name + ".pov");
+// frame > 0: frame `frame` of an animation of frames 1 to 3 over clock 0 to 1 (POV-Ray's
+// +KFI1 +KFF3, make_references.sh), whose reference is NAME<frame>.png.
+void check_scene(const std::string& scene_name, int frame = 0) {
+  const std::string name = frame > 0 ? scene_name + std::to_string(frame) : scene_name;
+  const std::string scene_path = pss::test::source_path("tests/reference/scenes/" + scene_name + ".pov");
   const std::string ref_path = pss::test::source_path("tests/reference/images/" + name + ".png");
   const Rgb8Image ref = read_png_rgb8(ref_path);
 
-  const pss::Scene scene = pss::load_scene_file(scene_path);
+  pss::ParseOptions popt;
+  if (frame > 0) {
+    popt.animation.clock_on = true;
+    popt.animation.frame_number = frame;
+    popt.animation.initial_frame = 1;
+    popt.animation.final_frame = 3;
+    popt.animation.initial_clock = 0;
+    popt.animation.final_clock = 1;
+    popt.animation.clock_delta = 0.5;
+    popt.animation.clock = 0.5 * (frame - 1);
+  }
+  const pss::Scene scene = pss::load_scene_file(scene_path, popt);
   pss::RenderOptions opt;
   opt.width = ref.width;
   opt.height = ref.height;
@@ -212,6 +228,9 @@ void check_scene(const std::string& name) {
 
 }  // namespace
 
+TEST_CASE("render reference: 76_animation frames 1 to 3") {
+  for (int frame = 1; frame <= 3; ++frame) check_scene("76_animation", frame);
+}
 TEST_CASE("render reference: 01_basics") { check_scene("01_basics"); }
 TEST_CASE("render reference: 02_primitives") { check_scene("02_primitives"); }
 TEST_CASE("render reference: 03_transforms") { check_scene("03_transforms"); }

@@ -8,6 +8,8 @@
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 BIG="10_area_light"
+# Animations: rendered as frames 1 to 3 (NAME1.png, NAME2.png, NAME3.png, POV-Ray's numbering).
+ANIMATIONS="76_animation"
 mkdir -p "$here/images"
 if [ $# -gt 0 ]; then
   set -- $(for n in "$@"; do echo "$here/scenes/$n.pov"; done)
@@ -20,10 +22,14 @@ for scene in "$@"; do
   for b in $BIG; do
     if [ "$b" = "$name" ]; then w=320 h=240; fi
   done
+  frames=""
+  for a in $ANIMATIONS; do
+    if [ "$a" = "$name" ]; then frames="+KFI1 +KFF3"; fi
+  done
   # -D: no display (headless); -V: no progress lines; +WT2: thread count does not change
   # non-AA output but keeps logs comparable.
   # +L: image files (scenes/maps/) resolve from the scenes folder, as pssray resolves them.
-  if ! povray -D -V +FN +W$w +H$h -A +WT2 +L"$here/scenes" +I"$scene" +O"$here/images/$name.png" \
+  if ! povray -D -V +FN +W$w +H$h -A +WT2 $frames +L"$here/scenes" +I"$scene" +O"$here/images/$name.png" \
       >"$here/images/$name.log" 2>&1; then
     cat "$here/images/$name.log" >&2
     echo "make_references: povray failed on $scene" >&2
@@ -31,5 +37,5 @@ for scene in "$@"; do
   fi
   grep -E "Parse Warning|Possible Parse Error" "$here/images/$name.log" >&2 || true
   rm -f "$here/images/$name.log"
-  echo "$name: ${w}x$h"
+  echo "$name: ${w}x$h${frames:+ ($frames)}"
 done
