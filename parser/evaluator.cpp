@@ -276,9 +276,28 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
     found = macro_trees_.emplace(key, parse_macro_body(*macro.macro_body, ctx, shape, macro.word)).first;
   scopes_.push_back(std::move(frame));
   ++macro_depth_;
-  walk(found->second, fn);
+  try {
+    walk(found->second, fn);
+  } catch (const SceneError& e) {
+    throw with_context(e, "in macro " + macro.word + " called at ", loc);
+  }
   --macro_depth_;
   scopes_.pop_back();
+}
+
+// An error inside a macro or include file, with a line saying where that was called or
+// included from; the chain shows the innermost call first and at most kMaxContextLines
+// lines (a recursion 200 deep would otherwise print 200).
+SceneError Evaluator::with_context(const SceneError& e, const std::string& what, const FileLoc& at) {
+  constexpr int kMaxContextLines = 8;
+  const std::string& text = e.error;
+  int lines = 0;
+  for (size_t p = text.find("\nin "); p != std::string::npos; p = text.find("\nin ", p + 1)) ++lines;
+  if (lines > kMaxContextLines) return e;
+  const std::string line = lines == kMaxContextLines ? "in ... (more calls and includes)"
+                                                     : what + printable(at.file_name(), 1000) + ":" +
+                                                           std::to_string(at.line) + ":" + std::to_string(at.col);
+  return SceneError(text + "\n" + line);
 }
 
 // POV-Ray passes an identifier (or an array element) by reference: the parameter is the
@@ -322,7 +341,11 @@ void Evaluator::include(const Item& it, const ItemFn& fn) {
   const std::vector<Item>& tree = included_tree(path, it.args[0]->loc);
   scopes_.emplace_back();
   dirs_.push_back(folder_of(path));
-  walk(tree, fn);
+  try {
+    walk(tree, fn);
+  } catch (const SceneError& e) {
+    throw with_context(e, "in file included from ", it.loc);
+  }
   dirs_.pop_back();
   scopes_.pop_back();
 }

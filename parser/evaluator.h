@@ -142,6 +142,7 @@ class Evaluator {
   void call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args, Ctx ctx,
                   const std::string& shape, const ItemFn& fn);
   Value macro_value(const Expr& call, const Item& macro);
+  static SceneError with_context(const SceneError& e, const std::string& what, const FileLoc& at);
   void top_item(const Item& it);
   void finish_versions(const FileLoc& main_start);
   const Value* lookup(const std::string& name) const;

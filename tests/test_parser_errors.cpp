@@ -97,11 +97,12 @@ TEST_CASE("parser errors: macros") {
         "             ^");
   CHECK(error_of("#macro R(N) R(N + 1) #end\n#declare X = R(0);").find(
             "error: too many nested macro calls (limit 200)") != std::string::npos);
-  // An error inside a macro body points into the body.
+  // An error inside a macro body points into the body, then says where the macro was called.
   CHECK(error_of("#macro M()\n  1 + Nope\n#end\n#declare X = M();") ==
         "scene.pss:2:7: error: unknown identifier 'Nope'\n"
         "  1 + Nope\n"
-        "      ^");
+        "      ^\n"
+        "in macro M called at scene.pss:4:14");
 }
 
 TEST_CASE("parser errors: unsupported forms of supported keywords") {

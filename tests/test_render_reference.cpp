@@ -269,7 +269,12 @@ TEST_CASE("render reference: every scene is gated and has a reference") {
   for (const Gate& g : kGates) gated.push_back(g.scene);
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::directory_iterator(pss::test::source_path("tests/reference/scenes")))
-    if (e.path().extension() == ".pov") found.push_back(e.path().stem().string());
+    if (e.path().extension() == ".pov") {
+      const std::string stem = e.path().stem().string();
+      if (stem != "76_animation") found.push_back(stem);
+      else  // an animation: its frames 1 to 3 (make_references.sh's ANIMATIONS)
+        for (const char* frame : {"1", "2", "3"}) found.push_back(stem + frame);
+    }
   std::sort(found.begin(), found.end());
   CHECK(found == gated);
   for (const auto& name : gated)

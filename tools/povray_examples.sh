@@ -15,9 +15,11 @@
 #
 # Each scene renders at 160x120 without anti-aliasing, one thread per renderer, with the scene's
 # folder and POV-Ray's include folder as library paths, in a fresh folder under /tmp (POV-Ray's
-# povray.conf lets scenes write only there and in the working directory). Animation-only scenes
-# are skipped: those under animations/, and those that use `clock` and come with an .ini of the
-# same name whose Final_Frame is not 1 (portfolio/*, advanced/desk/desk.pov).
+# povray.conf lets scenes write only there and in the working directory). Animation scenes
+# (those under animations/, and those that use `clock` and come with an .ini of the same name
+# whose Final_Frame is not 1: portfolio/*, advanced/desk/desk.pov) render their first and last
+# frame with both renderers, through their .ini (rows `scene.pov@N`); pssray may write files
+# (#fopen) only in the fresh folder, as POV-Ray may.
 #
 # Writes DIR/results.tsv (one row per scene), DIR/skipped.txt and DIR/summary.txt.
 set -euo pipefail
@@ -40,16 +42,34 @@ first_error() {
     grep -v 'Possible [A-Za-z]* *Error' "$1" | grep -m1 -E "$2" | sed -e "s#$ROOT/##g" -e "s#$POV_INCLUDE/##g" -e 's/\t/ /g' -e 's/^ *//' | cut -c1-160 || true
 }
 
+# The one frame file renderer $2 wrote in folder $1 (name<digits>.png), renamed to name.png.
+take_frame() {
+    local f
+    f=$(find "$1" -maxdepth 1 -name "$2[0-9]*.png" | head -n1)
+    [[ -n $f ]] && mv "$f" "$1/$2.png"
+    return 0
+}
+
 run_one() {
-    local scene=$1 dir rel work start rc_pss rc_pov err_pss err_pov t_pss t_pov psnr pov_ok
+    local scene=${1%@*} frame="" dir rel work start rc_pss rc_pov err_pss err_pov t_pss t_pov psnr pov_ok
+    local pss_args=() pov_args=()
+    [[ $1 == *@* ]] && frame=${1##*@}
     dir=$(dirname "$scene")
-    rel=${scene#"$ROOT"/}
+    rel=${scene#"$ROOT"/}${frame:+@$frame}
     work=$(mktemp -d /tmp/povray_examples.XXXXXX)
+    if [[ -n $frame ]]; then  # the frame through the scene's ini; the command line overrides it
+        pss_args=("${scene%.pov}.ini" +SF"$frame" +EF"$frame" -A --allow-write "$work")
+        pov_args=("${scene%.pov}.ini" +I"$scene" +SF"$frame" +EF"$frame")
+    else
+        pss_args=("$scene")
+        pov_args=(+I"$scene")
+    fi
     start=$(date +%s.%N)
     rc_pss=0
-    (cd "$work" && exec timeout -k 5 "$TIMEOUT" "$PSSRAY" "$scene" -o "$work/pssray.png" \
+    (cd "$work" && exec timeout -k 5 "$TIMEOUT" "$PSSRAY" "${pss_args[@]}" -o "$work/pssray.png" \
         -W 160 -H 120 -j 1 -q -L "$dir" -L "$POV_INCLUDE" --allow-read "$ROOT" \
         </dev/null >"$work/pssray.log" 2>&1) || rc_pss=$?
+    [[ -n $frame ]] && take_frame "$work" pssray
     t_pss=$(seconds_since "$start")
     err_pss=$(first_error "$work/pssray.log" "error:")
     err_pss=${err_pss#"$rel:"}  # the row names the scene already
@@ -58,9 +78,10 @@ run_one() {
 
     start=$(date +%s.%N)
     rc_pov=0
-    (cd "$work" && exec timeout -k 5 "$TIMEOUT" povray +I"$scene" +O"$work/povray.png" \
+    (cd "$work" && exec timeout -k 5 "$TIMEOUT" povray "${pov_args[@]}" +O"$work/povray.png" \
         +W160 +H120 -A +FN8 -D -P +WT1 +L"$dir" +L"$POV_INCLUDE" \
         </dev/null >"$work/povray.log" 2>&1) || rc_pov=$?
+    [[ -n $frame ]] && take_frame "$work" povray
     t_pov=$(seconds_since "$start")
     # Not "Possible Parse Error" (a warning) nor the "Error Stream to console" banner line.
     err_pov=$(first_error "$work/povray.log" 'Error:|Fatal error|Render failed')
@@ -122,6 +143,22 @@ is_animation() {
         grep -qvE '=[[:space:]]*1[[:space:]]*(;.*)?$'
 }
 
+# An ini key's value (the last one given), or $3.
+ini_value() {
+    local v
+    v=$(grep -iE "^[[:space:]]*$2[[:space:]]*=" "$1" | tail -n1 | sed -E 's/^[^=]*=[[:space:]]*//; s/[[:space:]]*(;.*)?$//')
+    echo "${v:-$3}"
+}
+
+# The first and last frame an animation scene renders (one line when they are the same).
+animation_frames() {
+    local ini=${1%.pov}.ini first last
+    first=$(ini_value "$ini" Subset_Start_Frame "$(ini_value "$ini" Initial_Frame 1)")
+    last=$(ini_value "$ini" Subset_End_Frame "$(ini_value "$ini" Final_Frame 1)")
+    echo "$first"
+    [[ $last == "$first" ]] || echo "$last"
+}
+
 list_scenes() {
     local arg path
     for arg in "${TARGETS[@]}"; do
@@ -158,7 +195,7 @@ summarise() {
             tp += $5; tv += $8
         }
         END {
-            printf "scenes %d (animation-only skipped: %d)\n", n, skipped
+            printf "scenes and animation frames %d (animations without an ini skipped: %d)\n", n, skipped
             printf "pssray renders %d, POV-Ray renders %d, both %d\n", pss, pov, both
             printf "matches: PSNR >= 30 dB %d, >= 40 dB %d\n", m30, m40
             printf "timeouts (%s s): pssray %d, POV-Ray %d\n", timeout, tp_out, tv_out
@@ -200,19 +237,24 @@ ROOT=$(unpacked_examples)
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 export ROOT PSSRAY TIMEOUT KEEP OUT POV_INCLUDE TOOLS
-export -f run_one first_error seconds_since
+export -f run_one first_error seconds_since take_frame
 
 : >"$OUT/skipped.txt"
 scenes=()
 while IFS= read -r scene; do
-    if is_animation "$scene"; then echo "${scene#"$ROOT"/}" >>"$OUT/skipped.txt"
+    if is_animation "$scene"; then
+        if [[ -f ${scene%.pov}.ini ]]; then
+            while IFS= read -r f; do scenes+=("$scene@$f"); done < <(animation_frames "$scene")
+        else
+            echo "${scene#"$ROOT"/}" >>"$OUT/skipped.txt"  # an animation without its ini
+        fi
     else scenes+=("$scene"); fi
 done < <(list_scenes)
 [[ ${#scenes[@]} -gt 0 ]] || { echo "povray_examples: no still scenes to render" >&2; exit 1; }
 
 table=$OUT/results.tsv
 rows=$(mktemp /tmp/povray_examples_rows.XXXXXX)
-echo "scenes: ${#scenes[@]}, skipped (animation): $(wc -l <"$OUT/skipped.txt"), jobs: $JOBS"
+echo "scenes and animation frames: ${#scenes[@]}, skipped (animation without ini): $(wc -l <"$OUT/skipped.txt"), jobs: $JOBS"
 printf '%s\n' "${scenes[@]}" |
     xargs -d '\n' -P "$JOBS" -I{} bash -c 'run_one "$1"' _ {} |
     tee "$rows" |
