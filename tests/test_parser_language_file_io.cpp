@@ -61,7 +61,7 @@ TEST_CASE("file io: #write prints floats as %g, vectors as <a,b,c> and a space, 
       "#fopen F \"" + w + "\" write\n"
       "#write (F, 1/3, \"|\", 1e10, \"|\", -0.5, \"|\", 1e-7, \"|\", 123456789, \"|\", <1/3, 2, -3>, \"|\", <1, 2>, \"\\n\")\n"
       "#fclose F\n"
-      "#fopen F \"" + w + "\" append\n#write (F, \"app\\n\", uint8 65, sint16be -2, uint16le 258)\n#fclose F\n"));
+      "#fopen F \"" + w + "\" append\n#write (F \"app\\n\" uint8 65, sint16be -2, uint16le 258)\n#fclose F\n"));
   ParseOptions opt;
   opt.allow_write = {f.dir.string()};
   load_scene_file(scene, opt);

@@ -28,7 +28,8 @@ void Parser::file_io_directive(Item& it) {
   const FileLoc paren = cur().loc;
   expect_punct("(", "'(' after '#" + d + "'");
   handle();
-  while (accept_punct(",")) {
+  // The commas are optional, as POV-Ray reads them (html_gen.inc: `#write(HTMLFile Header1)`).
+  while (accept_punct(",") || (!cur().is_punct(")") && cur().kind != TokenKind::End)) {
     if (d == "write" && cur().kind == TokenKind::Word && is_binary_word_type(cur().text)) {
       auto type = std::make_unique<Expr>();  // an Ident naming the type; the next item is its value
       type->kind = ExprKind::Ident;
