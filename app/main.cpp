@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/animation.h"
 #include "app/cli.h"
 #include "app/interrupt.h"
 #include "app/stats_report.h"
@@ -20,14 +21,28 @@ constexpr int kExitSceneError = 1;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// #debug text as the scene gives it; an error printed after text without its newline starts
+// on a line of its own.
+bool g_debug_line_open = false;
+void print_debug_text(const std::string& text) {
+  std::cerr << text << std::flush;
+  if (!text.empty()) g_debug_line_open = text.back() != '\n';
+}
+void end_debug_line() {
+  if (g_debug_line_open) std::cerr << "\n";
+  g_debug_line_open = false;
+}
+
 pss::ParseOptions parse_options_for(const pss::CliOptions& opt) {
   pss::ParseOptions popt;
+  popt.debug_output = print_debug_text;
   popt.include_paths = opt.include_paths;
   if (opt.no_default_include) popt.default_include_path.clear();
   popt.allow_read = opt.allow_read;
   popt.allow_write = opt.allow_write;
   popt.image_width = opt.width;
   popt.image_height = opt.height;
+  popt.declares = opt.declares;
   return popt;
 }
 
@@ -72,14 +87,14 @@ int finish_interrupted(const pss::CliOptions& opt, const pss::Image& img, const 
   return 128 + sig;
 }
 
-int run(const pss::CliOptions& opt) {
-  // Before the scene is read, so that an unwritable output is not found after a long render.
-  pss::check_writable(opt.output);
-  if (!opt.stats_file.empty()) pss::check_writable(opt.stats_file);
-
+// One frame (a still is one too): the scene parsed afresh with the frame's clock values.
+int run_frame(const pss::CliOptions& opt, const pss::ParseOptions::Animation& values) {
   pss::RunTimes times;
   const auto t0 = Clock::now();
-  const pss::Scene scene = pss::load_scene_file(opt.scene, parse_options_for(opt));
+  pss::ParseOptions popt = parse_options_for(opt);
+  popt.animation = values;
+  const pss::Scene scene = pss::load_scene_file(opt.scene, popt);
+  end_debug_line();
   times.parse_seconds = seconds_since(t0);
   times.shape_setup_seconds = scene.seconds_shape_setup;
   for (const std::string& w : scene.warnings) std::cerr << w << "\n";
@@ -100,6 +115,21 @@ int run(const pss::CliOptions& opt) {
   return 0;
 }
 
+int run(const pss::CliOptions& opt) {
+  const std::vector<pss::Frame> frames = pss::animation_frames(opt.animation, opt.output);
+  // Before the scene is read, so that an unwritable output is not found after a long render.
+  pss::check_writable(frames.front().output);
+  if (!opt.stats_file.empty()) pss::check_writable(opt.stats_file);
+  for (const pss::Frame& f : frames) {
+    pss::CliOptions frame_opt = opt;
+    frame_opt.output = f.output;
+    if (!opt.quiet && frames.size() > 1)
+      std::cerr << "pssray: frame " << f.values.frame_number << " (clock " << f.values.clock << ") -> " << f.output << "\n";
+    if (const int code = run_frame(frame_opt, f.values); code != 0) return code;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,6 +139,7 @@ int main(int argc, char** argv) {
   try {
     return run(opt);
   } catch (const pss::SceneError& e) {
+    end_debug_line();
     std::cerr << e.what() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "pssray: error: " << e.what() << "\n";

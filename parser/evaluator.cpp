@@ -75,7 +75,9 @@ SceneDesc Evaluator::run(const std::string& text, const std::string& file_name) 
     scopes_.assign(1, {});
     dirs_.assign(1, folder_of(file_name));
     access_ = FileAccess(options_, dirs_.front());
+    for (const auto& [name, value] : options_.declares) store(scopes_.front()[name], Value::number(value), {&main, 1, 1});
     walk(tree, [this](const Item& it) { top_item(it); });
+    close_files_at_end({&main, 1, 1});
   } catch (const SceneError& e) {
     if (desc_.warnings.empty()) throw;
     throw SceneError(std::move(desc_.warnings), e);
@@ -138,8 +140,12 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
     case ItemKind::Declare:
       assign(it, declared_value(it));
       break;
-    case ItemKind::Undef:
-      for (auto& s : scopes_) s.erase(it.word);
+    case ItemKind::Undef:  // the innermost variable of the name only (measured)
+      for (auto s = scopes_.rbegin(); s != scopes_.rend(); ++s)
+        if (s->erase(it.word)) break;
+      break;
+    case ItemKind::FileIo:
+      file_io(it);
       break;
     case ItemKind::If: {
       const bool defined = it.defined_test && (it.subscripts.empty()
@@ -165,7 +171,9 @@ void Evaluator::directive(const Item& it, const ItemFn& fn) {
       const std::string msg = eval_string(*it.args[0]);
       if (it.word == "error") throw_error(it.loc, "#error: " + msg);
       if (it.word == "warning") warn(it.loc, msg);
-      break;  // #debug output is not shown
+      // #render and #statistics are POV-Ray's other text streams; all go to the console.
+      if (it.word == "debug" || it.word == "render" || it.word == "statistics") debug_message(msg);
+      break;
     }
     case ItemKind::Macro: {
       Value m;
@@ -268,9 +276,28 @@ void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vec
     found = macro_trees_.emplace(key, parse_macro_body(*macro.macro_body, ctx, shape, macro.word)).first;
   scopes_.push_back(std::move(frame));
   ++macro_depth_;
-  walk(found->second, fn);
+  try {
+    walk(found->second, fn);
+  } catch (const SceneError& e) {
+    throw with_context(e, "in macro " + macro.word + " called at ", loc);
+  }
   --macro_depth_;
   scopes_.pop_back();
+}
+
+// An error inside a macro or include file, with a line saying where that was called or
+// included from; the chain shows the innermost call first and at most kMaxContextLines
+// lines (a recursion 200 deep would otherwise print 200).
+SceneError Evaluator::with_context(const SceneError& e, const std::string& what, const FileLoc& at) {
+  constexpr int kMaxContextLines = 8;
+  const std::string& text = e.error;
+  int lines = 0;
+  for (size_t p = text.find("\nin "); p != std::string::npos; p = text.find("\nin ", p + 1)) ++lines;
+  if (lines > kMaxContextLines) return e;
+  const std::string line = lines == kMaxContextLines ? "in ... (more calls and includes)"
+                                                     : what + printable(at.file_name(), 1000) + ":" +
+                                                           std::to_string(at.line) + ":" + std::to_string(at.col);
+  return SceneError(text + "\n" + line);
 }
 
 // POV-Ray passes an identifier (or an array element) by reference: the parameter is the
@@ -314,7 +341,11 @@ void Evaluator::include(const Item& it, const ItemFn& fn) {
   const std::vector<Item>& tree = included_tree(path, it.args[0]->loc);
   scopes_.emplace_back();
   dirs_.push_back(folder_of(path));
-  walk(tree, fn);
+  try {
+    walk(tree, fn);
+  } catch (const SceneError& e) {
+    throw with_context(e, "in file included from ", it.loc);
+  }
   dirs_.pop_back();
   scopes_.pop_back();
 }
