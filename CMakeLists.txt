@@ -89,8 +89,10 @@ endfunction()
 pssray_library(pssray_core "core/*.cpp;core/function/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp;core/atmosphere/*.cpp;core/cameras/*.cpp")
 target_link_libraries(pssray_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
-pssray_library(pssray_shapes "core/shapes/*.cpp")
-target_link_libraries(pssray_shapes PUBLIC pssray_core)
+pssray_library(pssray_shapes "core/shapes/*.cpp;core/shapes/*/*.cpp")
+# text's glyph outlines (core/shapes/sweep/text.cpp)
+find_package(Freetype REQUIRED)
+target_link_libraries(pssray_shapes PUBLIC pssray_core PRIVATE Freetype::Freetype)
 
 # Point clouds: loaders (PLY/PCD via PCL, glTF via tinygltf, XYZ) and normal estimation.
 pssray_library(pssray_pointcloud "core/pointcloud/*.cpp")

@@ -25,6 +25,12 @@ class ShapeArgs {
   virtual std::string string(int index) const = 0;
   // A `<A1, A2, ...>` list of any length (poly's coefficients).
   virtual std::vector<double> coefficients(int index) const = 0;
+  // How many positional values there are, and one as its components (a number: 1, a vector:
+  // 2 or more), for the shapes whose registry entry ends in a Values list (prism's points).
+  virtual int count() const { return 0; }
+  virtual std::vector<double> components(int index) const {
+    throw ShapeError("argument " + std::to_string(index + 1) + " is missing");
+  }
   // Keyword flags (e.g. "open") and keyword values (e.g. "feature_size 0.004").
   virtual bool flag(const std::string& keyword) const = 0;
   virtual std::optional<double> keyword_number(const std::string& keyword) const = 0;

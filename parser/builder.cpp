@@ -24,6 +24,11 @@ class EvaluatedShapeArgs final : public ShapeArgs {
   }
   std::string string(int i) const override { return at(i, ValueKind::String).s; }
   std::vector<double> coefficients(int i) const override { return at(i, ValueKind::Vector).v; }
+  int count() const override { return static_cast<int>(v_.positional.size()); }
+  std::vector<double> components(int i) const override {
+    if (i < 0 || i >= count()) throw ShapeError("argument " + std::to_string(i + 1) + " is missing");
+    return v_.positional[static_cast<size_t>(i)].v;
+  }
   bool flag(const std::string& k) const override { return v_.flags.count(k) > 0; }
   std::optional<double> keyword_number(const std::string& k) const override {
     auto it = v_.numbers.find(k);

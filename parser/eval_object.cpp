@@ -193,7 +193,8 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
   d.shape = &entry;
   auto args = std::make_shared<ShapeValues>();
   for (size_t i = 0; i < b.positional.size(); ++i) {
-    const PositionalArg& a = entry.positional[i];
+    // A Values list (the last entry) holds the rest of the values.
+    const PositionalArg& a = entry.positional[std::min(i, entry.positional.size() - 1)];
     const Expr& e = *b.positional[i];
     if (a.optional_keyword[0] != '\0') {
       args->numbers[a.optional_keyword] = eval_float(e);
@@ -214,6 +215,9 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
       case ArgType::Coefficients:
         args->positional.push_back(eval_coefficients(e));
         break;
+      case ArgType::Values:
+        args->positional.push_back(eval_shape_value(e));
+        break;
     }
     args->positional_locs.push_back(e.loc);
   }
@@ -228,6 +232,16 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
     object_modifier(d, it, b.word);
   });
   d.args = args;
+}
+
+// One value of a shape's Values list: a finite number or vector (a colour is neither).
+Value Evaluator::eval_shape_value(const Expr& e) {
+  Value v = eval(e);
+  if (v.kind != ValueKind::Float && v.kind != ValueKind::Vector)
+    throw_error(e.loc, std::string("expected a number or a vector, found ") + kind_name(v.kind));
+  for (double c : v.v)
+    if (!std::isfinite(c)) throw_error(e.loc, "values must be finite");
+  return v;
 }
 
 // object { Identifier | object-statement  modifiers }: a copy, then modified.

@@ -33,6 +33,14 @@ FileAccess::FileAccess(const ParseOptions& options, const std::string& main_fold
   roots.insert(roots.end(), options.allow_read.begin(), options.allow_read.end());
   for (const std::string& r : roots)
     if (fs::path c = resolved(r); !c.empty()) readable_roots_.push_back(c);
+  // Debian links POV-Ray's fonts into its include folder (timrom.ttf -> /usr/share/fonts/...):
+  // the files those links name, and only they, are readable too. The package placed the
+  // links, not the scene.
+  std::error_code ec;
+  if (!options.default_include_path.empty())
+    for (const fs::directory_entry& e : fs::directory_iterator(options.default_include_path, ec))
+      if (e.is_symlink(ec))
+        if (fs::path c = resolved(e.path()); !c.empty()) readable_roots_.push_back(c);
 }
 
 bool FileAccess::readable(const fs::path& canonical) const {

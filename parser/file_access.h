@@ -2,7 +2,8 @@
 // I/O restrictions, and enforced whoever runs it (root too): a scene reads only files under
 // its own folder, the include folders (+L and POV-Ray's), the working directory and the
 // folders ParseOptions::allow_read adds. Paths are compared after resolving `..` and
-// symbolic links, so neither leads out. A file outside is never opened, and the refusal is
+// symbolic links, so neither leads out (except the links POV-Ray's own include folder holds,
+// Debian's fonts). A file outside is never opened, and the refusal is
 // the same whether it exists or not: neither its content nor its existence shows in a message.
 #pragma once
 

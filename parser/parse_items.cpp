@@ -273,9 +273,11 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
     const ShapeEntry* entry = find_shape(bc.shape);
-    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector"};
+    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector", "a value"};
+    leading_flags(*entry, b);
     for (size_t i = 0; i < entry->positional.size(); ++i) {
       const PositionalArg& a = entry->positional[i];
+      if (a.type == ArgType::Values) return value_list(bc, b);
       const bool optional = a.optional_keyword[0] != '\0';
       if (optional) {
         const bool comma_then_value = cur().is_punct(",") && [&] {
@@ -302,6 +304,32 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
   } else if (bc.ctx == Ctx::ObjectRef) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());
+  }
+}
+
+// leading flags -> { flag the shape reads before its arguments }   (prism { cubic_spline ... })
+void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
+  while (cur().kind == TokenKind::Word) {
+    const KeywordArg* k = entry.find_keyword(cur().text);
+    if (!k || !k->leading) return;
+    Item it;
+    it.kind = ItemKind::Keyword;
+    it.loc = cur().loc;
+    it.word = cur().text;
+    advance();
+    b.items.push_back(std::move(it));
+  }
+}
+
+// value list -> value { [','] value }: numbers and vectors while they last (prism's points).
+void Parser::value_list(const BodyCtx& bc, Block& b) {
+  if (!b.positional.empty()) accept_punct(",");
+  if (!starts_expression(bc)) fail_expected("the values of '" + bc.shape + "'");
+  b.positional.push_back(expr());
+  for (;;) {
+    accept_punct(",");
+    if (!starts_expression(bc)) return;
+    b.positional.push_back(expr());
   }
 }
 

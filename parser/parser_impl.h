@@ -11,6 +11,8 @@
 
 namespace pss {
 
+struct ShapeEntry;
+
 struct BodyCtx {
   Ctx ctx = Ctx::Top;
   std::string shape;  // the primitive's keyword when ctx == Shape
@@ -103,6 +105,8 @@ class Parser {
   std::unique_ptr<Block> block(const std::string& word, const FileLoc& loc, const BodyCtx& bc);
   void positional_args(const BodyCtx& bc, Block& b);
   void image_file_args(Block& b);
+  void leading_flags(const ShapeEntry& entry, Block& b);
+  void value_list(const BodyCtx& bc, Block& b);
   // ---- patterns and maps (parse_patterns.cpp)
   void pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out);
   void pattern_positional(const BodyCtx& bc, const struct PatternEntry& entry, Item& it);

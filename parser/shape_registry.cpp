@@ -2,6 +2,7 @@
 
 #include "core/pss/point_set.h"
 #include "core/shapes/shapes.h"
+#include "core/shapes/sweep/sweep_shapes.h"
 
 namespace pss {
 
@@ -35,6 +36,22 @@ const std::vector<ShapeEntry>& all_shapes() {
         {"weight", K::Word}},
        &make_point_set,
        true},
+      {"prism",
+       {{A::Values}},
+       {{"linear_spline", K::Flag, true}, {"quadratic_spline", K::Flag, true}, {"cubic_spline", K::Flag, true},
+        {"bezier_spline", K::Flag, true}, {"linear_sweep", K::Flag, true}, {"conic_sweep", K::Flag, true},
+        {"open", K::Flag}, {"sturm", K::Flag}},
+       &make_prism,
+       true},
+      {"lathe",
+       {{A::Values}},
+       {{"linear_spline", K::Flag, true}, {"quadratic_spline", K::Flag, true}, {"cubic_spline", K::Flag, true},
+        {"bezier_spline", K::Flag, true}, {"sturm", K::Flag}},
+       &make_lathe,
+       true},
+      {"sor", {{A::Values}}, {{"open", K::Flag}, {"sturm", K::Flag}}, &make_sor, true},
+      {"superellipsoid", {{A::Vector}}, {}, &make_superellipsoid, true},
+      {"text", {{A::String}, {A::String}, {A::Float}, {A::Vector}}, {{"ttf", K::Flag, true}}, &make_text, true},
   };
   return entries;
 }

@@ -12,7 +12,9 @@
 namespace pss {
 
 // Coefficients: a `<...>` list of any length (poly, cubic, quartic).
-enum class ArgType { Float, Vector, String, Coefficients };
+// Values: the rest of the leading values, comma-separated numbers and vectors of any count
+// (prism's heights, point count and points), each its own positional value; the last entry.
+enum class ArgType { Float, Vector, String, Coefficients, Values };
 enum class KeywordType { Flag, Float, Word };
 
 struct PositionalArg {
@@ -25,6 +27,9 @@ struct PositionalArg {
 struct KeywordArg {
   const char* word;
   KeywordType type;
+  // A flag that may stand before the positional arguments (prism's spline and sweep types,
+  // text's ttf), as POV-Ray reads them.
+  bool leading = false;
 };
 
 using ShapeFactory = std::unique_ptr<Shape> (*)(const ShapeArgs&);

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(cmake g++ make ninja-build pkg-config libeigen3-dev libpcl-dev libopenexr-dev libimath-dev
   libtinygltf-dev doctest-dev libtbb-dev libembree-dev libstb-dev libnanoflann-dev
-  libcli11-dev nlohmann-json3-dev povray-includes povray-doc)
+  libcli11-dev nlohmann-json3-dev povray-includes povray-doc libfreetype-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
