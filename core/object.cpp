@@ -32,7 +32,7 @@ void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList
     Vec3 n = xf_.normal(c.normal);
     if (inverted_) n = -n;
     const bool entering = c.entering != inverted_;
-    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering, c.normal});
+    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering, c.normal, c.surface});
   }
 }
 

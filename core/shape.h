@@ -22,6 +22,9 @@ struct LocalCrossing {
   Vec3 normal;  // outward, object space, any length > 0
   bool entering;
   int surface_id = 0;
+  // False: only a change of the inside state, nothing to see (an open prism's or sor's
+  // missing end), so the list alternates and CSG stays consistent with inside().
+  bool surface = true;
 };
 
 class Shape {
@@ -48,7 +51,9 @@ class Shape {
     std::vector<LocalCrossing>& found = ctx.scratch.get<OccludedScratch>().crossings;
     found.clear();
     intersect(ray, tmin, tmax, found, ctx);
-    return !found.empty();
+    for (const LocalCrossing& c : found)
+      if (c.surface) return true;
+    return false;
   }
 
   virtual const char* name() const = 0;

@@ -51,6 +51,12 @@ const std::vector<ShapeEntry>& all_shapes() {
        true},
       {"sor", {{A::Values}}, {{"open", K::Flag}, {"sturm", K::Flag}}, &make_sor, true},
       {"superellipsoid", {{A::Vector}}, {}, &make_superellipsoid, true},
+      {"sphere_sweep",
+       {{A::Values}},
+       {{"linear_spline", K::Flag, true}, {"b_spline", K::Flag, true}, {"cubic_spline", K::Flag, true},
+        {"tolerance", K::Float}},
+       &make_sphere_sweep,
+       true},
       {"text", {{A::String}, {A::String}, {A::Float}, {A::Vector}}, {{"ttf", K::Flag, true}}, &make_text, true},
   };
   return entries;

@@ -21,6 +21,13 @@ std::vector<double> ts(const Shape& s, const Vec3& o, const Vec3& d) {
   return out;
 }
 
+// How many of the crossings are surfaces (an open end is only a change of the inside state).
+int visible(const Shape& s, const Vec3& o, const Vec3& d) {
+  int n = 0;
+  for (const LocalCrossing& c : run(s, ray(o, d)).x) n += c.surface;
+  return n;
+}
+
 void check_properties(const Shape& s, double scale = 1) {
   PropertyOptions opt;
   opt.rays = 4000;
@@ -67,8 +74,12 @@ TEST_CASE("prism: sub-shapes are holes by the even-odd rule, open drops the caps
   CHECK(shape_of(s).inside(Vec3(0.75, 0.5, 0)));
   check_properties(shape_of(s));
   const Scene open = load37("prism { 0, 1, 10, " + pts + " open }");
-  CHECK(ts(shape_of(open), Vec3(0.75, 5, 0), Vec3(0, -1, 0)).empty());
+  CHECK(ts(shape_of(open), Vec3(0.75, 5, 0), Vec3(0, -1, 0)).size() == 2);
+  CHECK(visible(shape_of(open), Vec3(0.75, 5, 0), Vec3(0, -1, 0)) == 0);
+  ThreadContext ctx;
+  CHECK(!shape_of(open).occluded(ray(Vec3(0.75, 5, 0), Vec3(0, -1, 0)), 0, kInfinity, ctx));
   CHECK(shape_of(open).inside(Vec3(0.75, 0.5, 0)));  // the solid stays, as in POV-Ray
+  check_properties(shape_of(open));
 }
 
 TEST_CASE("prism: conic_sweep scales the curve by the height") {
@@ -113,6 +124,7 @@ TEST_CASE("prism: POV-Ray's point rules, with located errors") {
   REQUIRE(!dropped.warnings.empty());
   CHECK(dropped.warnings[0].find("not closed, ignored") != std::string::npos);
   CHECK(ts(shape_of(dropped), Vec3(0.5, 5, 0.5), Vec3(0, -1, 0)).empty());
+  CHECK(visible(shape_of(closed), Vec3(0.6, 5, 0.3), Vec3(0, -1, 0)) == 2);
 }
 
 TEST_CASE("lathe: a linear profile is a cylinder; every spline kind passes the checks") {
@@ -153,7 +165,7 @@ TEST_CASE("sor: a constant radius is a capped cylinder; open drops the discs") {
   CHECK(y[1] == doctest::Approx(5));
   check_properties(c);
   check_properties(shape_of(load37("sor { 6, <0,0>, <0.3,0>, <1,0.3>, <0.4,0.7>, <0.6,1>, <0.5,1.2> }")));
-  CHECK(ts(shape_of(load37("sor { 4, <1,-1>, <1,0>, <1,1>, <1,2> open }")), Vec3(0.5, 5, 0), Vec3(0, -1, 0)).empty());
+  CHECK(visible(shape_of(load37("sor { 4, <1,-1>, <1,0>, <1,1>, <1,2> open }")), Vec3(0.5, 5, 0), Vec3(0, -1, 0)) == 0);
   CHECK(error37("sor { 3, <1,0>, <1,1>, <1,2> }").find("sor: needs at least four points, got 3") != std::string::npos);
   CHECK(error37("sor { 5, <1,0>, <1,1>, <1,2>, <1,1.5>, <1,3> }").find("sor: point 4: the heights must increase") != std::string::npos);
 }
@@ -169,4 +181,45 @@ TEST_CASE("superellipsoid: <1, 1> is the unit sphere; squarer ones pass the chec
   check_properties(shape_of(load37("superellipsoid { <0.2, 0.5> }")));
   check_properties(shape_of(load37("superellipsoid { <2.5, 0.3> }")));
   CHECK(error37("superellipsoid { <0, 1> }").find("superellipsoid: e and n must be at least 0.0001, got <0, 1>") != std::string::npos);
+}
+
+TEST_CASE("text: timrom glyphs extruded along z, laid out as POV-Ray measures") {
+  const Scene s = load37("text { ttf \"timrom.ttf\" \"HI\" 0.5, 0 }");
+  const Shape& t = shape_of(s);
+  CHECK(std::string(t.name()) == "text");
+  const AABB b = t.bounds();
+  CHECK(b.lo.x() == doctest::Approx(0).epsilon(1e-12));  // the first glyph starts at x = 0
+  CHECK(b.lo.z() == doctest::Approx(0));
+  CHECK(b.hi.z() == doctest::Approx(0.5));
+  CHECK(b.hi.y() > 0.6);
+  CHECK(b.hi.y() < 0.7);  // a capital of Times Roman: about 0.66 em
+  // Through the H's left stem, along z: in at the front face, out at the back.
+  const auto z = ts(t, Vec3(0.05, 0.3, -5), Vec3(0, 0, 1));
+  REQUIRE(z.size() == 2);
+  CHECK(z[0] == doctest::Approx(5));
+  CHECK(z[1] == doctest::Approx(5.5));
+  check_properties(t);
+  // offset adds after each character: the string grows by it.
+  const Scene wide = load37("text { ttf \"timrom.ttf\" \"HI\" 0.5, <0.25, 0, 0> }");
+  CHECK(shape_of(wide).bounds().hi.x() == doctest::Approx(b.hi.x() + 0.25));
+  CHECK(error37("text { ttf \"missing.ttf\" \"A\" 1, 0 }").find("t.pss:3:12: error: text: cannot find file \"missing.ttf\"") != std::string::npos);
+  CHECK(error37("text { \"timrom.ttf\" \"A\" 1, 0 }").find("text: needs 'ttf \"font.ttf\"'") != std::string::npos);
+}
+
+TEST_CASE("sphere_sweep: a linear sweep is its spheres joined by tangent cones") {
+  const Scene s = load37("sphere_sweep { linear_spline 2, <-1,0,0>, 0.5, <1,0,0>, 0.5 }");
+  const Shape& c = shape_of(s);
+  const auto x = ts(c, Vec3(-5, 0, 0), Vec3(1, 0, 0));
+  REQUIRE(x.size() == 2);
+  CHECK(x[0] == doctest::Approx(3.5));
+  CHECK(x[1] == doctest::Approx(6.5));
+  const auto y = ts(c, Vec3(0.3, 5, 0), Vec3(0, -1, 0));  // through the capsule's middle
+  REQUIRE(y.size() == 2);
+  CHECK(y[0] == doctest::Approx(4.5));
+  check_properties(c);
+  check_properties(shape_of(load37("sphere_sweep { linear_spline 3, <-1,0,0>, 0.2, <0,1,0>, 0.6, <1,0,0.5>, 0.3 }")));
+  check_properties(shape_of(load37("sphere_sweep { b_spline 5, <-1,0,0>, 0.2, <-0.5,1,0>, 0.4, <0,0,0>, 0.3, <0.5,1,0>, 0.2, <1,0,0>, 0.3 tolerance 1e-4 }")));
+  check_properties(shape_of(load37("sphere_sweep { cubic_spline 4, <-1,0,0>, 0.2, <-0.5,1,0>, 0.4, <0.5,0,0>, 0.3, <1,1,0>, 0.2 }")));
+  CHECK(error37("sphere_sweep { b_spline 3, <0,0,0>, 1, <1,0,0>, 1, <2,0,0>, 1 }").find("sphere_sweep: needs at least 4 spheres, got 3") != std::string::npos);
+  CHECK(error37("sphere_sweep { linear_spline 2, <0,0,0>, 1, <1,0,0>, -1 }").find("sphere 2 has radius -1") != std::string::npos);
 }

@@ -20,7 +20,7 @@ struct LineHit {
   double s;      // along the unit direction from the frame's origin
   Vec3 normal;   // either orientation
   int id = 0;    // surface_id
-  bool surface = true;  // false: counts for the parity but is no surface (an open end)
+  bool surface = true;  // false: a change of the inside state only (an open end)
 };
 
 // The ray's line as o + s d, d of unit length and o its point closest to `centre`; a ray
@@ -56,10 +56,9 @@ inline bool emit_by_parity(std::vector<LineHit>& hits, const LineFrame& f, doubl
       continue;
     }
     if (!(t < tmax)) break;
-    if (!h.surface) continue;
     Vec3 n = h.normal;
     if ((n.dot(f.d) < 0) != state) n = -n;  // entering: against the ray
-    out.push_back({t, n, state, h.id});
+    out.push_back({t, n, state, h.id, h.surface});
   }
   return inside_start;
 }
