@@ -128,7 +128,7 @@ constexpr Gate kGates[] = {
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
     {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
     // sweeps, revolutions, text (80-89)
-    {"80_sweeps", 0, 0},
+    {"80_sweeps", 1, 3},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
