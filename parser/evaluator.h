@@ -63,8 +63,8 @@ class Evaluator {
   Value eval(const Expr& e);
   double eval_float(const Expr& e);
   Vec3 eval_vec3(const Expr& e);  // a float is promoted (scale 2)
-  Value eval_coefficients(const Expr& e);
-  Value eval_shape_value(const Expr& e);  // a number or vector of a shape's Values list  // a vector of any length (poly's <A1, ... An>)
+  Value eval_coefficients(const Expr& e);  // a vector of any length (poly's <A1, ... An>)
+  Value eval_shape_value(const Expr& e);   // a number or vector of a shape's Values list
   Color eval_color(const Expr& e);
   std::string eval_string(const Expr& e);
   Color to_color(const Value& v, const FileLoc& loc);

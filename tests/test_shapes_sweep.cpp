@@ -202,6 +202,8 @@ TEST_CASE("text: timrom glyphs extruded along z, laid out as POV-Ray measures") 
   // offset adds after each character: the string grows by it.
   const Scene wide = load37("text { ttf \"timrom.ttf\" \"HI\" 0.5, <0.25, 0, 0> }");
   CHECK(shape_of(wide).bounds().hi.x() == doctest::Approx(b.hi.x() + 0.25));
+  const Scene bare = load37("text { ttf \"timrom\" \"HI\" 0.5, 0 }");  // ".ttf" appended, as POV-Ray does
+  CHECK(shape_of(bare).bounds().hi.x() == doctest::Approx(b.hi.x()));
   CHECK(error37("text { ttf \"missing.ttf\" \"A\" 1, 0 }").find("t.pss:3:12: error: text: cannot find file \"missing.ttf\"") != std::string::npos);
   CHECK(error37("text { \"timrom.ttf\" \"A\" 1, 0 }").find("text: needs 'ttf \"font.ttf\"'") != std::string::npos);
 }

@@ -174,11 +174,25 @@ std::vector<CurveSegment> layout(FT_Face face, const std::string& text, const Ve
   return out;
 }
 
+// The font file as includes are found; like POV-Ray, a name not found as written is tried
+// with ".ttf" appended (lights/circular.pov asks for "cyrvetic").
+std::string font_path(const ShapeArgs& args, const std::string& name) {
+  try {
+    return args.resolve_path(name);
+  } catch (const std::exception&) {
+    try {
+      return args.resolve_path(name + ".ttf");
+    } catch (const std::exception&) {
+    }
+    throw;  // the error about the name as written
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Shape> make_text(const ShapeArgs& args) {
   if (!args.flag("ttf")) fail("text", "needs 'ttf \"font.ttf\"' (the only font type)");
-  const std::string font = args.resolve_path(args.string(0));
+  const std::string font = font_path(args, args.string(0));
   const double thickness = args.number(2);
   const Vec3 offset = args.vector(3);
   if (!std::isfinite(thickness) || !shapes_detail::finite(offset)) fail("text", "thickness and offset must be finite");
