@@ -193,8 +193,13 @@ TEST_CASE("text: timrom glyphs extruded along z, laid out as POV-Ray measures") 
   CHECK(b.hi.z() == doctest::Approx(0.5));
   CHECK(b.hi.y() > 0.6);
   CHECK(b.hi.y() < 0.7);  // a capital of Times Roman: about 0.66 em
-  // Through the H's left stem, along z: in at the front face, out at the back.
-  const auto z = ts(t, Vec3(0.05, 0.3, -5), Vec3(0, 0, 1));
+  // Through the H's left stem (the first inside point at mid height), along z: in at the
+  // front face, out at the back.
+  double stem = -1;
+  for (double x = 0; x < 0.3 && stem < 0; x += 0.001)
+    if (t.inside(Vec3(x, 0.3, 0.25))) stem = x + 0.002;
+  REQUIRE(stem > 0);
+  const auto z = ts(t, Vec3(stem, 0.3, -5), Vec3(0, 0, 1));
   REQUIRE(z.size() == 2);
   CHECK(z[0] == doctest::Approx(5));
   CHECK(z[1] == doctest::Approx(5.5));
