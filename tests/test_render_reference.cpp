@@ -133,6 +133,8 @@ constexpr Gate kGates[] = {
     {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
     // animation frames (76: +KFI1 +KFF3)
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
+    // sweeps, revolutions, text (80-89)
+    {"80_sweeps", 1, 3},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -330,3 +332,4 @@ TEST_CASE("render reference: 72_camera_cylinder4") { check_scene("72_camera_cyli
 TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_focal_blur"); }
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
+TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
