@@ -89,7 +89,7 @@ endfunction()
 pssray_library(pssray_core "core/*.cpp;core/function/*.cpp;core/texture/*.cpp;core/texture/patterns/*.cpp;core/atmosphere/*.cpp;core/cameras/*.cpp")
 target_link_libraries(pssray_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE OpenEXR::OpenEXR PkgConfig::STB)
 
-pssray_library(pssray_shapes "core/shapes/*.cpp")
+pssray_library(pssray_shapes "core/shapes/*.cpp;core/shapes/implicit/*.cpp")
 target_link_libraries(pssray_shapes PUBLIC pssray_core)
 
 # Point clouds: loaders (PLY/PCD via PCL, glTF via tinygltf, XYZ) and normal estimation.
@@ -104,7 +104,7 @@ target_link_libraries(pssray_pss PUBLIC pssray_pointcloud pssray_core PRIVATE em
 pssray_library(pssray_csg "csg/*.cpp")
 target_link_libraries(pssray_csg PUBLIC pssray_core)
 
-pssray_library(pssray_parser "parser/*.cpp;parser/function/*.cpp;parser/texture/*.cpp;parser/language/*.cpp")
+pssray_library(pssray_parser "parser/*.cpp;parser/function/*.cpp;parser/texture/*.cpp;parser/language/*.cpp;parser/shapes/*.cpp")
 target_link_libraries(pssray_parser PUBLIC pssray_csg pssray_shapes pssray_pss pssray_core)
 
 # ---------------------------------------------------------------- the command

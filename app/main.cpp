@@ -92,6 +92,7 @@ int run(const pss::CliOptions& opt) {
   // A signal after the last pixel row leaves a complete image: it is written as usual.
   if (!stats.completed) return finish_interrupted(opt, img, scene, stats, pss::interrupt_signal());
 
+  for (const std::string& note : pss::render_notes(scene)) std::cerr << note << "\n";
   const auto t1 = Clock::now();
   write_image(opt, img, scene);
   times.write_seconds = seconds_since(t1);

@@ -104,7 +104,7 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, const Depth& depth, Interi
   // by the distance travelled inside (POV-Ray: only where the ray leaves the same object,
   // and only the transmitted light, not the surface's own colour; measured).
   s.fade = f.leaving && prim.interior ? interior_fade(*prim.interior, hit.t * ray.dir.norm()) : RGB::Ones();
-  return shade_texture(*prim.texture, s, depth, stack, ctx);
+  return shade_texture(prim.texture_for(hit.crossing.surface_id), s, depth, stack, ctx);
 }
 
 RGB Integrator::shade_texture(const Texture& tex, const SurfacePoint& s, const Depth& depth,

@@ -32,7 +32,7 @@ void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList
     Vec3 n = xf_.normal(c.normal);
     if (inverted_) n = -n;
     const bool entering = c.entering != inverted_;
-    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering, c.normal});
+    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering, c.normal, c.surface});
   }
 }
 
@@ -53,6 +53,8 @@ AABB Primitive::bounds() const { return bounds_; }
 
 bool Primitive::blocks_all_light() const {
   if (no_shadow) return false;
+  for (const auto& t : surface_textures)
+    if (t && !t->opaque()) return false;
   return !texture || texture->opaque();
 }
 

@@ -96,6 +96,12 @@ class Primitive final : public Object {
   std::shared_ptr<const Texture> texture;
   // interior_texture { }: the texture seen from inside the object; null = `texture` there too.
   std::shared_ptr<const Texture> interior_texture;
+  // Textures by crossing surface_id (a blob's components); null or missing: `texture`.
+  std::vector<std::shared_ptr<const Texture>> surface_textures;
+  const Texture& texture_for(int surface_id) const {
+    const size_t i = static_cast<size_t>(surface_id);
+    return surface_id >= 0 && i < surface_textures.size() && surface_textures[i] ? *surface_textures[i] : *texture;
+  }
   std::shared_ptr<const Interior> interior;  // null = no interior given (ior 1)
   bool no_shadow = false;
   bool hollow = false;

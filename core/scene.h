@@ -38,6 +38,15 @@ struct Scene {
   // Time spent in shape factories while building (point sets: loading, normals, kd-tree,
   // ball hierarchy), part of the parse time.
   double seconds_shape_setup = 0;
+  // Every distinct shape, for what it learnt while rendering (Shape::render_notes).
+  std::vector<std::shared_ptr<const Shape>> shapes;
 };
+
+// The shapes' render notes, in the order the scene built them.
+inline std::vector<std::string> render_notes(const Scene& scene) {
+  std::vector<std::string> notes;
+  for (const auto& s : scene.shapes) s->render_notes(notes);
+  return notes;
+}
 
 }  // namespace pss

@@ -22,6 +22,8 @@ struct LocalCrossing {
   Vec3 normal;  // outward, object space, any length > 0
   bool entering;
   int surface_id = 0;
+  // False: a boundary with nothing to see (an isosurface's container with `open`).
+  bool surface = true;
 };
 
 class Shape {
@@ -48,10 +50,16 @@ class Shape {
     std::vector<LocalCrossing>& found = ctx.scratch.get<OccludedScratch>().crossings;
     found.clear();
     intersect(ray, tmin, tmax, found, ctx);
-    return !found.empty();
+    for (const LocalCrossing& c : found)
+      if (c.surface) return true;  // a boundary with no surface casts no shadow
+    return false;
   }
 
   virtual const char* name() const = 0;
+
+  // Diagnostics learnt while rendering (an isosurface's max_gradient warning), each a whole
+  // message; the command prints them after the render.
+  virtual void render_notes(std::vector<std::string>& out) const { (void)out; }
 
   // uv_mapping: the surface coordinates of an object-space point of the surface (surface_id
   // as the crossing reported it), POV-Ray's UVCoord. False where the shape has none.

@@ -3,6 +3,7 @@
 // (message only; the evaluator adds file:line:col) on bad values.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,16 @@
 #include "core/math.h"
 
 namespace pss {
+
+class Function;
+
+// An object given as a shape's keyword value (isosurface's contained_by { box { } }): its
+// keyword and positional values, each as its numbers (a float has one).
+struct NestedShapeArgs {
+  std::string keyword;
+  std::vector<std::vector<double>> values;
+  bool transformed = false;  // it carries transforms or other modifiers
+};
 
 struct ShapeError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -29,6 +40,22 @@ class ShapeArgs {
   virtual bool flag(const std::string& keyword) const = 0;
   virtual std::optional<double> keyword_number(const std::string& keyword) const = 0;
   virtual std::optional<std::string> keyword_word(const std::string& keyword) const = 0;
+  // A `function { }` positional argument; a keyword's list of numbers (evaluate a, b, c);
+  // an object keyword's object. Defaults for readers that have none of these.
+  virtual std::shared_ptr<const Function> function(int index) const {
+    (void)index;
+    return nullptr;
+  }
+  virtual std::optional<std::vector<double>> keyword_numbers(const std::string& keyword) const {
+    (void)keyword;
+    return std::nullopt;
+  }
+  virtual std::optional<NestedShapeArgs> keyword_object(const std::string& keyword) const {
+    (void)keyword;
+    return std::nullopt;
+  }
+  // "file:line:col: warning: <shape>: ", for messages the shape gives later (render notes).
+  virtual std::string warning_prefix() const { return ""; }
   // Resolves a data file path the way the scene language does (scene folder, then +L paths);
   // throws ShapeError naming the file when not found.
   virtual std::string resolve_path(const std::string& path) const = 0;

@@ -40,6 +40,23 @@ class EvaluatedShapeArgs final : public ShapeArgs {
     if (found.path.empty()) throw_error(location_of_string(path), d_.keyword + ": " + found.error);
     return found.path;
   }
+  std::shared_ptr<const Function> function(int i) const override { return at(i, ValueKind::Function).function; }
+  std::optional<std::vector<double>> keyword_numbers(const std::string& k) const override {
+    auto it = v_.lists.find(k);
+    return it == v_.lists.end() ? std::nullopt : std::optional<std::vector<double>>(it->second);
+  }
+  std::optional<NestedShapeArgs> keyword_object(const std::string& k) const override {
+    auto it = v_.objects.find(k);
+    if (it == v_.objects.end()) return std::nullopt;
+    const ObjectDesc& o = *it->second;
+    NestedShapeArgs n;
+    n.keyword = o.keyword;
+    if (o.kind == ObjectDesc::Kind::Shape && o.args)
+      for (const Value& v : o.args->positional) n.values.push_back(v.v);
+    n.transformed = !o.xf.is_identity() || o.texture || o.inverse || !o.clipped_by.empty();
+    return n;
+  }
+  std::string warning_prefix() const override { return format_warning(d_.loc, d_.keyword + ": "); }
   void warn(const std::string& message) const override {
     warnings_.push_back(format_warning(d_.loc, d_.keyword + ": " + message));
   }
@@ -110,11 +127,16 @@ class Builder {
         // Copies of one declared object share its evaluated arguments, and so its shape.
         std::shared_ptr<const Shape>& shape = shapes_[d.args.get()];
         try {
-          if (!d.shape->factory) throw ShapeError("this primitive is not available in this build");
+          if (!shape && d.args->built) {
+            shape = d.args->built;
+            scene_.shapes.push_back(shape);
+          }
+          if (!d.shape->factory && !shape) throw ShapeError("this primitive is not available in this build");
           if (!shape) {
             const auto t0 = std::chrono::steady_clock::now();
             EvaluatedShapeArgs args(d, find_, scene_.warnings);
             shape = d.shape->factory(args);
+            scene_.shapes.push_back(shape);
             scene_.seconds_shape_setup += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           }
         } catch (const ShapeError& e) {
@@ -125,6 +147,8 @@ class Builder {
         auto prim = std::make_unique<Primitive>(shape, world);
         prim->texture = mine.texture ? mine.texture : default_texture_;
         prim->interior_texture = mine.interior_texture;
+        for (const auto& t : d.surface_textures)
+          prim->surface_textures.push_back(!t ? nullptr : parent.is_identity() ? t : transformed(t, parent));
         prim->interior = mine.interior;
         prim->no_shadow = mine.no_shadow;
         prim->hollow = mine.hollow;

@@ -69,6 +69,8 @@ void Evaluator::apply_transform(ObjectDesc& d, const Transform& t) {
   d.xf = d.xf.then(t);
   if (d.texture) d.texture = transformed(d.texture, t);
   if (d.interior_texture) d.interior_texture = transformed(d.interior_texture, t);
+  for (auto& s : d.surface_textures)
+    if (s) s = transformed(s, t);
 }
 
 // modifier -> transform | texture | pigment | normal | finish | material | interior
@@ -168,7 +170,11 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
   auto d = std::make_shared<ObjectDesc>();
   d->loc = b.loc;
   d->keyword = b.word;
-  if (const ShapeEntry* entry = find_shape(b.word)) {
+  if (b.word == "blob") {
+    eval_blob(b, *d);
+  } else if (b.word == "height_field") {
+    eval_height_field(b, *d);
+  } else if (const ShapeEntry* entry = find_shape(b.word)) {
     eval_shape(b, *entry, *d);
   } else if (b.word == "object") {
     eval_object_ref(b, *d);
@@ -214,10 +220,14 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
       case ArgType::Coefficients:
         args->positional.push_back(eval_coefficients(e));
         break;
+      case ArgType::Function:
+        args->positional.push_back(eval_function_arg(e, b.word, i));
+        break;
     }
     args->positional_locs.push_back(e.loc);
   }
   walk(b.items, [&](const Item& it) {
+    if (shape_keyword_value(it, entry, *args)) return;
     if (it.kind == ItemKind::Keyword)
       if (const KeywordArg* k = entry.find_keyword(it.word)) {
         if (k->type == KeywordType::Flag) args->flags.insert(it.word);

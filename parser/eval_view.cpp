@@ -197,6 +197,8 @@ void Evaluator::eval_globals(const Block& b) {
       const std::string& cs = it.args[0]->text;
       if (cs != "ascii" && cs != "utf8" && cs != "sys")
         throw_error(it.args[0]->loc, "charset must be ascii, utf8 or sys, found '" + cs + "'");
+    } else if (w == "hf_gray_16") {  // POV-Ray's output as 16-bit grey heights: no effect on input
+      if (it.has_arg) eval_float(*it.args[0]);
     } else {
       not_allowed(it, "global_settings");
     }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/camera.h"
+#include "core/shapes/implicit/blob.h"
 #include "core/scene.h"
 #include "parser/ast.h"
 #include "parser/file_access.h"
@@ -195,6 +196,17 @@ class Evaluator {
   std::shared_ptr<ObjectDesc> eval_object(const Block& b);
   void eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& d);
   void eval_object_ref(const Block& b, ObjectDesc& d);
+  // parser/shapes/shape_keywords.cpp: a `function { }` argument, and the Object and Floats3
+  // keywords of a shape (false: not one of those).
+  Value eval_function_arg(const Expr& e, const std::string& shape, size_t index);
+  bool shape_keyword_value(const Item& it, const ShapeEntry& entry, ShapeValues& args);
+  // parser/shapes/eval_blob.cpp
+  void eval_blob(const Block& b, ObjectDesc& d);
+  BlobComponent eval_blob_component(const Block& b, std::shared_ptr<const Texture>* texture);
+  // parser/shapes/eval_height_field.cpp
+  void eval_height_field(const Block& b, ObjectDesc& d);
+  std::vector<double> height_field_image(const Block& b, int& columns, int& rows);
+  std::vector<double> height_field_function(const Block& b, int& columns, int& rows);
   void add_child(ObjectDesc& parent, std::shared_ptr<const ObjectDesc> child, const FileLoc& loc);
   void object_modifier(ObjectDesc& d, const Item& it, const std::string& owner);
   void apply_transform(ObjectDesc& d, const Transform& t);

@@ -48,6 +48,16 @@ const Entry kModifiers[] = {
     {"no_image", Arg::OptExpr},              {"no_reflection", Arg::OptExpr},
     {"double_illuminate", Arg::OptExpr},     {"no_radiosity", Arg::OptExpr}};
 
+// blob { threshold t  sphere { }  cylinder { }  component s, r, <c>  hierarchy [b]  sturm [b] }
+// (parser/shapes/eval_blob.cpp); its components take strength and the modifiers.
+const Entry kBlob[] = {{"threshold", Arg::Expr},           {"hierarchy", Arg::OptExpr},
+                       {"sturm", Arg::OptExpr},            {"component", Arg::Exprs3},
+                       {"sphere", Arg::Block, Ctx::BlobComponent}, {"cylinder", Arg::Block, Ctx::BlobComponent}};
+
+// height_field { [type] "file" [gamma g] | function W, H { F }  smooth  water_level w
+//                hierarchy [b] } (parser/shapes/eval_height_field.cpp)
+const Entry kHeightField[] = {{"smooth", Arg::None}, {"water_level", Arg::Expr}, {"hierarchy", Arg::OptExpr}};
+
 // Inside clipped_by / bounded_by, besides objects: the other one's objects.
 const Entry kClip[] = {{"clipped_by", Arg::None}, {"bounded_by", Arg::None}};
 
@@ -101,7 +111,8 @@ const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"assumed_gamma", Arg::Expr},
                           {"ambient_light", Arg::Expr},
                           {"noise_generator", Arg::Expr},
-                          {"charset", Arg::Word}};
+                          {"charset", Arg::Word},
+                          {"hf_gray_16", Arg::OptExpr}};
 
 const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"normal", Arg::Block, Ctx::Normal},
@@ -220,13 +231,22 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
         if (const KeywordArg* k = s->find_keyword(word)) {
           out.arg = k->type == KeywordType::Flag ? Arg::None
                     : k->type == KeywordType::Word ? Arg::Word
+                    : k->type == KeywordType::Object ? Arg::Block
+                    : k->type == KeywordType::Floats3 ? Arg::Exprs3
                                                     : Arg::Expr;
+          if (k->type == KeywordType::Object) out.sub = Ctx::Clip;
           return true;
         }
       return look(kTransforms, word, out) || look(kModifiers, word, out);
     case Ctx::Csg:
     case Ctx::ObjectRef:
       return look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::Blob:
+      return look(kBlob, word, out) || look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::BlobComponent:
+      return look(kTransforms, word, out) || look(kModifiers, word, out);
+    case Ctx::HeightField:
+      return look(kHeightField, word, out) || look(kTransforms, word, out) || look(kModifiers, word, out);
     case Ctx::Camera:
       if (const CameraType* t = find_camera_type(word)) {
         out = {t->takes_number ? Arg::Expr : Arg::None, Ctx::Top};
@@ -285,6 +305,8 @@ bool is_object_keyword(const std::string& w) {
 
 Ctx object_context(const std::string& w) {
   Rule r;
+  if (w == "blob") return Ctx::Blob;  // components in its body (kBlob)
+  if (w == "height_field") return Ctx::HeightField;
   if (find_shape(w)) return Ctx::Shape;
   return look(kObjects, w, r) ? r.sub : Ctx::Top;
 }
@@ -428,6 +450,7 @@ bool is_supported_keyword(const std::string& word) {
     add(kObjects), add(kTopBlocks), add(kTransforms), add(kModifiers), add(kCamera), add(kLight);
     add(kGlobals), add(kTexture), add(kPigment), add(kFinish), add(kReflection), add(kInterior);
     add(kIrid), add(kImage), add(kSkySphere), add(kFog), add(kRainbow), add(kTransformBody);
+    add(kBlob), w.insert("strength"), add(kHeightField);
     w.insert("gamma"), w.insert("premultiplied");
     for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);

@@ -14,7 +14,10 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Clip,     // clipped_by { objects | bounded_by }, bounded_by { objects | clipped_by }
                  Image,    // image_map, bump_map, image_pattern: [type] "file" [gamma g] mods
                  MacroExpr,  // a macro called inside an expression: its body yields a value
-                 Transform };  // transform { transforms, transform identifiers, inverse }
+                 Transform,  // transform { transforms, transform identifiers, inverse }
+                 Blob,           // blob { components threshold hierarchy sturm modifiers }
+                 BlobComponent,  // blob's sphere { c, r, [strength] s mods } and cylinder { }
+                 HeightField };  // height_field { [type] "file" | function W, H { } smooth ... }
 
 // How a keyword's argument is written.
 enum class Arg {
@@ -27,6 +30,7 @@ enum class Arg {
   ExprOrBlock,  // reflection 0.5 | reflection { ... }
   AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
   Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
+  Exprs3,       // evaluate a, b, c
   OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
   PaletteAmount,  // filter all a | filter index, a (image_map; has_arg: the index form)
   Pattern,      // a pattern of the registry (parser/texture/pattern_registry.h): its positional

@@ -186,8 +186,9 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
       }
       break;
     case Arg::Exprs4:
+    case Arg::Exprs3:
     case Arg::Exprs2:
-      for (int i = 0; i < (rule.arg == Arg::Exprs2 ? 2 : 4); ++i) {
+      for (int i = 0; i < (rule.arg == Arg::Exprs2 ? 2 : rule.arg == Arg::Exprs3 ? 3 : 4); ++i) {
         if (i > 0) accept_punct(",");
         it.args.push_back(expr());
       }
@@ -273,7 +274,8 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
     const ShapeEntry* entry = find_shape(bc.shape);
-    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector"};
+    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector",
+                                       "a function"};
     for (size_t i = 0; i < entry->positional.size(); ++i) {
       const PositionalArg& a = entry->positional[i];
       const bool optional = a.optional_keyword[0] != '\0';
@@ -299,6 +301,10 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
     accept_punct(",");
   } else if (bc.ctx == Ctx::Image) {
     image_file_args(b);
+  } else if (bc.ctx == Ctx::BlobComponent) {
+    blob_component_args(b);
+  } else if (bc.ctx == Ctx::HeightField) {
+    height_field_args(b);
   } else if (bc.ctx == Ctx::ObjectRef) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());

@@ -103,6 +103,8 @@ class Parser {
   std::unique_ptr<Block> block(const std::string& word, const FileLoc& loc, const BodyCtx& bc);
   void positional_args(const BodyCtx& bc, Block& b);
   void image_file_args(Block& b);
+  void blob_component_args(Block& b);  // parser/shapes/parse_blob.cpp
+  void height_field_args(Block& b);    // parser/shapes/parse_height_field.cpp
   // ---- patterns and maps (parse_patterns.cpp)
   void pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out);
   void pattern_positional(const BodyCtx& bc, const struct PatternEntry& entry, Item& it);

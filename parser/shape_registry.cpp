@@ -1,6 +1,7 @@
 #include "parser/shape_registry.h"
 
 #include "core/pss/point_set.h"
+#include "core/shapes/implicit/isosurface.h"
 #include "core/shapes/shapes.h"
 
 namespace pss {
@@ -25,6 +26,21 @@ const std::vector<ShapeEntry>& all_shapes() {
       {"quartic", {{A::Coefficients}}, {{"sturm", K::Flag}}, &make_quartic, true},
       {"poly", {{A::Float}, {A::Coefficients}}, {{"sturm", K::Flag}}, &make_poly, true},
       {"disc", {{A::Vector}, {A::Vector}, {A::Float}, {A::Float, "hole_radius"}}, {}, &make_disc},
+      {"isosurface",
+       {{A::Function}},
+       {{"contained_by", K::Object},
+        {"threshold", K::Float},
+        {"accuracy", K::Float},
+        {"max_gradient", K::Float},
+        {"evaluate", K::Floats3},
+        {"open", K::Flag},
+        {"max_trace", K::Float},
+        {"all_intersections", K::Flag}},
+       &make_isosurface,
+       true},
+      // Its components have a body of their own: parser/shapes/eval_blob.cpp builds it.
+      {"blob", {}, {}, nullptr, true},
+      {"height_field", {}, {}, nullptr, true},  // parser/shapes/eval_height_field.cpp
       {"point_set",
        {{A::String}},
        {{"feature_size", K::Float},

@@ -12,8 +12,10 @@
 namespace pss {
 
 // Coefficients: a `<...>` list of any length (poly, cubic, quartic).
-enum class ArgType { Float, Vector, String, Coefficients };
-enum class KeywordType { Flag, Float, Word };
+// Function: a `function { }` (isosurface, parametric).
+enum class ArgType { Float, Vector, String, Coefficients, Function };
+// Object: `contained_by { box { } }`, a body holding one object; Floats3: `evaluate a, b, c`.
+enum class KeywordType { Flag, Float, Word, Object, Floats3 };
 
 struct PositionalArg {
   ArgType type;

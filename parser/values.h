@@ -107,6 +107,10 @@ struct ShapeValues {
   std::map<std::string, double> numbers;  // keyword numbers (and named optional positionals)
   std::map<std::string, std::string> words;
   std::set<std::string> flags;
+  std::map<std::string, std::vector<double>> lists;  // Floats3 keywords
+  std::map<std::string, std::shared_ptr<const ObjectDesc>> objects;  // Object keywords
+  // A shape the evaluator made itself (blob: components with transforms and textures).
+  std::shared_ptr<const Shape> built;
 };
 
 struct ObjectDesc {
@@ -130,6 +134,9 @@ struct ObjectDesc {
   std::shared_ptr<const Texture> texture;    // null: none of its own
   std::shared_ptr<const Texture> interior_texture;  // inside surfaces; null: none of its own
   std::shared_ptr<const Interior> interior;  // null: none of its own
+  // Textures by crossing surface_id (a blob's component textures); null entries and ids past
+  // the end use `texture`. Moved with the object like `texture`.
+  std::vector<std::shared_ptr<const Texture>> surface_textures;
   bool no_shadow = false;
   bool hollow = false;
   bool inverse = false;

@@ -127,6 +127,10 @@ constexpr Gate kGates[] = {
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
     {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
+    // implicit shapes (90-99)
+    {"90_isosurface", 70, 19},    // the root at the far end of POV-Ray's last interval: rims
+    {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
+    {"92_height_field", 174, 1349},
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -273,3 +277,6 @@ TEST_CASE("render reference: 72_camera_cylinder4") { check_scene("72_camera_cyli
 TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_focal_blur"); }
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
+TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }
+TEST_CASE("render reference: 91_blob") { check_scene("91_blob"); }
+TEST_CASE("render reference: 92_height_field") { check_scene("92_height_field"); }
