@@ -130,7 +130,7 @@ constexpr Gate kGates[] = {
     // implicit shapes (90-99)
     {"90_isosurface", 70, 19},    // the root at the far end of POV-Ray's last interval: rims
     {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
-    {"92_height_field", 174, 1349},
+    {"92_height_field", 134, 1218},  // smooth: POV-Ray interpolates 16-bit normals after the whole transform
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
