@@ -22,7 +22,7 @@ struct HeightFieldParams {
 };
 
 // The most grid points accepted (an image is bounded by image_file.h already).
-inline constexpr long long kMaxHeightFieldPoints = 1LL << 26;
+inline constexpr long long kMaxHeightFieldPoints = 1LL << 24;  // ~0.4 GB with smooth normals
 
 // Throws ShapeError on a grid smaller than 2 x 2, a size mismatch or non-finite heights.
 std::unique_ptr<Shape> make_height_field(HeightFieldParams params);
