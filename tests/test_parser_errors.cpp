@@ -57,7 +57,7 @@ TEST_CASE("parser errors: unknown identifier, wrong type, unsupported keyword") 
         "sphere { 0, 1 finish { P } }\n"
         "                       ^");
   CHECK(error_of("blob { threshold 0.5 }") ==
-        "scene.pss:1:1: error: unsupported keyword 'blob'\n"
+        "scene.pss:1:1: error: blob: needs at least one component\n"
         "blob { threshold 0.5 }\n"
         "^");
   CHECK(error_of("sphere { 0, 1 pigment { material_map } }") ==
