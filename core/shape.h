@@ -58,6 +58,10 @@ class Shape {
 
   virtual const char* name() const = 0;
 
+  // Diagnostics learnt while rendering (an isosurface's max_gradient warning), each a whole
+  // message; the command prints them after the render.
+  virtual void render_notes(std::vector<std::string>& out) const { (void)out; }
+
   // uv_mapping: the surface coordinates of an object-space point of the surface (surface_id
   // as the crossing reported it), POV-Ray's UVCoord. False where the shape has none.
   virtual bool uv(const Vec3& p, int surface_id, double& u, double& v) const {
@@ -65,7 +69,7 @@ class Shape {
     return false;
   }
 
-  // Which of its object's per-surface textures (mesh triangles' own textures) a crossing with
+  // Which of its object's per-surface textures (mesh triangles', blob components') a crossing with
   // this surface_id shows; -1: the object's texture.
   virtual int texture_slot(int surface_id) const {
     (void)surface_id;

@@ -18,7 +18,10 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Mesh,       // mesh { ["file"] triangle { } smooth_triangle { } inside_vector modifiers }
                  Mesh2,      // mesh2 { vertex_vectors { } ... face_indices { } inside_vector modifiers }
                  MeshList,   // vertex_vectors { N, v1, ... } and the other mesh2 lists; texture_list
-                 Polygon };  // polygon { N, p1, ... modifiers }
+                 Polygon,    // polygon { N, p1, ... modifiers }
+                 Blob,           // blob { components threshold hierarchy sturm modifiers }
+                 BlobComponent,  // blob's sphere { c, r, [strength] s mods } and cylinder { }
+                 HeightField };  // height_field { [type] "file" | function W, H { } smooth ... }
 
 // How a keyword's argument is written.
 enum class Arg {
@@ -31,6 +34,7 @@ enum class Arg {
   ExprOrBlock,  // reflection 0.5 | reflection { ... }
   AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
   Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
+  Exprs3,       // evaluate a, b, c
   OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
   PaletteAmount,  // filter all a | filter index, a (image_map; has_arg: the index form)
   Pattern,      // a pattern of the registry (parser/texture/pattern_registry.h): its positional

@@ -198,8 +198,9 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
       }
       break;
     case Arg::Exprs4:
+    case Arg::Exprs3:
     case Arg::Exprs2:
-      for (int i = 0; i < (rule.arg == Arg::Exprs2 ? 2 : 4); ++i) {
+      for (int i = 0; i < (rule.arg == Arg::Exprs2 ? 2 : rule.arg == Arg::Exprs3 ? 3 : 4); ++i) {
         if (i > 0) accept_punct(",");
         it.args.push_back(expr());
       }
@@ -285,7 +286,8 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
     const ShapeEntry* entry = find_shape(bc.shape);
-    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector", "a value"};
+    static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector", "a value",
+                                       "a function"};
     leading_flags(*entry, b);
     for (size_t i = 0; i < entry->positional.size(); ++i) {
       const PositionalArg& a = entry->positional[i];
@@ -316,6 +318,10 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
   } else if (bc.ctx == Ctx::Mesh) {  // mesh { "file.ply" }; not mesh { MakeTriangles() }
     const bool macro = cur().kind == TokenKind::Word && !is_reserved(cur().text) && next_tok().is_punct("(");
     if (!macro && starts_expression(bc)) b.positional.push_back(expr());
+  } else if (bc.ctx == Ctx::BlobComponent) {
+    blob_component_args(b);
+  } else if (bc.ctx == Ctx::HeightField) {
+    height_field_args(b);
   } else if (bc.ctx == Ctx::ObjectRef) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());

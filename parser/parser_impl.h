@@ -107,6 +107,8 @@ class Parser {
   void image_file_args(Block& b);
   void leading_flags(const ShapeEntry& entry, Block& b);
   void value_list(const BodyCtx& bc, Block& b);
+  void blob_component_args(Block& b);  // parser/shapes/parse_blob.cpp
+  void height_field_args(Block& b);    // parser/shapes/parse_height_field.cpp
   // ---- patterns and maps (parse_patterns.cpp)
   void pattern_item(const BodyCtx& bc, Item it, std::vector<Item>& out);
   void pattern_positional(const BodyCtx& bc, const struct PatternEntry& entry, Item& it);

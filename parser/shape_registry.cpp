@@ -1,6 +1,7 @@
 #include "parser/shape_registry.h"
 
 #include "core/pss/point_set.h"
+#include "core/shapes/implicit/isosurface.h"
 #include "core/shapes/shapes.h"
 #include "core/shapes/mesh/mesh_shape.h"
 #include "core/shapes/sweep/sweep_shapes.h"
@@ -29,6 +30,21 @@ const std::vector<ShapeEntry>& all_shapes() {
       {"disc", {{A::Vector}, {A::Vector}, {A::Float}, {A::Float, "hole_radius"}}, {}, &make_disc},
       {"triangle", {{A::Vector}, {A::Vector}, {A::Vector}}, {}, &make_triangle, true},
       {"smooth_triangle", {{A::Vector}, {A::Vector}, {A::Vector}, {A::Vector}, {A::Vector}, {A::Vector}}, {}, &make_smooth_triangle, true},
+      {"isosurface",
+       {{A::Function}},
+       {{"contained_by", K::Object},
+        {"threshold", K::Float},
+        {"accuracy", K::Float},
+        {"max_gradient", K::Float},
+        {"evaluate", K::Floats3},
+        {"open", K::Flag},
+        {"max_trace", K::Float},
+        {"all_intersections", K::Flag}},
+       &make_isosurface,
+       true},
+      // Its components have a body of their own: parser/shapes/eval_blob.cpp builds it.
+      {"blob", {}, {}, nullptr, true},
+      {"height_field", {}, {}, nullptr, true},  // parser/shapes/eval_height_field.cpp
       {"point_set",
        {{A::String}},
        {{"feature_size", K::Float},

@@ -14,8 +14,10 @@ namespace pss {
 // Coefficients: a `<...>` list of any length (poly, cubic, quartic).
 // Values: the rest of the leading values, comma-separated numbers and vectors of any count
 // (prism's heights, point count and points), each its own positional value; the last entry.
-enum class ArgType { Float, Vector, String, Coefficients, Values };
-enum class KeywordType { Flag, Float, Word };
+// Function: a `function { }` (isosurface, parametric).
+enum class ArgType { Float, Vector, String, Coefficients, Values, Function };
+// Object: `contained_by { box { } }`, a body holding one object; Floats3: `evaluate a, b, c`.
+enum class KeywordType { Flag, Float, Word, Object, Floats3 };
 
 struct PositionalArg {
   ArgType type;

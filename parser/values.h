@@ -108,7 +108,10 @@ struct ShapeValues {
   std::map<std::string, double> numbers;  // keyword numbers (and named optional positionals)
   std::map<std::string, std::string> words;
   std::set<std::string> flags;
-  // A shape the evaluator already made (mesh, mesh2, polygon: their data is not positional).
+  std::map<std::string, std::vector<double>> lists;  // Floats3 keywords
+  std::map<std::string, std::shared_ptr<const ObjectDesc>> objects;  // Object keywords
+  // A shape the evaluator made itself (mesh, mesh2, polygon, blob,
+  // height_field: their data is not positional).
   std::shared_ptr<const Shape> built;
 };
 
@@ -133,8 +136,8 @@ struct ObjectDesc {
   std::shared_ptr<const Texture> texture;    // null: none of its own
   std::shared_ptr<const Texture> interior_texture;  // inside surfaces; null: none of its own
   std::shared_ptr<const Interior> interior;  // null: none of its own
-  // Per-surface textures (a mesh's triangles' own), indexed by Shape::texture_slot; kept in
-  // the frame after xf like `texture`.
+  // Per-surface textures (a mesh's triangles' own, a blob's components'), indexed by
+  // Shape::texture_slot; kept in the frame after xf like `texture`. Null entries: none.
   std::vector<std::shared_ptr<const Texture>> surface_textures;
   bool no_shadow = false;
   bool hollow = false;

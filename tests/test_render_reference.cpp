@@ -135,6 +135,10 @@ constexpr Gate kGates[] = {
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
     // sweeps, revolutions, text (80-89)
     {"80_sweeps", 1, 3},
+    // implicit shapes (90-99)
+    {"90_isosurface", 70, 19},    // the root at the far end of POV-Ray's last interval: rims
+    {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
+    {"92_height_field", 134, 1218},  // smooth: POV-Ray interpolates 16-bit normals after the whole transform
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -333,3 +337,6 @@ TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_foc
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
+TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }
+TEST_CASE("render reference: 91_blob") { check_scene("91_blob"); }
+TEST_CASE("render reference: 92_height_field") { check_scene("92_height_field"); }
