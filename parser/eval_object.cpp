@@ -226,6 +226,7 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
         break;
       case ArgType::Values:
         args->positional.push_back(eval_shape_value(e));
+        break;
       case ArgType::Function:
         args->positional.push_back(eval_function_arg(e, b.word, i));
         break;
