@@ -7,29 +7,12 @@
 #include <tiny_gltf.h>  // Debian's compiled libtinygltf: no TINYGLTF_IMPLEMENTATION here
 
 #include "core/pointcloud/gltf_input.h"
+#include "core/pointcloud/gltf_node.h"
 #include "core/pointcloud/loaders.h"
 
 namespace pss::detail {
 
 namespace {
-
-Mat4 local_transform(const tinygltf::Node& node) {
-  Mat4 m = Mat4::Identity();
-  if (node.matrix.size() == 16) {
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m(r, c) = node.matrix[std::size_t(c * 4 + r)];  // column-major
-    return m;
-  }
-  Mat3 linear = Mat3::Identity();
-  if (node.rotation.size() == 4)  // glTF stores x, y, z, w; Eigen's constructor takes w first
-    linear = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2])
-                 .normalized()
-                 .toRotationMatrix();
-  if (node.scale.size() == 3) linear = linear * Vec3(node.scale[0], node.scale[1], node.scale[2]).asDiagonal();
-  m.topLeftCorner<3, 3>() = linear;
-  if (node.translation.size() == 3) m.topRightCorner<3, 1>() = Vec3(node.translation[0], node.translation[1], node.translation[2]);
-  return m;
-}
 
 // Reads a float VEC3 accessor, checking every offset against the buffer.
 std::vector<Vec3> read_vec3(const tinygltf::Model& model, int index, const std::string& path, const char* what) {
@@ -113,7 +96,7 @@ struct Collector {
       throw PointCloudError(path + ": more than " + std::to_string(kMaxNodeVisits) +
                             " node instances (instanced too often?)");
     const tinygltf::Node& node = model.nodes[std::size_t(index)];
-    const Mat4 world = parent * local_transform(node);
+    const Mat4 world = parent * gltf_node_matrix(node);
     if (node.mesh >= 0) {
       if (std::size_t(node.mesh) >= model.meshes.size()) throw PointCloudError(path + ": mesh index out of range");
       add_mesh(model.meshes[std::size_t(node.mesh)], world);

@@ -8,6 +8,7 @@
 #include <tiny_gltf.h>  // Debian's compiled libtinygltf: no TINYGLTF_IMPLEMENTATION here
 
 #include "core/pointcloud/gltf_input.h"
+#include "core/pointcloud/gltf_node.h"
 #include "core/pointcloud/point_cloud.h"
 #include "core/shape_args.h"
 #include "core/shapes/mesh/mesh_file.h"
@@ -15,22 +16,6 @@
 namespace pss::detail {
 
 namespace {
-
-Mat4 node_matrix(const tinygltf::Node& node) {
-  Mat4 m = Mat4::Identity();
-  if (node.matrix.size() == 16) {
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m(r, c) = node.matrix[std::size_t(c * 4 + r)];
-    return m;
-  }
-  Mat3 linear = Mat3::Identity();
-  if (node.rotation.size() == 4)
-    linear = Eigen::Quaterniond(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]).normalized().toRotationMatrix();
-  if (node.scale.size() == 3) linear = linear * Vec3(node.scale[0], node.scale[1], node.scale[2]).asDiagonal();
-  m.topLeftCorner<3, 3>() = linear;
-  if (node.translation.size() == 3) m.topRightCorner<3, 1>() = Vec3(node.translation[0], node.translation[1], node.translation[2]);
-  return m;
-}
 
 struct GltfMeshReader {
   const tinygltf::Model& model;
@@ -129,7 +114,7 @@ void GltfMeshReader::visit(int index, const Mat4& parent, int depth) {
   if (depth > 64) fail("node hierarchy deeper than 64 (a cycle?)");
   if (++visits > 1'000'000) fail("more than 1000000 node instances (instanced too often?)");
   const tinygltf::Node& node = model.nodes[std::size_t(index)];
-  const Mat4 world = parent * node_matrix(node);
+  const Mat4 world = parent * gltf_node_matrix(node);
   if (node.mesh >= 0) {
     if (std::size_t(node.mesh) >= model.meshes.size()) fail("mesh index out of range");
     for (const tinygltf::Primitive& prim : model.meshes[std::size_t(node.mesh)].primitives) add_primitive(prim, world);
