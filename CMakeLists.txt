@@ -73,6 +73,11 @@ function(pssray_precompile target)
 endfunction()
 
 # ---------------------------------------------------------------- libraries
+# PSSRAY_UNITY compiles each library's sources in batches of 8 per translation unit, which
+# saves the headers' parse (most of a file's compile time) 7 times in 8. .ci/run uses it for the
+# sanitizer build. It needs file-local names (anonymous namespaces) to differ within a library:
+# shared helpers go in a header (e.g. core/math.h's fract and kPovrayEpsilon).
+option(PSSRAY_UNITY "Unity-build the libraries (batches of 8 sources)" OFF)
 # One library per folder; a new source file in a folder needs no CMake change.
 function(pssray_library name glob)
   file(GLOB sources CONFIGURE_DEPENDS ${glob})
@@ -83,6 +88,9 @@ function(pssray_library name glob)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${PSSRAY_WARNINGS})
   pssray_precompile(${name})
+  if(PSSRAY_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
 
 # core holds the texture system (core/texture/, patterns in core/texture/patterns/): the

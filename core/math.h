@@ -18,6 +18,11 @@ using RGB = Eigen::Array3d;
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 inline constexpr double kPi = 3.14159265358979323846;
+// POV-Ray's EPSILON: the tolerance its documented comparisons (fade, fog, rainbow) use.
+inline constexpr double kPovrayEpsilon = 1e-10;
+
+// The fractional part, in [0, 1) for any finite v (patterns that repeat every unit).
+inline double fract(double v) { return v - std::floor(v); }
 
 // Axis-aligned bounding box; an empty box has lo > hi, an unbounded one infinite extents.
 struct AABB {

@@ -7,10 +7,6 @@
 
 namespace pss {
 
-namespace {
-constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
-}
-
 double metallic_fresnel(double cos_angle) {
   const double x = std::abs(std::acos(std::clamp(cos_angle, -1.0, 1.0))) / (0.5 * kPi);
   return std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
@@ -41,8 +37,8 @@ RGB reflectivity(const Finish& f, double cos_i, double ior_ratio, const RGB& pig
     r = fresnel(cos_i, ior_ratio) * (max - min) + min;
   } else {
     const double frac = f.reflection_falloff != 1.0 ? std::pow(1.0 - cos_i, f.reflection_falloff) : 1.0 - cos_i;
-    if (std::abs(frac) < kEpsilon) r = min;
-    else if (std::abs(frac - 1.0) < kEpsilon) r = max;
+    if (std::abs(frac) < kPovrayEpsilon) r = min;
+    else if (std::abs(frac - 1.0) < kPovrayEpsilon) r = max;
     else r = frac * (max - min) + min;
   }
   if (f.reflection_metallic != 0) {
@@ -59,7 +55,7 @@ double reflection_weight(const Finish& f, const RGB& reflectivity) {
 }
 
 RGB interior_fade(const Interior& in, double distance) {
-  if (!(in.fade_power > 0) || std::abs(in.fade_distance) <= kEpsilon) return RGB::Ones();
+  if (!(in.fade_power > 0) || std::abs(in.fade_distance) <= kPovrayEpsilon) return RGB::Ones();
   const double depth = distance / in.fade_distance;
   if (in.fade_power >= 1000)  // POV-Ray's exponential (physically based) fading
     return (-(RGB::Ones() - in.fade_color) * depth).exp();

@@ -10,15 +10,13 @@ namespace pss {
 
 namespace {
 
-constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
-
 // The mean density of ground fog between heights start and end (in units of alt above
 // offset): 1 below 0, 1 / (1 + h^2) above, integrated along the ray.
 double ground_density(double start, double end) {
   if (start <= 0.0) return end <= 0.0 ? 1.0 : (std::atan(end) - start) / (end - start);
   if (end <= 0.0) return (std::atan(start) - end) / (start - end);
   const double delta = start - end;
-  if (std::abs(delta) > kEpsilon) return (std::atan(start) - std::atan(end)) / delta;
+  if (std::abs(delta) > kPovrayEpsilon) return (std::atan(start) - std::atan(end)) / delta;
   return 1.0 / (start * start + 1.0);
 }
 
@@ -49,7 +47,7 @@ void fog_sums(const std::vector<Fog>& fogs, const Ray& ray, double length, RGB& 
   pass = RGB::Ones();
   own = RGB::Zero();
   for (const Fog& fog : fogs) {
-    if (std::abs(fog.distance) <= kEpsilon) continue;
+    if (std::abs(fog.distance) <= kPovrayEpsilon) continue;
     const double att = std::max(fog.attenuation(ray, length), fog.color.transmit);
     const double f = fog.color.filter;
     pass *= att * ((1.0 - f) + f * fog.color.rgb);

@@ -9,8 +9,6 @@ namespace pss {
 
 namespace {
 
-constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
-
 // POV-Ray jitters with a random number; a hash of the ray direction keeps images the same for
 // any thread count. In [-1, 1).
 double direction_noise(const Vec3& d) {
@@ -49,7 +47,7 @@ RGB apply_rainbows(const std::vector<Rainbow>& rainbows, const Ray& ray, double 
     if (dot < 0) continue;
     double index = (std::acos(std::min(dot, 1.0)) - r.angle) / r.width;
     if (r.jitter > 0) index += direction_noise(d) * r.jitter;
-    if (index < 0 || index > 1 - kEpsilon) continue;
+    if (index < 0 || index > 1 - kPovrayEpsilon) continue;
     Color c = color_at(r.colors, index);
     double fade = 0;
     const double falloff_width = r.arc_half - r.falloff_half;

@@ -7,8 +7,6 @@
 namespace pss {
 namespace {
 
-double frac(double v) { return v - std::floor(v); }
-
 class Gradient final : public PatternFunction {
  public:
   explicit Gradient(const Vec3& axis) : axis_(axis) {}
@@ -16,7 +14,7 @@ class Gradient final : public PatternFunction {
   // `frequency 0.5` the stripes at x in [-1,0) read 0.5..1 (measured), not 0..0.5.
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     const double d = p.dot(axis_);
-    return d >= 0 ? frac(d) : d;
+    return d >= 0 ? fract(d) : d;
   }
 
  private:
@@ -24,10 +22,10 @@ class Gradient final : public PatternFunction {
 };
 
 // One formula of the point; a plain function keeps each pattern to one line.
-class Formula final : public PatternFunction {
+class GeometricFormula final : public PatternFunction {
  public:
   using Fn = double (*)(const Vec3&);
-  explicit Formula(Fn fn) : fn_(fn) {}
+  explicit GeometricFormula(Fn fn) : fn_(fn) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     return fn_(p);
   }
@@ -36,7 +34,7 @@ class Formula final : public PatternFunction {
   Fn fn_;
 };
 
-double onion(const Vec3& p) { return frac(p.norm()); }
+double onion(const Vec3& p) { return fract(p.norm()); }
 double spherical(const Vec3& p) { return 1 - std::min(1.0, p.norm()); }
 double cylindrical(const Vec3& p) { return 1 - std::min(1.0, std::hypot(p.x(), p.z())); }
 double planar(const Vec3& p) { return 1 - std::min(1.0, std::fabs(p.y())); }
@@ -48,7 +46,7 @@ double leopard(const Vec3& p) {
 // 0 at +x, 0.25 at -z, 0.5 at -x, 0.75 at +z (r3_4 "Radial Pattern").
 double radial(const Vec3& p) {
   if (p.x() == 0 && p.z() == 0) return 0.25;
-  return frac(std::atan2(-p.z(), p.x()) / (2 * kPi));
+  return fract(std::atan2(-p.z(), p.x()) / (2 * kPi));
 }
 
 }  // namespace
@@ -58,16 +56,16 @@ std::shared_ptr<const PatternFunction> make_gradient(const PatternArgs& a) {
   if (v.norm() == 0) throw PatternError("gradient needs a non-zero orientation vector");
   return std::make_shared<Gradient>(v.normalized());
 }
-std::shared_ptr<const PatternFunction> make_onion(const PatternArgs&) { return std::make_shared<Formula>(&onion); }
+std::shared_ptr<const PatternFunction> make_onion(const PatternArgs&) { return std::make_shared<GeometricFormula>(&onion); }
 std::shared_ptr<const PatternFunction> make_spherical(const PatternArgs&) {
-  return std::make_shared<Formula>(&spherical);
+  return std::make_shared<GeometricFormula>(&spherical);
 }
 std::shared_ptr<const PatternFunction> make_cylindrical(const PatternArgs&) {
-  return std::make_shared<Formula>(&cylindrical);
+  return std::make_shared<GeometricFormula>(&cylindrical);
 }
-std::shared_ptr<const PatternFunction> make_planar(const PatternArgs&) { return std::make_shared<Formula>(&planar); }
-std::shared_ptr<const PatternFunction> make_boxed(const PatternArgs&) { return std::make_shared<Formula>(&boxed); }
-std::shared_ptr<const PatternFunction> make_leopard(const PatternArgs&) { return std::make_shared<Formula>(&leopard); }
-std::shared_ptr<const PatternFunction> make_radial(const PatternArgs&) { return std::make_shared<Formula>(&radial); }
+std::shared_ptr<const PatternFunction> make_planar(const PatternArgs&) { return std::make_shared<GeometricFormula>(&planar); }
+std::shared_ptr<const PatternFunction> make_boxed(const PatternArgs&) { return std::make_shared<GeometricFormula>(&boxed); }
+std::shared_ptr<const PatternFunction> make_leopard(const PatternArgs&) { return std::make_shared<GeometricFormula>(&leopard); }
+std::shared_ptr<const PatternFunction> make_radial(const PatternArgs&) { return std::make_shared<GeometricFormula>(&radial); }
 
 }  // namespace pss

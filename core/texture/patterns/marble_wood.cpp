@@ -10,8 +10,6 @@
 namespace pss {
 namespace {
 
-double frac(double v) { return v - std::floor(v); }
-
 // The classic turbulence as a scalar offset of the band: turbulence() is centred (its mean
 // over octaves removed) and scaled by the amount's x component.
 double band_turbulence(const Vec3& p, const PatternModifiers& m) {
@@ -25,7 +23,7 @@ double band_turbulence(const Vec3& p, const PatternModifiers& m) {
 class Marble final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    return frac(p.x() + band_turbulence(p, m));
+    return fract(p.x() + band_turbulence(p, m));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
@@ -35,7 +33,7 @@ class Wood final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
     const Vec3 q = noise::turbulate(p, m.turbulence, m.noise_generator);
-    return frac(std::hypot(q.x(), q.y()));
+    return fract(std::hypot(q.x(), q.y()));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
@@ -53,8 +51,8 @@ class Spiral final : public PatternFunction {
     const double phi = r == 0 ? 0 : p.x() < 0 ? 1.5 * kPi - std::asin(p.y() / r) : 0.5 * kPi + std::asin(p.y() / r);
     const double turn = arms_ * phi / (2 * kPi);
     const double t = band_turbulence(p, m);
-    if (!crossed_) return frac(p.z() + r + turn + t);
-    return frac(p.z() + r - turn + t);
+    if (!crossed_) return fract(p.z() + r + turn + t);
+    return fract(p.z() + r - turn + t);
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
