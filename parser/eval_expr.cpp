@@ -326,6 +326,7 @@ Value Evaluator::eval_call(const Expr& e) {
   if (const Value* m = lookup(n)) {
     if (m->kind == ValueKind::Macro) return macro_value(e, *m->macro);
     if (m->kind == ValueKind::Function) return FunctionCompiler::call(*this, *m, e);
+    if (m->kind == ValueKind::Spline) return spline_call(e, *m->spline);
     throw_error(e.loc, "'" + n + "' is " + kind_name(m->kind) + ", not a macro");
   }
   throw_error(e.loc, "unknown function or macro '" + n + "'");

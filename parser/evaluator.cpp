@@ -447,6 +447,10 @@ Value Evaluator::eval_declared_block(const Block& b) {
       v.kind = ValueKind::Transform;
       v.transform = std::make_shared<const Transform>(eval_transform_block(b));
       break;
+    case Ctx::Spline:
+      v.kind = ValueKind::Spline;
+      v.spline = eval_spline(b);
+      break;
     default:  // the parser lets only objects through otherwise
       v.kind = ValueKind::Object;
       v.object = eval_object(b);

@@ -206,6 +206,9 @@ class Evaluator {
   Value eval_builtin(const Expr& e, bool& found);
   Value eval_color_expr(const Expr& e);
   Value eval_declared_block(const Block& b);
+  // spline { } and calls S(t [, type]) (language/eval_spline.cpp)
+  std::shared_ptr<const Spline> eval_spline(const Block& b);
+  Value spline_call(const Expr& e, const Spline& s);
 
   // ---- objects (eval_object.cpp)
   std::shared_ptr<ObjectDesc> eval_object(const Block& b);

@@ -79,7 +79,11 @@ const Entry kDeclarable[] = {
     {"color_map", Arg::Block, Ctx::Map},    {"colour_map", Arg::Block, Ctx::Map},
     {"pigment_map", Arg::Block, Ctx::Map},  {"normal_map", Arg::Block, Ctx::Map},
     {"slope_map", Arg::Block, Ctx::Map},    {"texture_map", Arg::Block, Ctx::Map},
-    {"transform", Arg::Block, Ctx::Transform}};
+    {"transform", Arg::Block, Ctx::Transform}, {"spline", Arg::Block, Ctx::Spline}};
+
+// spline { [Name] [type] t1, <v1> ... }: its type keywords (the points are expressions).
+const Entry kSpline[] = {{"linear_spline", Arg::None}, {"quadratic_spline", Arg::None},
+                         {"cubic_spline", Arg::None},  {"natural_spline", Arg::None}};
 
 // The projections (perspective, fisheye, cylinder N, ...) come from the camera registry
 // (core/cameras/registry.cpp).
@@ -307,6 +311,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kClip, word, out);
     case Ctx::Transform:
       return look(kTransforms, word, out) || look(kTransformBody, word, out);
+    case Ctx::Spline:
+      return look(kSpline, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:
@@ -347,6 +353,11 @@ bool appearance_block_context(const std::string& w, Ctx& out) {
   if (!look(kDeclarable, w, r)) return false;
   out = r.sub;
   return true;
+}
+
+bool is_spline_type(const std::string& w) {
+  Rule r;
+  return look(kSpline, w, r);
 }
 
 bool is_transform_keyword(const std::string& w) {

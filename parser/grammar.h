@@ -21,7 +21,8 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals,
                  Polygon,    // polygon { N, p1, ... modifiers }
                  Blob,           // blob { components threshold hierarchy sturm modifiers }
                  BlobComponent,  // blob's sphere { c, r, [strength] s mods } and cylinder { }
-                 HeightField };  // height_field { [type] "file" | function W, H { } smooth ... }
+                 HeightField,  // height_field { [type] "file" | function W, H { } smooth ... }
+                 Spline };     // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
 
 // How a keyword's argument is written.
 enum class Arg {
@@ -64,6 +65,7 @@ bool appearance_block_context(const std::string& word, Ctx& out);
 // Bodies that may hold a pattern (pigment, normal, texture).
 bool holds_pattern(Ctx c);
 bool is_transform_keyword(const std::string& word);  // translate rotate scale matrix
+bool is_spline_type(const std::string& word);  // linear_spline quadratic_spline cubic_spline natural_spline
 
 // Any POV-Ray 3.7 reserved word (supported or not) or word of our grammar's tables, so an
 // unsupported feature is reported as such instead of as an unknown identifier.

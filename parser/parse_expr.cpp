@@ -179,7 +179,9 @@ ExprPtr Parser::primary() {
         advance();
         return call(name);
       }
-      if (is_reserved(t.text) && !is_expression_keyword(t.text)) {
+      // S(t, cubic_spline): a spline's type as a call's last argument (language/eval_spline.cpp).
+      const bool spline_type = is_spline_type(t.text) && next_tok().is_punct(")");
+      if (is_reserved(t.text) && !is_expression_keyword(t.text) && !spline_type) {
         if (!is_supported_keyword(t.text)) throw_error(t.loc, "unsupported keyword '" + t.text + "'");
         break;
       }
@@ -194,7 +196,7 @@ ExprPtr Parser::primary() {
   fail_expected("an expression");
 }
 
-// vector -> '<' expr { [','] expr } '>'
+// vector -> '<' expr { [','] expr } [','] '>'
 ExprPtr Parser::vector_literal() {
   auto e = std::make_unique<Expr>();
   e->kind = ExprKind::Vector;
@@ -204,7 +206,8 @@ ExprPtr Parser::vector_literal() {
   in_vector_ = true;
   e->args.push_back(expr());
   // POV-Ray's commas between components are optional (woods.inc: `translate < -1 0 0 >`).
-  while (accept_punct(",") || starts_vector_component()) e->args.push_back(expr());
+  // A comma before the '>' is taken too, as POV-Ray reads it (float4.pov: `rgb<0.2,0.1,0.5,>`).
+  while ((accept_punct(",") && !cur().is_punct(">")) || starts_vector_component()) e->args.push_back(expr());
   in_vector_ = saved;
   expect_close(">", "<", e->loc);
   return e;

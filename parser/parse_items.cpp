@@ -1,6 +1,7 @@
 // Bodies and directives. Every body is a list of items; directives are items too, so they may
 // appear at top level and inside any body.
 #include "core/texture/image_file.h"
+#include "parser/language/open_branches.h"
 #include "parser/parser.h"
 #include "parser/parser_impl.h"
 #include "parser/texture/pattern_registry.h"
@@ -43,6 +44,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::Transform:
     case Ctx::MeshList:
     case Ctx::Polygon:
+    case Ctx::Spline:
       return true;
     default:
       return false;
@@ -56,7 +58,11 @@ bool is_top_block(const std::string& w) {
 
 }  // namespace
 
-std::vector<Item> parse_file(const std::vector<Token>& tokens) { return Parser(tokens).file(); }
+std::vector<Item> parse_file(const std::vector<Token>& tokens) {
+  std::vector<Token> spliced;  // #if branches that open a block the rest closes (language/open_branches.h)
+  if (splice_open_branches(tokens, spliced)) return Parser(spliced).file();
+  return Parser(tokens).file();
+}
 
 std::vector<Item> parse_macro_body(const std::vector<Token>& tokens, Ctx ctx, const std::string& shape,
                                    const std::string& macro_name) {
@@ -98,11 +104,12 @@ void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
     const bool saved;
     ~EntryFlag() { flag = saved; }
   } entry_flag{in_map_entry_, in_map_entry_};
-  if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) in_map_entry_ = true;
+  if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline) in_map_entry_ = true;
   while (!ends_item_list(cur())) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
     else item(bc, out);
-    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) accept_punct(",");  // vertex_vectors { 3, <..>, <..> }
+    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline)
+      accept_punct(",");  // vertex_vectors { 3, <..>, <..> }, spline { 0, <..>, 1, <..> }
   }
 }
 

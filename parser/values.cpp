@@ -28,6 +28,7 @@ const char* kind_name(ValueKind k) {
     case ValueKind::Array: return "an array";
     case ValueKind::Transform: return "a transform";
     case ValueKind::File: return "a file handle";
+    case ValueKind::Spline: return "a spline";
   }
   return "a value";
 }

@@ -29,7 +29,8 @@ struct ArrayValue;  // parser/language/array_value.h
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
                        Normal, Material, ColorMap, PigmentMap, NormalMap, SlopeMap, TextureMap,
                        Function, Camera, SkySphere, Fog, Array, Transform,
-                       File };  // File: an #fopen handle, v[0] its number (parser/language/scene_files.h)
+                       File,    // File: an #fopen handle, v[0] its number (parser/language/scene_files.h)
+                       Spline };  // spline { } (parser/language/eval_spline.cpp)
 
 // material { texture interior }: what it gives an object.
 struct MaterialDesc {
@@ -73,6 +74,7 @@ struct Value {
   // (an assignment copies a shared array, as POV-Ray copies arrays on #declare).
   std::shared_ptr<ArrayValue> array;
   std::shared_ptr<const Transform> transform;  // Transform
+  std::shared_ptr<const Spline> spline;        // Spline
 
   static Value of(ValueKind k) {
     Value v;

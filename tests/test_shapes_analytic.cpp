@@ -276,13 +276,27 @@ TEST_CASE("factories read ShapeArgs by position") {
   CHECK(make_plane(p)->inside({0, 1.9, 0}));
 }
 
+TEST_CASE("box: a flat box (zero size along an axis) is hit once, in and out, from either side") {
+  auto b = make_box(Vec3(-1, -1, 0), Vec3(1, 1, 0));  // POV-Ray draws it (Orthographic_scene.pov)
+  for (double dir : {1.0, -1.0}) {
+    Hits h = run(*b, ray({0.5, 0.5, -2 * dir}, {0, 0, dir}));
+    CHECK(!h.inside);
+    REQUIRE(h.x.size() == 2);
+    CHECK(h.x[0].t == doctest::Approx(2));
+    CHECK(h.x[1].t == doctest::Approx(2));
+    CHECK(h.x[0].entering);
+    CHECK(!h.x[1].entering);
+    CHECK(near(unit(h.x[0]), {0, 0, -dir}));
+  }
+  CHECK(run(*b, ray({1.5, 0.5, -2}, {0, 0, 1})).x.empty());  // beside it
+  CHECK(run(*b, ray({-5, 0.5, 0}, {1, 0, 0})).x.empty());    // in its plane
+  CHECK(!b->inside({0, 0, 0}));
+}
+
 TEST_CASE("degenerate input throws ShapeError with a clear message") {
   CHECK_THROWS_WITH_AS(make_sphere(Vec3(0, 0, 0), -1), "sphere: radius must be positive, got -1",
                        ShapeError);
   CHECK_THROWS_WITH_AS(make_sphere(Vec3(0, 0, 0), 0), "sphere: radius must be positive, got 0",
-                       ShapeError);
-  CHECK_THROWS_WITH_AS(make_box(Vec3(0, 0, 0), Vec3(1, 0, 1)),
-                       "box: corners <0, 0, 0> and <1, 0, 1> span zero size along at least one axis",
                        ShapeError);
   CHECK_THROWS_WITH_AS(make_plane(Vec3(0, 0, 0), 1), "plane: normal must not be zero", ShapeError);
   CHECK_THROWS_WITH_AS(make_quadric(Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0), 1),

@@ -166,6 +166,10 @@ void FunctionBuilder::inline_call(const Function& f) {
         in.a = static_cast<int32_t>(fn_->pigments_.size());
         fn_->pigments_.push_back(f.pigments_[static_cast<size_t>(f.code_[k].a)]);
         break;
+      case Op::Vector:
+        in.a = static_cast<int32_t>(fn_->vectors_.size());
+        fn_->vectors_.push_back(f.vectors_[static_cast<size_t>(f.code_[k].a)]);
+        break;
       default: break;
     }
     fn_->code_.push_back(in);
@@ -215,6 +219,18 @@ void FunctionBuilder::pigment(std::shared_ptr<const Pigment> p, int component) {
   in.b = static_cast<int16_t>(component);
   fn_->pigments_.push_back(std::move(p));
   emit(in, 3, 1);
+}
+
+void FunctionBuilder::vector(std::shared_ptr<const Function> f, int component) {
+  const int n = f->param_count();
+  double args[3];
+  if (constant_inputs(n, args)) return replace_inputs(n, f->eval_vector(args)[static_cast<size_t>(component)]);
+  Instr in;
+  in.op = Op::Vector;
+  in.a = static_cast<int32_t>(fn_->vectors_.size());
+  in.b = static_cast<int16_t>(component);
+  fn_->vectors_.push_back(std::move(f));
+  emit(in, n, 1);
 }
 
 std::shared_ptr<const Function> FunctionBuilder::internal_function(int index, int noise_generator,

@@ -32,6 +32,8 @@ class FunctionBuilder {
   void internal(int index, int noise_generator);
   void pattern(const Pattern& p);
   void pigment(std::shared_ptr<const Pigment> p, int component);
+  // Pops a Spline or Transform function's parameters, pushes its value's component.
+  void vector(std::shared_ptr<const Function> f, int component);
 
   // Whether the last instruction pushed a constant that folding may still use; its value.
   bool last_is_constant(double* value = nullptr) const;

@@ -83,6 +83,7 @@ struct NestingGuard {
 
 double Function::eval(const double* args, ThreadContext& ctx) const {
   if (kind_ == Kind::Pigment) return color_component(eval_color(args, ctx), 5);
+  if (is_vector()) return eval_vector(args)[0];
   FunctionStack& stack = ctx.scratch.get<FunctionStack>();
   const NestingGuard guard(stack);
   if (!guard.ok) return 0;
@@ -112,6 +113,37 @@ std::shared_ptr<const Function> Function::of_pigment(std::shared_ptr<const Pigme
   f->params_ = 3;
   f->pigment_ = std::move(p);
   return f;
+}
+
+std::shared_ptr<const Function> Function::of_spline(std::shared_ptr<const Spline> s) {
+  auto f = std::make_shared<Function>();
+  f->kind_ = Kind::Spline;
+  f->params_ = 1;
+  f->spline_ = std::move(s);
+  return f;
+}
+
+std::shared_ptr<const Function> Function::of_transform(const Transform& t) {
+  auto f = std::make_shared<Function>();
+  f->kind_ = Kind::Transform;
+  f->params_ = 3;
+  f->transform_ = t;
+  return f;
+}
+
+int Function::vector_size() const {
+  if (kind_ == Kind::Spline) return spline_->components();
+  return kind_ == Kind::Transform ? 3 : 1;
+}
+
+Spline::Vector Function::eval_vector(const double* args) const {
+  if (kind_ == Kind::Spline) return spline_->eval(args[0]);
+  Spline::Vector out{};
+  if (kind_ == Kind::Transform) {
+    const Vec3 p = transform_.point(Vec3(args[0], args[1], args[2]));
+    out[0] = p.x(), out[1] = p.y(), out[2] = p.z();
+  }
+  return out;
 }
 
 // The interpreter. Frames and operands are addressed from stack.data, re-read after every
@@ -175,6 +207,13 @@ double Function::run(size_t frame_index, FunctionStack& stack, ThreadContext& ct
           at.p = Vec3(xyz[0], xyz[1], xyz[2]);
           return color_component(p.eval(at, ctx), which);
         });
+        break;
+      }
+      case Op::Vector: {
+        const Function& f = *vectors_[static_cast<size_t>(pc->a)];
+        sp -= f.params_;
+        *sp = f.eval_vector(sp)[static_cast<size_t>(pc->b)];
+        ++sp;
         break;
       }
       case Op::Return: return sp[-1];

@@ -13,8 +13,10 @@
 
 #include "core/color.h"
 #include "core/function/ops.h"
+#include "core/function/spline.h"
 #include "core/texture/pattern.h"
 #include "core/thread_context.h"
+#include "core/transform.h"
 
 namespace pss {
 
@@ -36,6 +38,8 @@ class Function {
   enum class Kind {
     Float,    // a program
     Pigment,  // function { pigment { } }: a colour of x, y, z
+    Spline,     // function { spline { } }: the spline's vector at t
+    Transform,  // function { transform { } }: the point <x, y, z> transformed
   };
 
   // POV-Ray's limits (r3_3 "Declaring User-Defined Float Functions").
@@ -55,6 +59,13 @@ class Function {
   const std::shared_ptr<const Pigment>& pigment() const { return pigment_; }
 
   static std::shared_ptr<const Function> of_pigment(std::shared_ptr<const Pigment> p);
+  static std::shared_ptr<const Function> of_spline(std::shared_ptr<const Spline> s);
+  static std::shared_ptr<const Function> of_transform(const Transform& t);
+  // A Spline or Transform function: how many components its vector has, and its value for
+  // param_count() arguments (the components past vector_size() are 0).
+  bool is_vector() const { return kind_ == Kind::Spline || kind_ == Kind::Transform; }
+  int vector_size() const;
+  Spline::Vector eval_vector(const double* args) const;
 
   // functions.inc's `function { internal(N) }`: N, or -1 for any other function.
   int internal_index() const { return internal_; }
@@ -77,6 +88,9 @@ class Function {
   std::vector<Pattern> patterns_;
   std::vector<std::shared_ptr<const Pigment>> pigments_;
   std::shared_ptr<const Pigment> pigment_;  // Pigment kind
+  std::shared_ptr<const Spline> spline_;    // Spline kind
+  Transform transform_;                     // Transform kind
+  std::vector<std::shared_ptr<const Function>> vectors_;  // what Op::Vector calls
   int internal_ = -1;
   int internal_generator_ = 2;
   std::string unavailable_;

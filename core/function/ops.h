@@ -70,6 +70,7 @@ enum class Op : uint8_t {
   Internal,    // pop internal function a's parameters, push its value (b: noise generator)
   Pattern,     // pop x y z, push pattern a's value there
   Pigment,     // pop x y z, push component b (0 red .. 4 transmit, 5 gray) of pigment a there
+  Vector,      // pop vector function a's parameters, push component b of its value
   Return,      // the value on top of the stack is the result
   PSS_FN_BINARY_OPS(PSS_FN_ENUM)  // pop b, pop a, push a op b
   PSS_FN_UNARY_OPS(PSS_FN_ENUM)   // pop a, push op a

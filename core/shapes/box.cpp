@@ -1,6 +1,6 @@
 // box { <corner1>, <corner2> }: any two opposite corners (POV-Ray swaps components so that
 // lo <= hi). Inside strictly between the faces. surface_id = face: 0/1 = -x/+x, 2/3 = -y/+y,
-// 4/5 = -z/+z.
+// 4/5 = -z/+z. A flat box (zero size along an axis) is its one face, seen from both sides.
 #include <cmath>
 
 #include "core/shapes/shape_util.h"
@@ -40,6 +40,13 @@ class Box final : public Shape {
       n[face / 2] = (face & 1) ? 1.0 : -1.0;
       return n;
     };
+    if (t_in == t_out) {  // a flat box: the ray passes through it at one depth, in and out
+      if (t_in > tmin && t_in < tmax) {
+        out.push_back({t_in, normal_at(t_in, face_in), true, face_in});
+        out.push_back({t_out, normal_at(t_out, face_out), false, face_out});
+      }
+      return false;
+    }
     return append_span(t_in, t_out, tmin, tmax, normal_at, face_in, face_out, out);
   }
 
@@ -77,9 +84,8 @@ std::unique_ptr<Shape> make_box(const Vec3& corner1, const Vec3& corner2) {
   if (!finite(corner1) || !finite(corner2))
     fail("box", "corners must be finite, got " + vec(corner1) + " and " + vec(corner2));
   const Vec3 lo = corner1.cwiseMin(corner2), hi = corner1.cwiseMax(corner2);
-  if (!((hi.array() > lo.array()).all()))
-    fail("box", "corners " + vec(corner1) + " and " + vec(corner2) +
-                    " span zero size along at least one axis");
+  // Zero size along an axis is a flat box, which POV-Ray draws (Orthographic_scene.pov's
+  // backdrop, float4.pov's first frame); it has no inside.
   return std::make_unique<Box>(lo, hi);
 }
 

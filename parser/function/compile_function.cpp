@@ -98,6 +98,7 @@ class FunctionBody {
   void call(const Expr& e);
   void user_call(const Expr& e, const std::shared_ptr<const Function>& f);
   void member(const Expr& e);
+  void vector_member(const Expr& e, const Function& f);
   void conditional(const Expr& cond, const Expr& then, const Expr& otherwise);
   void select(const Expr& e);
   void iterate(const Expr& e, bool product);
@@ -320,6 +321,9 @@ void FunctionBody::user_call(const Expr& e, const std::shared_ptr<const Function
   if (f->kind() == Function::Kind::Pigment)
     throw_error(e.loc, "'" + e.text + "' is a pigment function: select a component, as " + e.text +
                            "(x, y, z).red (or .green .blue .filter .transmit .gray)");
+  if (f->is_vector())
+    throw_error(e.loc, "'" + e.text + "' is a " + (f->kind() == Function::Kind::Spline ? "spline" : "transform") +
+                           " function, whose value is a vector: select a component, as " + e.text + "(...).x");
   if (!f->unavailable().empty()) throw_error(e.loc, f->unavailable());
   want_count(e, static_cast<size_t>(f->param_count()), static_cast<size_t>(f->param_count()));
   if (f->nesting() >= Function::kMaxNesting)
@@ -338,8 +342,25 @@ void FunctionBody::member(const Expr& e) {
       for (const ExprPtr& a : base.args) expr(*a);
       return b_.pigment(f->function->pigment(), which);
     }
+  if (base.kind == ExprKind::Call)
+    if (const Value* f = function_value(base.text); f && f->function->is_vector()) return vector_member(e, *f->function);
   if (!uses_names(e)) return constant_from_scene(e);
   throw_error(e.loc, "'." + e.text + "' in a function needs a pigment function's value, as F(x, y, z).red");
+}
+
+// F(args).x of a spline or transform function: .x .y .z .t (.u .v, .red .green .blue .filter
+// .transmit name the same components), within the function's vector.
+void FunctionBody::vector_member(const Expr& e, const Function& f) {
+  const Expr& base = *e.args[0];
+  int which = e.text == "u" ? 0 : e.text == "v" ? 1 : color_member(e.text);
+  if (which == 5) which = -1;  // .gray is a colour's
+  if (which < 0 || which >= f.vector_size())
+    throw_error(e.loc, "'" + base.text + "' gives a vector of " + std::to_string(f.vector_size()) +
+                           " components, which has no '." + e.text + "'");
+  want_count(base, static_cast<size_t>(f.param_count()), static_cast<size_t>(f.param_count()));
+  for (const ExprPtr& a : base.args) expr(*a);
+  const Value* v = function_value(base.text);
+  b_.vector(v->function, which);
 }
 
 namespace {
@@ -379,6 +400,14 @@ Value FunctionCompiler::compile(Evaluator& ev, const Expr& e) {
     v.function = compile_expression(ev, e, ctx, ev.default_noise_generator());
     return v;
   }
+  if (e.text == "spline") {
+    v.function = Function::of_spline(ev.eval_spline(*e.block));
+    return v;
+  }
+  if (e.text == "transform") {
+    v.function = Function::of_transform(ev.eval_transform_block(*e.block));
+    return v;
+  }
   std::shared_ptr<const Pigment> pigment = ev.eval_pigment(*e.block, nullptr);
   if (e.text == "pigment") {
     v.function = Function::of_pigment(std::move(pigment));
@@ -405,6 +434,10 @@ Value FunctionCompiler::call(Evaluator& ev, const Value& f, const Expr& call) {
     args.push_back(v.v[0]);
   }
   if (fn.kind() == Function::Kind::Pigment) return Value::color(fn.eval_color(args.data(), ev.function_ctx_));
+  if (fn.is_vector()) {
+    const Spline::Vector r = fn.eval_vector(args.data());
+    return Value::vec(std::vector<double>(r.begin(), r.begin() + fn.vector_size()));
+  }
   return Value::number(fn.eval(args.data(), ev.function_ctx_));
 }
 

@@ -1,5 +1,6 @@
 // User functions: function [ '(' name { ',' name } ')' ] '{' body '}' with body an expression
-// (parsed with the function grammar's & above |), `pattern { ... }` or `pigment { ... }`.
+// (parsed with the function grammar's & above |), `pattern { ... }`, `pigment { ... }`,
+// `transform { ... }` or `spline { ... }`.
 // parser/function/compile_function.cpp compiles what this records.
 #include "parser/parser_impl.h"
 
@@ -48,7 +49,15 @@ ExprPtr Parser::function_rest(const FileLoc& loc) {
     const SavedFlag in_function(in_function_, false);
     e->block = block(e->text, at, {Ctx::Pigment, "", e->text, at});
   } else if (t.kind == TokenKind::Word && next_tok().is_punct("{") && (t.text == "transform" || t.text == "spline")) {
-    throw_error(t.loc, "unsupported: " + t.text + " functions");
+    // Vector functions: a transform of <x, y, z>, a spline's value at t.
+    if (!e->mod_words.empty())
+      throw_error(t.loc, "a " + t.text + " function takes " + (t.text == "spline" ? "t" : "x, y, z") +
+                             ": write it without a parameter list");
+    e->text = t.text;
+    const FileLoc at = t.loc;
+    advance();
+    const SavedFlag in_function(in_function_, false);
+    e->block = block(e->text, at, {t.text == "spline" ? Ctx::Spline : Ctx::Transform, "", e->text, at});
   } else {
     const SavedFlag in_function(in_function_, true);
     const SavedFlag vec(in_vector_, false), entry(in_map_entry_, false);

@@ -54,7 +54,11 @@ void Evaluator::debug_message(const std::string& text) {
 void Evaluator::file_io(const Item& it) {
   if (it.word == "fopen") return file_open(it);
   Slot* slot = find_slot(it.file_handle);
-  if (!slot || !*slot || (*slot)->kind != ValueKind::File)
+  const bool open = slot && *slot && (*slot)->kind == ValueKind::File;
+  // POV-Ray ignores #fclose of a name that holds no open file: fileio.pov closes a file its
+  // #read already closed at the end of the data.
+  if (!open && it.word == "fclose") return;
+  if (!open)
     throw_error(it.loc, "'" + it.file_handle + "' is not an open file (#fopen it first)");
   const int handle = static_cast<int>((*slot)->v[0]);
   SceneFile& f = files_.open.at(handle);
