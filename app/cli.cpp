@@ -64,8 +64,12 @@ bool starts_with_ci(const std::string& s, const std::string& prefix) {
   return true;
 }
 
-void add_options(CLI::App& app, CliOptions& opt, std::string& format, std::vector<std::string>& declares) {
-  app.add_option("scene", opt.scene, "scene file (.pss or .pov)")->required();
+void add_options(CLI::App& app, CliOptions& opt, std::string& format, std::string& input,
+                 std::vector<std::string>& declares) {
+  app.add_option("scene", opt.scene, "scene file (.pss or .pov)");
+  // +I<scene> and an ini's Input_File_Name (hidden): the last one counts, as in POV-Ray, so
+  // `pssray scene.ini +Iother.pov` renders other.pov. A bare scene name counts over them.
+  app.add_option("--input", input, "scene file, as +I gives it")->group("");
   app.add_option("-o,--output", opt.output, "output image (.png or .exr)");
   app.add_option("-W,--width", opt.width, "image width in pixels (default 320)")->check(CLI::Range(1, 65536));
   app.add_option("-H,--height", opt.height, "image height in pixels (default 240)")->check(CLI::Range(1, 65536));
@@ -176,9 +180,9 @@ std::optional<int> parse_command_line(int argc, char** argv, CliOptions& opt) {
   CLI::App app{"pssray - ray tracer for POV-Ray scenes with point set surfaces", "pssray"};
   // An ini file and the command line may both set an option: the last one counts, as in POV-Ray.
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  std::string format;
+  std::string format, input;
   std::vector<std::string> declares;
-  add_options(app, opt, format, declares);
+  add_options(app, opt, format, input, declares);
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
   try {
@@ -190,6 +194,11 @@ std::optional<int> parse_command_line(int argc, char** argv, CliOptions& opt) {
     return code == 0 ? 0 : kExitUsage;
   } catch (const std::invalid_argument& e) {
     std::cerr << "pssray: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  if (opt.scene.empty()) opt.scene = input;
+  if (opt.scene.empty()) {
+    std::cerr << "scene is required\nRun with --help for more information.\n";
     return kExitUsage;
   }
   if (!check_options(opt, format) || !parse_declares(declares, opt)) return kExitUsage;
@@ -231,7 +240,7 @@ std::vector<std::string> translate_povray_args(const std::vector<std::string>& a
     } else if (starts_with_ci(body, "WT")) {
       out.insert(out.end(), {"--threads", body.substr(2)});
     } else if (starts_with_ci(body, "I") && plus) {
-      out.push_back(body.substr(1));
+      out.insert(out.end(), {"--input", body.substr(1)});
     } else if (starts_with_ci(body, "O") && plus) {
       out.insert(out.end(), {"--output", body.substr(1)});
     } else if (starts_with_ci(body, "W") && plus) {

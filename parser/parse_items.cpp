@@ -104,7 +104,7 @@ void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
     const bool saved;
     ~EntryFlag() { flag = saved; }
   } entry_flag{in_map_entry_, in_map_entry_};
-  if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline) in_map_entry_ = true;
+  if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) in_map_entry_ = true;
   while (!ends_item_list(cur())) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
     else item(bc, out);
@@ -123,7 +123,10 @@ void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
     advance();
     return default_directive(loc, out);
   }
-  if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(")) return macro_call(bc, out);
+  // Where a value is wanted (a macro's value) `Name(...)` is an expression, so it may go on:
+  // `#macro At(S, T) S(T).x #end` (r3_3 "Splines and Macros").
+  if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(") && bc.ctx != Ctx::MacroExpr)
+    return macro_call(bc, out);
   if (t.kind == TokenKind::Word) {
     Rule rule;
     if (find_rule(bc.ctx, bc.shape, t.text, rule)) return keyword_item(bc, rule, out);

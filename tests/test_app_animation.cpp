@@ -82,6 +82,13 @@ TEST_CASE("animation: POV-Ray ini files, sections and Declare=") {
   CHECK(r.code == 0);
   CHECK(r.out == "[2 0.500 0.500 1 1 3 0.0 1.0]\n");
   CHECK(fs::exists(f.dir / "two2.png"));
+  // +I after the ini overrides its Input_File_Name, as in POV-Ray (reflection.ini names a file
+  // that is not there); the last scene given counts.
+  std::ofstream(f.dir / "gone.ini") << "Input_File_Name=gone.pov\nInitial_Frame=1\nFinal_Frame=2\n";
+  r = pssray_in(f.dir, {"gone.ini", "+Ia.pov", "-o", "g.png"});
+  CHECK(r.code == 0);
+  CHECK(r.out == "[1 0.000 1.000 1 1 2 0.0 1.0]\n[2 1.000 1.000 1 1 2 0.0 1.0]\n");
+  CHECK(fs::exists(f.dir / "g1.png"));
   std::ofstream(f.dir / "bad.ini") << "Width=4\nRadiosity_Vain_Pretrace=on\n";
   r = pssray_in(f.dir, {"bad.ini", "a.pov"});
   CHECK(r.code == 2);

@@ -18,8 +18,9 @@
 # povray.conf lets scenes write only there and in the working directory). Animation scenes
 # (those under animations/, and those that use `clock` and come with an .ini of the same name
 # whose Final_Frame is not 1: portfolio/*, advanced/desk/desk.pov) render their first and last
-# frame with both renderers, through their .ini (rows `scene.pov@N`); pssray may write files
-# (#fopen) only in the fresh folder, as POV-Ray may.
+# frame with both renderers, through their .ini and +I<scene> (which overrides the ini's
+# Input_File_Name: reflection.ini names a reflect.pov that is not there) (rows `scene.pov@N`);
+# pssray may write files (#fopen) only in the fresh folder, as POV-Ray may.
 #
 # Writes DIR/results.tsv (one row per scene), DIR/skipped.txt and DIR/summary.txt.
 set -euo pipefail
@@ -58,12 +59,13 @@ run_one() {
     rel=${scene#"$ROOT"/}${frame:+@$frame}
     work=$(mktemp -d /tmp/povray_examples.XXXXXX)
     if [[ -n $frame ]]; then  # the frame through the scene's ini; the command line overrides it
-        pss_args=("${scene%.pov}.ini" +SF"$frame" +EF"$frame" -A --allow-write "$work")
+        pss_args=("${scene%.pov}.ini" +I"$scene" +SF"$frame" +EF"$frame" -A)
         pov_args=("${scene%.pov}.ini" +I"$scene" +SF"$frame" +EF"$frame")
     else
         pss_args=("$scene")
         pov_args=(+I"$scene")
     fi
+    pss_args+=(--allow-write "$work")  # POV-Ray's povray.conf lets scenes write in the working folder
     start=$(date +%s.%N)
     rc_pss=0
     (cd "$work" && exec timeout -k 5 "$TIMEOUT" "$PSSRAY" "${pss_args[@]}" -o "$work/pssray.png" \
