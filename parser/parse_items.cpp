@@ -51,6 +51,21 @@ bool allows_expressions(Ctx c) {
   }
 }
 
+// Whether the call `Name(...)` at toks[pos] goes on as an expression after its ')'
+// (`pigment { Pick(Colors, S) * 0.5 }`, isocacti.pov): then it is a value, not a macro call item.
+bool call_goes_on(const std::vector<Token>& toks, size_t pos) {
+  int depth = 0;
+  for (size_t i = pos + 1; i < toks.size() && toks[i].kind != TokenKind::End; ++i) {
+    if (toks[i].is_punct("(")) ++depth;
+    else if (toks[i].is_punct(")") && --depth == 0) {
+      const Token& n = toks[i + 1];
+      return n.is_punct(".") || n.is_punct("*") || n.is_punct("/") || n.is_punct("+") || n.is_punct("-") ||
+             n.is_punct("?") || n.is_punct("&") || n.is_punct("|");
+    }
+  }
+  return false;
+}
+
 bool is_top_block(const std::string& w) {
   Ctx c;
   return top_block_context(w, c);
@@ -125,7 +140,8 @@ void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
   }
   // Where a value is wanted (a macro's value) `Name(...)` is an expression, so it may go on:
   // `#macro At(S, T) S(T).x #end` (r3_3 "Splines and Macros").
-  if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(") && bc.ctx != Ctx::MacroExpr)
+  if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(") && bc.ctx != Ctx::MacroExpr &&
+      !(allows_expressions(bc.ctx) && call_goes_on(toks_, pos_)))
     return macro_call(bc, out);
   if (t.kind == TokenKind::Word) {
     Rule rule;
@@ -354,6 +370,14 @@ void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
 
 // value list -> value { [','] value }: numbers and vectors while they last (prism's points).
 void Parser::value_list(const BodyCtx& bc, Block& b) {
+  // A bare '<' begins the next point, as POV-Ray reads `prism { -0.5, 0.5, 4 <-1, -0.3> ...`
+  // (atten2.pov): it compares only inside parentheses.
+  struct EntryFlag {
+    bool& flag;
+    const bool saved;
+    ~EntryFlag() { flag = saved; }
+  } entry_flag{in_map_entry_, in_map_entry_};
+  in_map_entry_ = true;
   if (!b.positional.empty()) accept_punct(",");
   if (!starts_expression(bc)) fail_expected("the values of '" + bc.shape + "'");
   b.positional.push_back(expr());

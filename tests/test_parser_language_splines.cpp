@@ -138,3 +138,12 @@ TEST_CASE("vectors take a comma before '>'; #fclose of a closed file does nothin
   CHECK(error_head("#fclose Never\n#declare A = 1;\n#fclose A\n#error \"reached\"") ==
         "scene.pss:6:1: error: #error: reached");
 }
+
+TEST_CASE("syntax: a call in a body that goes on is a value; a bare '<' in a shape's list begins a point") {
+  // isocacti.pov: pigment { Rand_Array_Item(RockColors, RS) * RRand(0.1, 1, RS) }
+  Scene s = load37("#macro Half(C) C #end\nsphere { 0, 1 pigment { Half(rgb 1) * 0.5 } }\n");
+  CHECK(pigment_at(pigment_of(s, 0), Vec3(0, 0, 0)).rgb.isApprox(RGB(0.5, 0.5, 0.5)));
+  // atten2.pov: the point count and the first point without a comma between them
+  Scene p = load37("prism { -0.5, 0.5, 4 <-1, -0.3>, <1, 0>, <-1, 0.3>, <-1, -0.3> }\n");
+  CHECK(p.objects.size() == 1);
+}

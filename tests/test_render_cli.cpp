@@ -83,7 +83,7 @@ TEST_CASE("cli: a syntax error names file:line:col, shows the line and a caret")
   const RunResult r = run_pssray(pss::test::source_path("tests/data/cli/syntax_error.pss") + " -q -o " + out);
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("syntax_error.pss:4:") != std::string::npos);
-  CHECK(r.output.find("  translate <1, 2, >") != std::string::npos);
+  CHECK(r.output.find("  translate <1, , 2>") != std::string::npos);
   CHECK(r.output.find('^') != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(out));
 }
