@@ -483,7 +483,7 @@ bool is_supported_keyword(const std::string& word) {
     w.insert("gamma"), w.insert("premultiplied");
     for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
-    add(kMesh), add(kMesh2);
+    add(kMesh), add(kMesh2), add(kSpline);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {
       w.insert(p.keyword);
