@@ -109,6 +109,7 @@ constexpr Gate kGates[] = {
     {"07_reflection", 0, 0},   {"08_refraction", 0, 0},        {"09_shadows", 0, 0},
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
+    {"16_splines", 0, 0},
     // finishes and interiors (40-49)
     {"40_variable_reflection", 0, 0}, {"41_interior_fade", 49, 2}, {"42_finish_albedo_back", 0, 0},
     {"43_normals", 137, 300}, {"44_layered", 71, 8}, {"45_texture_map", 118, 799},  // open: README
@@ -255,6 +256,7 @@ TEST_CASE("render reference: 12_camera_sky_angle") { check_scene("12_camera_sky_
 TEST_CASE("render reference: 13_language") { check_scene("13_language"); }
 TEST_CASE("render reference: 14_legacy_gamma") { check_scene("14_legacy_gamma"); }
 TEST_CASE("render reference: 15_negative_light") { check_scene("15_negative_light"); }
+TEST_CASE("render reference: 16_splines") { check_scene("16_splines"); }
 TEST_CASE("render reference: 40_variable_reflection") { check_scene("40_variable_reflection"); }
 TEST_CASE("render reference: 41_interior_fade") { check_scene("41_interior_fade"); }
 TEST_CASE("render reference: 42_finish_albedo_back") { check_scene("42_finish_albedo_back"); }
