@@ -1,6 +1,7 @@
 // Bodies and directives. Every body is a list of items; directives are items too, so they may
 // appear at top level and inside any body.
 #include "core/texture/image_file.h"
+#include "parser/language/open_branches.h"
 #include "parser/parser.h"
 #include "parser/parser_impl.h"
 #include "parser/texture/pattern_registry.h"
@@ -43,10 +44,26 @@ bool allows_expressions(Ctx c) {
     case Ctx::Transform:
     case Ctx::MeshList:
     case Ctx::Polygon:
+    case Ctx::Spline:
       return true;
     default:
       return false;
   }
+}
+
+// Whether the call `Name(...)` at toks[pos] goes on as an expression after its ')'
+// (`pigment { Pick(Colors, S) * 0.5 }`, isocacti.pov): then it is a value, not a macro call item.
+bool call_goes_on(const std::vector<Token>& toks, size_t pos) {
+  int depth = 0;
+  for (size_t i = pos + 1; i < toks.size() && toks[i].kind != TokenKind::End; ++i) {
+    if (toks[i].is_punct("(")) ++depth;
+    else if (toks[i].is_punct(")") && --depth == 0) {
+      const Token& n = toks[i + 1];
+      return n.is_punct(".") || n.is_punct("*") || n.is_punct("/") || n.is_punct("+") || n.is_punct("-") ||
+             n.is_punct("?") || n.is_punct("&") || n.is_punct("|");
+    }
+  }
+  return false;
 }
 
 bool is_top_block(const std::string& w) {
@@ -56,7 +73,11 @@ bool is_top_block(const std::string& w) {
 
 }  // namespace
 
-std::vector<Item> parse_file(const std::vector<Token>& tokens) { return Parser(tokens).file(); }
+std::vector<Item> parse_file(const std::vector<Token>& tokens) {
+  std::vector<Token> spliced;  // #if branches that open a block the rest closes (language/open_branches.h)
+  if (splice_open_branches(tokens, spliced)) return Parser(spliced).file();
+  return Parser(tokens).file();
+}
 
 std::vector<Item> parse_macro_body(const std::vector<Token>& tokens, Ctx ctx, const std::string& shape,
                                    const std::string& macro_name) {
@@ -102,7 +123,8 @@ void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
   while (!ends_item_list(cur())) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
     else item(bc, out);
-    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) accept_punct(",");  // vertex_vectors { 3, <..>, <..> }
+    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline)
+      accept_punct(",");  // vertex_vectors { 3, <..>, <..> }, spline { 0, <..>, 1, <..> }
   }
 }
 
@@ -116,7 +138,11 @@ void Parser::item(const BodyCtx& bc, std::vector<Item>& out) {
     advance();
     return default_directive(loc, out);
   }
-  if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(")) return macro_call(bc, out);
+  // Where a value is wanted (a macro's value) `Name(...)` is an expression, so it may go on:
+  // `#macro At(S, T) S(T).x #end` (r3_3 "Splines and Macros").
+  if (t.kind == TokenKind::Word && !is_reserved(t.text) && next_tok().is_punct("(") && bc.ctx != Ctx::MacroExpr &&
+      !(allows_expressions(bc.ctx) && call_goes_on(toks_, pos_)))
+    return macro_call(bc, out);
   if (t.kind == TokenKind::Word) {
     Rule rule;
     if (find_rule(bc.ctx, bc.shape, t.text, rule)) return keyword_item(bc, rule, out);
@@ -344,6 +370,14 @@ void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
 
 // value list -> value { [','] value }: numbers and vectors while they last (prism's points).
 void Parser::value_list(const BodyCtx& bc, Block& b) {
+  // A bare '<' begins the next point, as POV-Ray reads `prism { -0.5, 0.5, 4 <-1, -0.3> ...`
+  // (atten2.pov): it compares only inside parentheses.
+  struct EntryFlag {
+    bool& flag;
+    const bool saved;
+    ~EntryFlag() { flag = saved; }
+  } entry_flag{in_map_entry_, in_map_entry_};
+  in_map_entry_ = true;
   if (!b.positional.empty()) accept_punct(",");
   if (!starts_expression(bc)) fail_expected("the values of '" + bc.shape + "'");
   b.positional.push_back(expr());
