@@ -17,6 +17,18 @@ constexpr int kMaxContinuedRays = 256;
 
 double grey(const RGB& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 
+// An average texture's weighted mean of what `of` gives for each of its textures.
+template <class Of>
+RGB average_of(const Texture& tex, Of of) {
+  RGB sum = RGB::Zero();
+  double total = 0;
+  for (const auto& e : tex.textures.entries) {
+    sum += e.value * of(*e.item);
+    total += e.value;
+  }
+  return total != 0 ? RGB(sum / total) : RGB::Zero();
+}
+
 const void* medium_key(const Primitive& prim) {
   return prim.interior ? static_cast<const void*>(prim.interior.get()) : static_cast<const void*>(&prim);
 }
@@ -123,6 +135,8 @@ RGB Integrator::shade_texture(const Texture& tex, const SurfacePoint& s, const D
       if (w <= 0) return a;
       return (1 - w) * a + w * shade_texture(**hi, s, depth, stack, ctx);
     }
+    case Texture::Kind::Average:  // POV-Ray lights each texture and weights the results
+      return average_of(tex, [&](const Texture& t) { return shade_texture(t, s, depth, stack, ctx); });
   }
   return RGB::Zero();
 }
@@ -241,6 +255,12 @@ const Texture& resolve_layer(const Texture& tex, const PatternPoint& at, ThreadC
       tex.textures.lookup(tex.pattern.value(at, ctx), lo, hi, w);
       return resolve_layer(w < 0.5 ? **lo : **hi, at, ctx);
     }
+    case Texture::Kind::Average: {  // as a layer: its heaviest texture
+      const auto& entries = tex.textures.entries;
+      auto heaviest = std::max_element(entries.begin(), entries.end(),
+                                       [](const auto& a, const auto& b) { return a.value < b.value; });
+      return resolve_layer(*heaviest->item, at, ctx);
+    }
     case Texture::Kind::Layered:  // a layered texture as a layer: its top layer
       return tex.list.empty() ? tex : resolve_layer(*tex.list.back(), at, ctx);
     case Texture::Kind::Plain:
@@ -267,6 +287,8 @@ RGB shadow_filter(const Texture& tex, const PatternPoint& at, ThreadContext& ctx
       const RGB a = shadow_filter(**lo, at, ctx);
       return w <= 0 ? a : RGB((1 - w) * a + w * shadow_filter(**hi, at, ctx));
     }
+    case Texture::Kind::Average:
+      return average_of(tex, [&](const Texture& t) { return shadow_filter(t, at, ctx); });
   }
   return RGB::Zero();
 }

@@ -5,6 +5,7 @@
 
 #include "core/integrator.h"
 #include "core/reflectivity.h"
+#include "core/texture/iridescence.h"
 
 namespace pss {
 
@@ -76,6 +77,7 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
     if (light.media_attenuation && !scene_.fogs.empty())
       lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
     if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
+    if (f.irid > 0) lc *= iridescence(f, n_dot_l, d.dot(n), s.p);
     const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
     if (diffuse > 0) {
       const double c = std::abs(n_dot_l);

@@ -197,8 +197,17 @@ void Evaluator::eval_globals(const Block& b) {
       const std::string& cs = it.args[0]->text;
       if (cs != "ascii" && cs != "utf8" && cs != "sys")
         throw_error(it.args[0]->loc, "charset must be ascii, utf8 or sys, found '" + cs + "'");
-    } else if (w == "hf_gray_16") {  // POV-Ray's output as 16-bit grey heights: no effect on input
+    } else if (w == "hf_gray_16") {  // POV-Ray 3.7 ignores it with a warning (measured)
       if (it.has_arg) eval_float(*it.args[0]);
+      warn(it.loc, "'hf_gray_16' is ignored (POV-Ray 3.7 takes grey output from its command line, +FNg)");
+    } else if (w == "number_of_waves") {
+      // POV-Ray takes a count below 1 as 1, with a warning; past kMaxWaves we refuse it
+      // (each centre costs every lookup of the pattern).
+      constexpr double kMaxWaves = 1000;
+      const double n = std::trunc(require_finite(eval_float(*it.args[0]), it.args[0]->loc, "number_of_waves"));
+      if (n > kMaxWaves) throw_error(it.args[0]->loc, "number_of_waves must be at most 1000");
+      if (n < 1) warn(it.args[0]->loc, "number_of_waves must be greater than 0; 1 is used");
+      number_of_waves_ = n < 1 ? 1 : static_cast<int>(n);
     } else {
       not_allowed(it, "global_settings");
     }

@@ -44,7 +44,7 @@ class PatternBuild;
 struct QueriedObject;  // language/eval_object_queries.cpp
 
 // What an image block is for (Evaluator::eval_image): the keywords it takes and its gamma.
-enum class ImageUse { ImageMap, BumpMap, ImagePattern };
+enum class ImageUse { ImageMap, BumpMap, ImagePattern, MaterialMap };
 
 class Evaluator {
  public:
@@ -53,6 +53,7 @@ class Evaluator {
   // Evaluates a main file whose text is given; returns the description.
   SceneDesc run(const std::string& text, const std::string& file_name);
   int default_noise_generator() const { return noise_generator_; }
+  int number_of_waves() const { return number_of_waves_; }
 
   // Finds a data or include file where the scene may read (parser/file_access.h); `what`
   // names it in the error ("include file").
@@ -93,6 +94,9 @@ class Evaluator {
   // global_settings { noise_generator }: the generator of the patterns written after it that
   // name none (POV-Ray 3.7's default is 2).
   int noise_generator_ = 2;
+  // global_settings { number_of_waves }: the wave centres of the ripples and waves patterns
+  // written after it (POV-Ray's default 10).
+  int number_of_waves_ = 10;
   static std::shared_ptr<const Texture> plain_black_texture();
 
   const ParseOptions& options_;
@@ -259,6 +263,9 @@ class Evaluator {
   // image_map, bump_map, image_pattern { } (eval_image.cpp): the file found and read (once per
   // scene), its gamma decided, the body's modifiers; bump_size goes to *bump_size.
   std::shared_ptr<const ImageMap> eval_image(const Block& b, ImageUse use, double* bump_size = nullptr);
+  ImageFileData function_image(const Block& b);  // function W, H { F } in an image block
+  // texture { material_map { } } (eval_texture.cpp): the image pattern into pb, the textures.
+  std::vector<std::shared_ptr<const Texture>> eval_material_map(const Block& b, PatternBuild& pb);
   std::map<std::string, std::shared_ptr<const ImageFileData>> image_files_;  // by resolved path
   void eval_reflection(const Block& b, Finish& f);  // eval_finish.cpp
   void eval_irid(const Block& b, Finish& f);

@@ -126,13 +126,15 @@ const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"ambient_light", Arg::Expr},
                           {"noise_generator", Arg::Expr},
                           {"charset", Arg::Word},
-                          {"hf_gray_16", Arg::OptExpr}};
+                          {"hf_gray_16", Arg::OptExpr},
+                          {"number_of_waves", Arg::Expr}};
 
 const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"normal", Arg::Block, Ctx::Normal},
                           {"finish", Arg::Block, Ctx::Finish},
                           {"texture_map", Arg::Block, Ctx::Map},
-                          {"average", Arg::None}};
+                          {"average", Arg::None},
+                          {"material_map", Arg::Block, Ctx::Image}};
 
 // What every pattern takes, in pigments, normals and textures (patterns themselves and
 // their own keywords come from the pattern registry).
@@ -161,7 +163,8 @@ const Entry kImage[] = {{"map_type", Arg::Expr},     {"once", Arg::None},
                         {"interpolate", Arg::Expr},  {"use_color", Arg::None},
                         {"use_colour", Arg::None},   {"use_index", Arg::None},
                         {"use_alpha", Arg::None},    {"bump_size", Arg::Expr},
-                        {"filter", Arg::PaletteAmount}, {"transmit", Arg::PaletteAmount}};
+                        {"filter", Arg::PaletteAmount}, {"transmit", Arg::PaletteAmount},
+                        {"texture", Arg::Block, Ctx::Texture}};  // material_map's textures
 
 const Entry kMaterial[] = {{"texture", Arg::Block, Ctx::Texture}, {"interior", Arg::Block, Ctx::Interior},
                            {"interior_texture", Arg::Block, Ctx::Texture}};
@@ -297,8 +300,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kWarp, word, out);
     case Ctx::Default:
       return look(kDefault, word, out);
-    case Ctx::Image:
-      return look(kImage, word, out);
+    case Ctx::Image:  // transforms: material_map's
+      return look(kImage, word, out) || look(kTransforms, word, out);
     case Ctx::Finish:
       return look(kFinish, word, out);
     case Ctx::Reflection:

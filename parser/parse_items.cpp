@@ -340,7 +340,7 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
     b.positional.push_back(expr());
     accept_punct(",");
   } else if (bc.ctx == Ctx::Image) {
-    image_file_args(b);
+    height_field_args(b);  // a file, or a function image: function W, H { F }
   } else if (bc.ctx == Ctx::Mesh) {  // mesh { "file.ply" }; not mesh { MakeTriangles() }
     const bool macro = cur().kind == TokenKind::Word && !is_reserved(cur().text) && next_tok().is_punct("(");
     if (!macro && starts_expression(bc)) b.positional.push_back(expr());

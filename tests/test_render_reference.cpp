@@ -110,6 +110,8 @@ constexpr Gate kGates[] = {
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     {"16_splines", 0, 0},
+    // average of textures, material_map, function images (38); irid (39)
+    {"38_average_material", 0, 0}, {"39_irid", 0, 0},
     // finishes and interiors (40-49)
     {"40_variable_reflection", 0, 0}, {"41_interior_fade", 49, 2}, {"42_finish_albedo_back", 0, 0},
     {"43_normals", 137, 300}, {"44_layered", 71, 8}, {"45_texture_map", 118, 799},  // open: README
@@ -267,6 +269,8 @@ TEST_CASE("render reference: 46_quadric") { check_scene("46_quadric"); }
 TEST_CASE("render reference: 47_poly") { check_scene("47_poly"); }
 TEST_CASE("render reference: 48_functions") { check_scene("48_functions"); }
 TEST_CASE("render reference: 49_clipped") { check_scene("49_clipped"); }
+TEST_CASE("render reference: 38_average_material") { check_scene("38_average_material"); }
+TEST_CASE("render reference: 39_irid") { check_scene("39_irid"); }
 TEST_CASE("render reference: 50_image_map") { check_scene("50_image_map"); }
 TEST_CASE("render reference: 51_bump_map") { check_scene("51_bump_map"); }
 TEST_CASE("render reference: 52_image_pattern") { check_scene("52_image_pattern"); }

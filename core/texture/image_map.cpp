@@ -54,6 +54,7 @@ ImageMap::ImageMap(const ImageFileData& file, const ImageMapOptions& o)
       // bump_map use_index: the index itself is the height (measured: bump_size 0.01 over
       // indices two apart tilts the normal by 0.01, not 0.01 / 255).
       if (o.use == ImageMapOptions::Use::Index && index >= 0) v = index;
+      if (o.use == ImageMapOptions::Use::Material) v = index >= 0 ? index : std::round(std::clamp(px[0], 0.0f, 1.0f) * 255);
       values_[dst] = static_cast<float>(v);
       if (c.filter != 0 || c.transmit != 0) clear_anywhere_ = true;
     }

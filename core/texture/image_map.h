@@ -27,7 +27,9 @@ struct ImageMapOptions {
   int map_type = 0;     // 0 planar, 1 spherical, 2 cylindrical, 5 torus
   int interpolate = 0;  // 0 none, 2 bilinear, 4 normalized distance (3, bicubic, is taken as 2)
   bool once = false;
-  enum class Use { Color, Index, Alpha };
+  // Material: material_map's texture number, the palette index (the 8-bit red value when
+  // the image has no palette).
+  enum class Use { Color, Index, Alpha, Material };
   Use use = Use::Color;  // bump_map, image_pattern: what the value is
   ImageGamma gamma;
   double filter_all = 0, transmit_all = 0;

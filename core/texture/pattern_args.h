@@ -41,6 +41,8 @@ class PatternArgs {
   // Resolves a data file (density_file) the way the scene language does.
   virtual std::string resolve_path(const std::string& path) const = 0;
   virtual void warn(const std::string& message) const = 0;
+  // global_settings { number_of_waves } in force (ripples, waves).
+  virtual int number_of_waves() const { return 10; }
 };
 
 }  // namespace pss

@@ -12,6 +12,7 @@ bool Texture::opaque() const {
     case Kind::Plain:
       return !pigment || pigment->opaque();
     case Kind::Map:
+    case Kind::Average:
       return all_opaque(textures.entries, [](const auto& e) { return e.item; });
     case Kind::List:
       return all_opaque(list, [](const auto& e) { return e; });

@@ -16,13 +16,14 @@ namespace pss {
 
 class Texture {
  public:
-  enum class Kind { Plain, Map, List, Layered };
+  enum class Kind { Plain, Map, List, Layered, Average };
   Kind kind = Kind::Plain;
   std::shared_ptr<const Pigment> pigment;  // Plain: never null once built
   std::shared_ptr<const Normal> normal;    // Plain: null leaves the normal as it is
   Finish finish;                           // Plain
   Pattern pattern;                         // Map, List
-  BlendMap<std::shared_ptr<const Texture>> textures;  // Map
+  // Map; Average: the entries' values are their weights.
+  BlendMap<std::shared_ptr<const Texture>> textures;
   // List: a list pattern's entries. Layered: the layers as written, bottom first.
   std::vector<std::shared_ptr<const Texture>> list;
 

@@ -6,7 +6,11 @@
 // plane comes out with its own levels in a 3.7 scene, whatever assumed_gamma, and in a legacy
 // scene without assumed_gamma; a legacy scene that sets assumed_gamma 1 shows it brighter, the
 // file read as linear).
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+
+#include "core/function/function.h"
 
 #include "parser/evaluator.h"
 
@@ -19,6 +23,7 @@ const char* use_name(ImageUse use) {
     case ImageUse::ImageMap: return "image_map";
     case ImageUse::BumpMap: return "bump_map";
     case ImageUse::ImagePattern: return "image_pattern";
+    case ImageUse::MaterialMap: return "material_map";
   }
   return "image";
 }
@@ -138,15 +143,56 @@ ImageGamma decide_gamma(const ImageBlock& blk, ImageUse use, const ImageFileData
 
 }  // namespace
 
+// function W, H { F }: an image of F over the unit square of the x-y plane, pixel centres at
+// i / (W - 1), 16 bits a channel, as POV-Ray makes it (r3_4 "Function Image"); a pigment
+// function gives colours, any other function grey.
+ImageFileData Evaluator::function_image(const Block& b) {
+  const double w = eval_float(*b.positional.at(0)), h = eval_float(*b.positional.at(1));
+  if (!(w >= 2 && h >= 2 && w <= kMaxImageSide && h <= kMaxImageSide && w * h <= double(kMaxImagePixels)))
+    throw_error(b.positional[0]->loc, "a function image's resolution must be from 2 x 2 to " +
+                                          std::to_string(kMaxImageSide) + " a side and " +
+                                          std::to_string(kMaxImagePixels) + " pixels");
+  const Value f = eval(*b.positional.at(2));
+  if (!f.function || !f.function->unavailable().empty())
+    throw_error(b.positional[2]->loc, f.function ? f.function->unavailable() : std::string("a function image needs a function"));
+  ImageFileData img;
+  img.width = static_cast<int>(w), img.height = static_cast<int>(h);
+  img.rgba.resize(4 * static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
+  auto level = [](double v) { return static_cast<float>(std::floor(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1.0) * 65535) / 65535); };
+  for (int r = 0; r < img.height; ++r)
+    for (int c = 0; c < img.width; ++c) {
+      const double args[3] = {double(c) / (img.width - 1), double(r) / (img.height - 1), 0};
+      RGB rgb = RGB::Constant(0);
+      if (f.function->kind() == Function::Kind::Pigment) rgb = f.function->eval_color(args, function_ctx_).rgb;
+      else rgb = RGB::Constant(f.function->eval(args, function_ctx_));
+      float* px = &img.rgba[4 * (static_cast<size_t>(img.height - 1 - r) * static_cast<size_t>(img.width) + static_cast<size_t>(c))];
+      for (int k = 0; k < 3; ++k) px[k] = level(rgb[k]);
+      px[3] = 1;
+    }
+  return img;
+}
+
 std::shared_ptr<const ImageMap> Evaluator::eval_image(const Block& b, ImageUse use, double* bump_size) {
   ImageBlock blk;
+  if (b.positional.size() == 3) {  // a function image: its values as they are (no file gamma)
+    walk(b.items, [&](const Item& it) {
+      if (use == ImageUse::MaterialMap && (it.word == "texture" || is_transform_keyword(it.word))) return;
+      if (!map_keyword(*this, it, use, blk.options, bump_size)) not_allowed(it, use_name(use));
+    });
+    if (use == ImageUse::MaterialMap) blk.options.use = ImageMapOptions::Use::Material;
+    blk.options.gamma.kind = ImageGamma::Kind::None;
+    return std::make_shared<ImageMap>(function_image(b), blk.options);
+  }
   const Expr& name_expr = *b.positional.at(0);
   const std::string name = eval_string(name_expr);
   walk(b.items, [&](const Item& it) {
+    // A material_map's textures and transforms are its caller's (eval_material_map).
+    if (use == ImageUse::MaterialMap && (it.word == "texture" || is_transform_keyword(it.word))) return;
     if (!file_keyword(*this, it, blk) && !map_keyword(*this, it, use, blk.options, bump_size))
       not_allowed(it, use_name(use));
   });
   if (blk.format == ImageFormat::Unknown) blk.format = image_format_of_name(name);
+  if (use == ImageUse::MaterialMap) blk.options.use = ImageMapOptions::Use::Material;
 
   // Found like an include file, from the folder of the file that names it.
   const std::filesystem::path folder = std::filesystem::path(name_expr.loc.file_name()).parent_path();

@@ -31,9 +31,17 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
   pb.start_from(cur->pattern);
   bool map = cur->kind == Texture::Kind::Map, average = false;
   FileLoc average_loc = b.loc;
-  auto plain = [&](const Item& it) {
+  // What pigment, normal and finish edit: the texture, or a layered one's top layer (POV-Ray
+  // edits the head of its layer list, the top: measured, the lower layers keep their finish).
+  auto plain = [&](const Item& it) -> Texture& {
+    if (cur->kind == Texture::Kind::Layered && !cur->list.empty() && cur->list.back()->kind == Texture::Kind::Plain) {
+      auto top = std::make_shared<Texture>(*cur->list.back());
+      cur->list.back() = top;
+      return *top;
+    }
     if (cur->kind != Texture::Kind::Plain)
-      throw_error(it.loc, "'" + it.word + "' cannot edit a texture made of other textures (a pattern or layers)");
+      throw_error(it.loc, "'" + it.word + "' cannot edit a texture made of other textures (a pattern)");
+    return *cur;
   };
   walk(b.items, [&](const Item& it) {
     const std::string& w = it.word;
@@ -46,14 +54,14 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
       map = cur->kind == Texture::Kind::Map;
       average = false;
     } else if (w == "pigment" && it.kind == ItemKind::Block) {
-      plain(it);
-      cur->pigment = eval_pigment(*it.block, cur->pigment);
+      Texture& t = plain(it);
+      t.pigment = eval_pigment(*it.block, t.pigment);
     } else if (w == "normal") {
-      plain(it);
-      cur->normal = eval_normal(*it.block, cur->normal);
+      Texture& t = plain(it);
+      t.normal = eval_normal(*it.block, t.normal);
     } else if (w == "finish") {
-      plain(it);
-      cur->finish = *eval_finish(*it.block, cur->finish);
+      Texture& t = plain(it);
+      t.finish = *eval_finish(*it.block, t.finish);
     } else if (pb.take(it)) {
       if (pb.pattern_item() != &it) return;
       map = average = false;
@@ -64,6 +72,9 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
                                            : make_pigment_pattern(eval_pigment(*it.block, nullptr)));
       map = average = false;
       cur->list.clear();
+    } else if (w == "material_map") {
+      cur->list = eval_material_map(*it.block, pb);
+      map = average = false;
     } else if (w == "texture_map") {
       cur->textures = eval_map(*it.block).textures;
       map = true;
@@ -84,9 +95,14 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
     if (map) throw_error(b.loc, "a texture_map needs a pattern");
     return uv ? std::const_pointer_cast<Texture>(cur->uv_mapped()) : cur;
   }
+  if (average) {  // the weighted mean of the texture_map's textures, each lit on its own
+    if (!map || cur->textures.entries.empty())
+      throw_error(average_loc, "'average' needs a texture_map (the textures and their weights)");
+    cur->kind = Texture::Kind::Average;
+    return uv ? std::const_pointer_cast<Texture>(cur->uv_mapped()) : cur;
+  }
   cur->pattern = pb.build();
   if (uv) cur = std::const_pointer_cast<Texture>(cur->uv_mapped());
-  if (average) throw_error(average_loc, "'average' of textures is not supported (average pigments or normals instead)");
   if (map) {
     if (cur->textures.entries.empty()) throw_error(b.loc, "the texture_map has no entries");
     cur->kind = Texture::Kind::Map;
@@ -98,6 +114,27 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
     throw_error(b.loc, "a pattern in a texture needs a texture_map");
   }
   return cur;
+}
+
+// material_map -> '{' image-file { map_type | once | interpolate | texture | transform } '}':
+// a transform moves the image and the textures given before it.
+std::vector<std::shared_ptr<const Texture>> Evaluator::eval_material_map(const Block& b, PatternBuild& pb) {
+  auto image = eval_image(b, ImageUse::MaterialMap);
+  std::vector<std::shared_ptr<const Texture>> textures;
+  Transform moved;
+  walk(b.items, [&](const Item& it) {
+    if (it.word == "texture" && it.kind == ItemKind::Block) {
+      textures.push_back(eval_texture(*it.block, nullptr));
+    } else if (is_transform_keyword(it.word)) {
+      const Transform t = eval_transform(it);
+      for (auto& e : textures) e = e->transformed(t);
+      moved = moved.then(t);
+    }
+  });
+  if (textures.empty()) throw_error(b.loc, "a material_map needs its textures (one 'texture { }' per index)");
+  pb.set_function(make_material_map_pattern(image, static_cast<int>(textures.size())));
+  pb.transform(moved);
+  return textures;
 }
 
 std::shared_ptr<const Texture> Evaluator::eval_layers(const std::vector<const Block*>& blocks) {

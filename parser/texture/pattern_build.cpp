@@ -53,6 +53,7 @@ class GivenPatternArgs final : public PatternArgs {
     return found.path;
   }
   void warn(const std::string& message) const override { ev_.warn(loc_, message); }
+  int number_of_waves() const override { return ev_.number_of_waves(); }
   std::shared_ptr<const Function> function(const std::string& name) const override {
     auto it = functions_.find(name);
     return it == functions_.end() ? nullptr : it->second;

@@ -29,6 +29,8 @@ PatternMaker make_function_pattern;                                            /
 // image_pattern { } (and the pattern of image_map and bump_map): made by the parser from the
 // image block, which the registry's parameters cannot express (image_pattern.cpp).
 std::shared_ptr<const PatternFunction> make_image_pattern(std::shared_ptr<const ImageMap> image);
+// material_map { }: the texture number (0 .. count-1) the image gives at the point.
+std::shared_ptr<const PatternFunction> make_material_map_pattern(std::shared_ptr<const ImageMap> image, int count);
 class Pigment;
 std::shared_ptr<const PatternFunction> make_pigment_pattern(std::shared_ptr<const Pigment> pigment);  // pigment_pattern.cpp
 

@@ -2,6 +2,7 @@
 // "Ripples Pattern") and quilted (cushions over unit cubes, control0/control1).
 #include <array>
 #include <cmath>
+#include <vector>
 
 #include "core/texture/patterns/cell_hash.h"
 #include "core/texture/patterns/patterns.h"
@@ -26,16 +27,25 @@ const std::array<Vec3, kWaveCentres>& wave_centres() {
   return c;
 }
 
+// The i-th wave centre: the fixed ten, then more of the same sequence (number_of_waves).
+Vec3 wave_centre(int i) {
+  if (i < kWaveCentres) return wave_centres()[size_t(i)];
+  return Vec3(cell_random(i, 7, 0, 0), cell_random(i, 7, 0, 1), cell_random(i, 7, 0, 2));
+}
+
 class Ripples final : public PatternFunction {
  public:
-  explicit Ripples(bool waves) : waves_(waves) {}
+  // count: global_settings { number_of_waves }.
+  Ripples(bool waves, int count) : waves_(waves) {
+    for (int i = 0; i < count; ++i) centres_.push_back(wave_centre(i));
+  }
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     double sum = 0;
-    for (const Vec3& c : wave_centres()) {
+    for (const Vec3& c : centres_) {
       const double d = (p - c).norm();
       sum += waves_ ? std::cos(2 * kPi * d) : std::sin(2 * kPi * d);
     }
-    return 0.5 + 0.5 * sum / kWaveCentres;
+    return 0.5 + 0.5 * sum / double(centres_.size());
   }
   // Each centre tilts the normal along its radial direction by the slope of its wave; waves
   // fade with distance (1 / (1 + d)).
@@ -43,7 +53,7 @@ class Ripples final : public PatternFunction {
   bool perturb_normal(const Vec3& p, const PatternModifiers& m, double amount, Vec3& n,
                       ThreadContext&) const override {
     Vec3 g = Vec3::Zero();
-    for (const Vec3& c : wave_centres()) {
+    for (const Vec3& c : centres_) {
       const Vec3 r = p - c;
       const double d = r.norm();
       if (d == 0) continue;
@@ -51,13 +61,14 @@ class Ripples final : public PatternFunction {
       const double slope = waves_ ? -std::sin(phase) / (1 + d) : std::cos(phase);
       g += r / d * slope;
     }
-    const Vec3 out = n + amount * (waves_ ? kWavesGain : kRipplesGain) * (g / kWaveCentres);
+    const Vec3 out = n + amount * (waves_ ? kWavesGain : kRipplesGain) * (g / double(centres_.size()));
     if (out.squaredNorm() > 0) n = out.normalized();
     return true;
   }
 
  private:
   bool waves_;
+  std::vector<Vec3> centres_;
 };
 
 // quilted (r3_4 "Quilted Pattern"): the offset d of the point from the centre of its unit
@@ -96,8 +107,12 @@ class Quilted final : public PatternFunction {
 
 }  // namespace
 
-std::shared_ptr<const PatternFunction> make_ripples(const PatternArgs&) { return std::make_shared<Ripples>(false); }
-std::shared_ptr<const PatternFunction> make_waves(const PatternArgs&) { return std::make_shared<Ripples>(true); }
+std::shared_ptr<const PatternFunction> make_ripples(const PatternArgs& a) {
+  return std::make_shared<Ripples>(false, a.number_of_waves());
+}
+std::shared_ptr<const PatternFunction> make_waves(const PatternArgs& a) {
+  return std::make_shared<Ripples>(true, a.number_of_waves());
+}
 std::shared_ptr<const PatternFunction> make_quilted(const PatternArgs& a) {
   return std::make_shared<Quilted>(a.number("control0", 1), a.number("control1", 1));
 }
