@@ -61,6 +61,8 @@ plane { z, 0 texture { average texture_map { [A] [pigment { rgb 1 }] } scale 2 }
 }
 
 TEST_CASE("parser textures: material_map picks a texture by palette index or red value") {
+  // Measured on POV-Ray 3.7 (38_average_material): a palette index past the textures picks
+  // the last one; a red value is taken modulo their number.
   Scene s = load37("plane { z, 0 texture { material_map { png " + kPalette +
                    " texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 1, 0> } }"
                    " texture { pigment { rgb <0, 0, 1> } } } } }\n"
@@ -74,7 +76,7 @@ TEST_CASE("parser textures: material_map picks a texture by palette index or red
   CHECK(red_of(picked(t, Vec3(0.1, 0.9, 0))).isApprox(RGB(1, 0, 0)));    // index 0
   CHECK(red_of(picked(t, Vec3(0.3, 0.9, 0))).isApprox(RGB(0, 1, 0)));    // index 1
   CHECK(red_of(picked(t, Vec3(0.6, 0.9, 0))).isApprox(RGB(0, 0, 1)));    // index 2
-  CHECK(red_of(picked(t, Vec3(0.9, 0.9, 0))).isApprox(RGB(1, 0, 0)));    // index 3, modulo 3
+  CHECK(red_of(picked(t, Vec3(0.9, 0.9, 0))).isApprox(RGB(0, 0, 1)));    // index 3: the last texture
   CHECK(red_of(picked(t, Vec3(0.9, 0.6, 0))).isApprox(RGB(1, 0, 0)));    // row 1: (3 + 1) % 4 = 0
   // colors8.png has no palette: the red value 32 col + 16 (even) modulo 2 is texture 0; the
   // texture's scale moves the image (2 units a side).
@@ -86,9 +88,9 @@ TEST_CASE("parser textures: material_map picks a texture by palette index or red
   CHECK(error_line("plane { z, 0 texture { material_map { png " + kPalette + " } } }") ==
         "t.pss:3:24: error: a material_map needs its textures (one 'texture { }' per index)");
   CHECK(error_line("plane { z, 0 texture { material_map { png " + kPalette + " use_alpha texture { } } } }") ==
-        "t.pss:3:87: error: 'use_alpha' is not allowed in 'material_map'");
+        "t.pss:3:86: error: 'use_alpha' is not allowed inside 'material_map'");
   CHECK(error_line("plane { z, 0 pigment { image_map { png " + kPalette + " texture { } } } }") ==
-        "t.pss:3:70: error: 'texture' is not allowed in 'image_map'");
+        "t.pss:3:83: error: 'texture' is not allowed inside 'image_map'");
 }
 
 TEST_CASE("parser textures: pigment, normal and finish edit a layered texture's top layer") {
@@ -131,7 +133,7 @@ plane { z, 0 pigment { waves } }
   CHECK(hi - lo > 0.5);  // one centre: full swings (ten average out to far less)
   Scene w = load_scene_string(scene37("global_settings { number_of_waves 0 }\n"), "t.pss");
   REQUIRE(w.warnings.size() == 1);
-  CHECK(w.warnings[0] == "t.pss:3:37: warning: number_of_waves must be greater than 0; 1 is used");
+  CHECK(w.warnings[0] == "t.pss:3:35: warning: number_of_waves must be greater than 0; 1 is used");
   CHECK(error_line("global_settings { number_of_waves 1e6 }") ==
         "t.pss:3:35: error: number_of_waves must be at most 1000");
   Scene h = load_scene_string(scene37("global_settings { hf_gray_16 on }\n"), "t.pss");
@@ -143,18 +145,20 @@ plane { z, 0 pigment { waves } }
 TEST_CASE("parser textures: function images in image_map, bump_map and material_map") {
   Scene s = load37(R"(
 plane { z, 0 pigment { image_map { function 11, 11 { x } } } }
-plane { z, 0 pigment { image_map { function 3, 3 { pigment { gradient y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } } interpolate 2 } } }
+plane { z, 0 pigment { image_map { function 3, 3 { pigment { gradient y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } scale 2 } } interpolate 2 } } }
 plane { z, 0 texture { material_map { function 2, 2 { x * 2 / 255 } texture { pigment { rgb 0 } } texture { pigment { rgb 0 } } texture { pigment { rgb 1 } } } } }
 )");
   // Pixel i of 11 holds f(i / 10): the pixel under x = 0.75 is column 8, value 0.8.
   CHECK(pigment_at(pigment_of(s, 0), Vec3(0.75, 0.5, 0)).rgb.isApprox(RGB::Constant(std::floor(0.8 * 65535) / 65535), 1e-6));
-  // A pigment function gives colour: the top row is y = 1, blue.
-  CHECK(pigment_at(pigment_of(s, 1), Vec3(0.5, 5.0 / 6, 0)).rgb.isApprox(RGB(0, 0, 1), 1e-4));
+  // A pigment function gives colour; the image is F upside down (POV-Ray's): the top row
+  // holds y = 0, red, the bottom row y = 1, halfway to blue.
+  CHECK(pigment_at(pigment_of(s, 1), Vec3(0.5, 5.0 / 6, 0)).rgb.isApprox(RGB(1, 0, 0), 1e-4));
+  CHECK(pigment_at(pigment_of(s, 1), Vec3(0.5, 1.0 / 6, 0)).rgb.isApprox(RGB(0.5, 0, 0.5), 1e-4));
   // The index is the red byte: x = 1 gives 2 / 255, index 2.
   CHECK(red_of(picked(texture_of(s, 2), Vec3(0.75, 0.5, 0))).isApprox(RGB::Ones()));
   CHECK(red_of(picked(texture_of(s, 2), Vec3(0.25, 0.5, 0))).isApprox(RGB::Zero()));
   CHECK(error_line("plane { z, 0 pigment { image_map { function 1, 5 { x } } } }") ==
         "t.pss:3:45: error: a function image's resolution must be from 2 x 2 to 32768 a side and 33554432 pixels");
   CHECK(error_line("plane { z, 0 pigment { image_map { function 4, 4 { x } gamma 2 } } }") ==
-        "t.pss:3:57: error: 'gamma' is not allowed in 'image_map'");
+        "t.pss:3:56: error: 'gamma' is not allowed inside 'image_map'");
 }

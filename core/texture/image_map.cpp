@@ -25,7 +25,8 @@ double grey(const RGB& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 }  // namespace
 
 ImageMap::ImageMap(const ImageFileData& file, const ImageMapOptions& o)
-    : width_(file.width), height_(file.height), map_type_(o.map_type), interpolate_(o.interpolate), once_(o.once) {
+    : width_(file.width), height_(file.height), map_type_(o.map_type), interpolate_(o.interpolate), once_(o.once),
+      has_palette_(!file.index.empty()) {
   const size_t n = static_cast<size_t>(width_) * static_cast<size_t>(height_);
   colors_.resize(n);
   values_.resize(n);

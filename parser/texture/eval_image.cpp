@@ -143,8 +143,9 @@ ImageGamma decide_gamma(const ImageBlock& blk, ImageUse use, const ImageFileData
 
 }  // namespace
 
-// function W, H { F }: an image of F over the unit square of the x-y plane, pixel centres at
-// i / (W - 1), 16 bits a channel, as POV-Ray makes it (r3_4 "Function Image"); a pigment
+// function W, H { F }: an image of F, pixel (i, j) holding F(i / (W - 1), j / (H - 1), 0) with
+// j counted from the top, so that the image shows F upside down over the unit square of the x-y
+// plane (measured on POV-Ray 3.7); 16 bits a channel (r3_4 "Function Image"); a pigment
 // function gives colours, any other function grey.
 ImageFileData Evaluator::function_image(const Block& b) {
   const double w = eval_float(*b.positional.at(0)), h = eval_float(*b.positional.at(1));
@@ -165,7 +166,9 @@ ImageFileData Evaluator::function_image(const Block& b) {
       RGB rgb = RGB::Constant(0);
       if (f.function->kind() == Function::Kind::Pigment) rgb = f.function->eval_color(args, function_ctx_).rgb;
       else rgb = RGB::Constant(f.function->eval(args, function_ctx_));
-      float* px = &img.rgba[4 * (static_cast<size_t>(img.height - 1 - r) * static_cast<size_t>(img.width) + static_cast<size_t>(c))];
+      // Row r of the file (from the top) holds y = r / (H - 1): POV-Ray's function image is
+      // upside down in the unit square (measured, tests/reference 38_average_material).
+      float* px = &img.rgba[4 * (static_cast<size_t>(r) * static_cast<size_t>(img.width) + static_cast<size_t>(c))];
       for (int k = 0; k < 3; ++k) px[k] = level(rgb[k]);
       px[3] = 1;
     }

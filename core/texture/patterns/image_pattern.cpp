@@ -1,6 +1,7 @@
 // image_pattern { }: the grey value (or palette index, or alpha) of an image at the point,
 // projected as an image_map is (core/texture/image_map.h); 0 off the image. The pattern of an
 // image_map pigment and a bump_map normal too, so that they take turbulence and warps.
+#include <algorithm>
 #include <cmath>
 
 #include "core/texture/patterns/patterns.h"
@@ -20,7 +21,9 @@ class ImagePattern final : public PatternFunction {
 };
 
 // material_map: a list pattern whose entry is the image's index at the point (interpolated
-// first, as POV-Ray does), modulo the number of textures; texture 0 off the image (once).
+// first, as POV-Ray does); texture 0 off the image (once). Past the last texture, measured on
+// POV-Ray 3.7 (tests/reference 38_average_material): a palette index picks the last texture,
+// an 8-bit red value is taken modulo the number of textures.
 class MaterialMapPattern final : public PatternFunction {
  public:
   MaterialMapPattern(std::shared_ptr<const ImageMap> image, int count) : image_(std::move(image)), count_(count) {}
@@ -28,7 +31,8 @@ class MaterialMapPattern final : public PatternFunction {
     double x, y;
     if (!image_->image_coords(p, x, y)) return 0;
     const double index = std::floor(image_->value_at(x, y));
-    return index >= 0 ? std::fmod(index, count_) : 0;
+    if (index < 0) return 0;
+    return image_->has_palette() ? std::min(index, double(count_ - 1)) : std::fmod(index, count_);
   }
   int list_size() const override { return count_; }
 
