@@ -25,8 +25,7 @@ double grey(const RGB& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 }  // namespace
 
 ImageMap::ImageMap(const ImageFileData& file, const ImageMapOptions& o)
-    : width_(file.width), height_(file.height), map_type_(o.map_type), interpolate_(o.interpolate), once_(o.once),
-      has_palette_(!file.index.empty()) {
+    : width_(file.width), height_(file.height), map_type_(o.map_type), interpolate_(o.interpolate), once_(o.once) {
   const size_t n = static_cast<size_t>(width_) * static_cast<size_t>(height_);
   colors_.resize(n);
   values_.resize(n);
@@ -55,7 +54,10 @@ ImageMap::ImageMap(const ImageFileData& file, const ImageMapOptions& o)
       // bump_map use_index: the index itself is the height (measured: bump_size 0.01 over
       // indices two apart tilts the normal by 0.01, not 0.01 / 255).
       if (o.use == ImageMapOptions::Use::Index && index >= 0) v = index;
-      if (o.use == ImageMapOptions::Use::Material) v = index >= 0 ? index : std::round(std::clamp(px[0], 0.0f, 1.0f) * 255);
+      // Material: a palette index is stored as -(index + 1), so that material_map can tell it
+      // from a red value (the two wrap differently past the last texture) and interpolation
+      // still mixes indices linearly (an image has a palette everywhere or nowhere).
+      if (o.use == ImageMapOptions::Use::Material) v = index >= 0 ? -(index + 1.0) : std::round(std::clamp(px[0], 0.0f, 1.0f) * 255);
       values_[dst] = static_cast<float>(v);
       if (c.filter != 0 || c.transmit != 0) clear_anywhere_ = true;
     }

@@ -45,7 +45,6 @@ class ImageMap {
   int height() const { return height_; }
   bool once() const { return once_; }
   bool clear_anywhere() const { return clear_anywhere_; }
-  bool has_palette() const { return has_palette_; }
 
   // The projection (map_pos): a pattern-space point to image coordinates, x to the right
   // and y up in pixel units (pixel (i, j) from the bottom left covers [i, i+1) x [j, j+1)).
@@ -66,7 +65,6 @@ class ImageMap {
   int map_type_ = 0, interpolate_ = 0;
   bool once_ = false;
   bool clear_anywhere_ = false;
-  bool has_palette_ = false;
   std::vector<Color> colors_;  // row 0 at the bottom
   std::vector<float> values_;  // row 0 at the bottom; in [0,1], or the palette index (use_index)
 

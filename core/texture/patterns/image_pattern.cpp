@@ -30,9 +30,9 @@ class MaterialMapPattern final : public PatternFunction {
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
     double x, y;
     if (!image_->image_coords(p, x, y)) return 0;
-    const double index = std::floor(image_->value_at(x, y));
-    if (index < 0) return 0;
-    return image_->has_palette() ? std::min(index, double(count_ - 1)) : std::fmod(index, count_);
+    const double v = image_->value_at(x, y);  // -(palette index + 1), or the red value
+    if (v < 0) return std::min(std::floor(-v - 1), double(count_ - 1));
+    return std::fmod(std::floor(v), count_);
   }
   int list_size() const override { return count_; }
 
