@@ -12,6 +12,23 @@ bool Object::occludes(const Ray& ray, double tmin, double tmax, RenderContext& c
   return hit;
 }
 
+bool Object::nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
+                     RenderContext& ctx) const {
+  const size_t mark = ctx.lists.mark();
+  CrossingList& list = ctx.lists.acquire();
+  intersect(ray, tmin, tmax, list, ctx);
+  bool found = false;
+  for (const Crossing& c : list.crossings) {
+    if (!c.surface) continue;  // a clipping object's boundary
+    if (sight != RaySight::All && c.prim && c.prim->hidden_from(sight)) continue;
+    out = c;
+    found = true;
+    break;
+  }
+  ctx.lists.release(ctx.lists.mark() - mark);
+  return found;
+}
+
 Primitive::Primitive(std::shared_ptr<const Shape> shape, Transform object_to_world)
     : shape_(std::move(shape)), xf_(object_to_world) {
   update_bounds();
@@ -28,12 +45,25 @@ void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList
   out.inside_at_start = inside_start != inverted_;
   out.crossings.clear();
   if (!ctx.local.empty()) ++ctx.stats.shape_hits;
-  for (const LocalCrossing& c : ctx.local) {
-    Vec3 n = xf_.normal(c.normal);
-    if (inverted_) n = -n;
-    const bool entering = c.entering != inverted_;
-    out.crossings.push_back({c.t, n, this, entering, c.surface_id, entering, c.normal, c.surface});
-  }
+  for (const LocalCrossing& c : ctx.local) out.crossings.push_back(world(c));
+}
+
+Crossing Primitive::world(const LocalCrossing& c) const {
+  Vec3 n = xf_.normal(c.normal);
+  if (inverted_) n = -n;
+  const bool entering = c.entering != inverted_;
+  return {c.t, n, this, entering, c.surface_id, entering, c.normal, c.surface};
+}
+
+bool Primitive::nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
+                        RenderContext& ctx) const {
+  ++ctx.stats.shape_tests;
+  if (hidden_from(sight)) return false;  // every crossing is this primitive's
+  LocalCrossing c;
+  if (!shape_->first_hit(local(ray), tmin, tmax, c, ctx)) return false;
+  ++ctx.stats.shape_hits;
+  out = world(c);
+  return true;
 }
 
 bool Primitive::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {

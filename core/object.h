@@ -60,6 +60,11 @@ class Object {
   // All crossings of the world-space ray in (tmin, tmax), sorted, with the start state.
   virtual void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                          RenderContext& ctx) const = 0;
+  // Nearest-hit query: into `out` the first crossing of intersect()'s list in (tmin, tmax) that
+  // is a surface visible to `sight`; false when there is none (SceneBvh::closest). The default
+  // takes it from intersect(); a primitive asks its shape, which may stop at that crossing.
+  virtual bool nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
+                       RenderContext& ctx) const;
   // Shadow query: does any surface that casts shadows lie in (tmin, tmax)? Used for opaque
   // occluders only; transparent ones are walked with intersect().
   virtual bool occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const;
@@ -83,6 +88,8 @@ class Primitive final : public Object {
 
   void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                  RenderContext& ctx) const override;
+  bool nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
+               RenderContext& ctx) const override;
   bool occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const override;
   bool inside(const Vec3& p) const override;
   AABB bounds() const override;
@@ -136,6 +143,8 @@ class Primitive final : public Object {
   AABB bounds_;  // cached world bounds
 
   void update_bounds();
+  // A kernel's crossing in world space, for this primitive.
+  Crossing world(const LocalCrossing& c) const;
   // The ray in object space; it keeps the crossing it leaves only when that is this one's.
   Ray local(const Ray& ray) const;
 };

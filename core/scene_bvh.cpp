@@ -71,21 +71,13 @@ Hit SceneBvh::closest(const Ray& ray, double tmin, double tmax, RenderContext& c
   Hit best;
   best.t = tmax;
   bool found = false;
-  const size_t mark = ctx.lists.mark();
-  CrossingList& list = ctx.lists.acquire();
+  Crossing c;
   auto test = [&](const Object& o) {
-    o.intersect(ray, tmin, best.t, list, ctx);
-    for (const Crossing& c : list.crossings) {
-      if (!c.surface) continue;  // a clipping object's boundary
-      if (sight != RaySight::All && c.prim && c.prim->hidden_from(sight)) continue;
-      if (c.t < best.t) {
-        best.crossing = c;
-        best.t = c.t;
-        found = true;
-      }
-      break;
+    if (o.nearest(ray, tmin, best.t, sight, c, ctx) && c.t < best.t) {
+      best.crossing = c;
+      best.t = c.t;
+      found = true;
     }
-    return true;
   };
   for (const Object* o : unbounded_) test(*o);
   if (!nodes_.empty()) {
@@ -110,7 +102,6 @@ Hit SceneBvh::closest(const Ray& ray, double tmin, double tmax, RenderContext& c
       }
     }
   }
-  ctx.lists.release(ctx.lists.mark() - mark);
   if (!found) best.t = kInfinity;
   return best;
 }

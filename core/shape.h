@@ -45,6 +45,23 @@ class Shape {
   // Object-space bounds; AABB::infinite() for unbounded shapes (plane).
   virtual AABB bounds() const = 0;
 
+  // Nearest-hit query: into `hit` the first crossing with `surface` set that intersect() would
+  // append for the same arguments; false when there is none. For rays that need only the
+  // nearest hit (SceneBvh::closest: camera, reflected and refracted rays; CSG keeps using
+  // intersect). Shapes whose intersect() does real work past the first crossing (point sets)
+  // override this; their answer must stay exactly intersect()'s first crossing.
+  virtual bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const {
+    std::vector<LocalCrossing>& found = ctx.scratch.get<OccludedScratch>().crossings;
+    found.clear();
+    intersect(ray, tmin, tmax, found, ctx);
+    for (const LocalCrossing& c : found)
+      if (c.surface) {
+        hit = c;
+        return true;
+      }
+    return false;
+  }
+
   // Shadow query: is there any crossing in (tmin, tmax)? Shapes with a faster any-hit path
   // (point sets) override this.
   virtual bool occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {

@@ -5,26 +5,9 @@
 #include <cmath>
 
 #include "core/crossing.h"
+#include "core/pss/intersector_scratch.h"
 
 namespace pss {
-
-// A thread's buffers, shared by every point set it traces: no allocation per ray once warm.
-struct PssIntersector::Scratch {
-  // Sign of an overlapping ball's centre polynomial at a point of its segment (find_missing).
-  struct Probe {
-    double t;
-    bool outside;
-    size_t seg;
-  };
-  std::vector<uint32_t> ids;  // balls the hierarchy reports
-  std::vector<Segment> segs;  // the ray's segments in them
-  std::vector<LocalCrossing> found;
-  std::vector<Probe> probes;
-  Neighbourhood nb;
-  uint32_t nb_ball = UINT32_MAX;  // the ball whose neighbours nb holds
-  uint64_t nb_owner = 0;          // ... of which intersector (serial, never reused)
-  Neighbourhood start_nb;         // for the projection of a ray's origin (start_surface)
-};
 
 namespace {
 
@@ -326,18 +309,24 @@ PssIntersector::StartSurface PssIntersector::start_surface(const Ray& ray, Scrat
   return start;
 }
 
-bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only, std::vector<LocalCrossing>* out,
-                           Scratch& s, TraceStats& stats) const {
-  double tb0, tb1;
+bool PssIntersector::prepare(const Ray& ray, double tmin, double tmax, double& tb0, double& tb1, Scratch& s,
+                             TraceStats& stats) const {
   if (!(ray.dir.squaredNorm() > 0) || bounds_.empty() || !clip_box(bounds_, ray, tmin, kInfinity, tb0, tb1))
     return false;
   const bool start_in_box = tb0 <= tmin;
   if (!start_in_box && tb0 > tmax) return false;  // nothing in range, and the start is outside
   ++stats.pss_rays;
-
   segments(ray, tb0, tb1, s);
   std::sort(s.segs.begin(), s.segs.end(), [](const Segment& a, const Segment& b) { return a.t0 < b.t0; });
   stats.pss_balls_crossed += s.segs.size();
+  return true;
+}
+
+bool PssIntersector::trace(const Ray& ray, double tmin, double tmax, bool first_only, std::vector<LocalCrossing>* out,
+                           Scratch& s, TraceStats& stats) const {
+  double tb0, tb1;
+  if (!prepare(ray, tmin, tmax, tb0, tb1, s, stats)) return false;
+  const bool start_in_box = tb0 <= tmin;
   const StartSurface start = first_only ? StartSurface{} : start_surface(ray, s, stats);
   ball_crossings(ray, first_only ? tmin : tmax, start, s, stats);
   // The state is known where the ray enters the box (outside) and leaves it (outside).
@@ -357,34 +346,38 @@ void PssIntersector::ball_crossings(const Ray& ray, double need_to, const StartS
                                     TraceStats& stats) const {
   std::vector<LocalCrossing>& found = s.found;
   found.clear();
-  const double match = 0.25 * params_.h / ray.dir.norm();  // same crossing seen from another ball
   double first_t = kInfinity;
   for (const Segment& seg : s.segs) {
     // Past the range and past the first crossing: nothing left that can change the answer.
     if (seg.t0 > need_to && seg.t0 > first_t) break;
-    double a, b, roots[2];
-    const int n = centre_roots(ray, seg, a, b, roots, s, stats);
-    bool tried = false;
-    for (int i = 0; i < n; ++i) {
-      const double r = seg.t0 + roots[i];
-      const bool exiting = 2 * a * roots[i] + b > 0;
-      if (start.skips(r, exiting)) continue;
-      bool known = false;
-      for (const LocalCrossing& f : found)
-        if (f.entering != exiting && std::abs(f.t - r) < match) known = true;
-      if (known) continue;
-      tried = true;
-      LocalCrossing hit;
-      double r0 = r;
-      refine_start(ray, seg, r0, s, stats);
-      if (solve(ray, seg, r0, hit, s, stats)) {
-        found.push_back(hit);
-        first_t = std::min(first_t, hit.t);
-      }
-    }
-    if (tried) ++stats.pss_balls_tried;
+    const size_t before = found.size();
+    crossings_in_ball(ray, seg, start, s, stats);
+    for (size_t i = before; i < found.size(); ++i) first_t = std::min(first_t, found[i].t);
   }
-  std::sort(found.begin(), found.end(), [](const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; });
+  std::sort(found.begin(), found.end(), by_t);
+}
+
+void PssIntersector::crossings_in_ball(const Ray& ray, const Segment& seg, const StartSurface& start, Scratch& s,
+                                       TraceStats& stats) const {
+  const double match = 0.25 * params_.h / ray.dir.norm();  // same crossing seen from another ball
+  double a, b, roots[2];
+  const int n = centre_roots(ray, seg, a, b, roots, s, stats);
+  bool tried = false;
+  for (int i = 0; i < n; ++i) {
+    const double r = seg.t0 + roots[i];
+    const bool exiting = 2 * a * roots[i] + b > 0;
+    if (start.skips(r, exiting)) continue;
+    bool known = false;
+    for (const LocalCrossing& f : s.found)
+      if (f.entering != exiting && std::abs(f.t - r) < match) known = true;
+    if (known) continue;
+    tried = true;
+    LocalCrossing hit;
+    double r0 = r;
+    refine_start(ray, seg, r0, s, stats);
+    if (solve(ray, seg, r0, hit, s, stats)) s.found.push_back(hit);
+  }
+  if (tried) ++stats.pss_balls_tried;
 }
 
 // Outside before tb0 and after tb1: a crossing that repeats the state means one of the other

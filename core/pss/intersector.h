@@ -54,6 +54,13 @@ class PssIntersector {
   bool intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
                  ThreadContext& ctx) const;
 
+  // The first crossing intersect() would return for the same arguments, or false when it
+  // would return none, without the work intersect() does past it: the balls are walked front
+  // to back and the walk stops once no later ball can change that crossing (see
+  // intersector_first_hit.cpp). For rays that need only the nearest hit (camera, reflected
+  // and refracted rays of a point set outside CSG).
+  bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const;
+
   // Any crossing in (tmin, tmax)? Balls are tried nearest-to-the-ray first, ordered by
   // (Br - d)/Br with d the distance of the ball's centre from the ray; stops at the first hit.
   // When the ray starts on the surface (a shadow ray), centre roots within h/10 of it with
@@ -76,8 +83,17 @@ class PssIntersector {
     double t0, t1;  // the ray's parameter range inside the ball
     double key;     // sort key
   };
-  // A thread's buffers (defined in intersector.cpp), kept in its ThreadContext's scratch.
+  // A thread's buffers (intersector_scratch.h), kept in its ThreadContext's scratch.
   struct Scratch;
+  // first_hit()'s incremental form of the sweeps that end trace() (intersector_first_hit.cpp).
+  struct FirstHitSweep;
+  static bool by_t(const LocalCrossing& a, const LocalCrossing& b) { return a.t < b.t; }
+
+  // Shared start of every ray query: the ray's stretch [tb0, tb1] in the balls' box (false
+  // when nothing of the surface can lie in (tmin, tmax) and the start is outside) and its
+  // segments in the balls, sorted by entry, into s.segs. Counts the ray.
+  bool prepare(const Ray& ray, double tmin, double tmax, double& tb0, double& tb1, Scratch& s,
+               TraceStats& stats) const;
 
   // Balls met by the ray within [t0, t1], with exact segments clipped to it, into s.segs.
   void segments(const Ray& ray, double t0, double t1, Scratch& s) const;
@@ -129,6 +145,10 @@ class PssIntersector {
   // ends tb0 and tb1; and the sweep that keeps the crossings that change the state.
   void ball_crossings(const Ray& ray, double need_to, const StartSurface& start, Scratch& s,
                       TraceStats& stats) const;
+  // One ball's crossings (from its centre roots not yet known from other balls), appended to
+  // s.found unsorted.
+  void crossings_in_ball(const Ray& ray, const Segment& seg, const StartSurface& start, Scratch& s,
+                         TraceStats& stats) const;
   void repair_alternation(const Ray& ray, double tb0, double tb1, Scratch& s, TraceStats& stats) const;
   void keep_alternating(const std::vector<LocalCrossing>& found, bool inside, double tmin, double tmax,
                         bool ends_in_range, std::vector<LocalCrossing>& out) const;

@@ -47,6 +47,10 @@ bool SharedPointSet::intersect(const Ray& ray, double tmin, double tmax, std::ve
                                ThreadContext& ctx) const {
   return s_->intersect(ray, tmin, tmax, out, ctx);
 }
+bool SharedPointSet::first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit,
+                               ThreadContext& ctx) const {
+  return s_->first_hit(ray, tmin, tmax, hit, ctx);
+}
 bool SharedPointSet::occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {
   return s_->occluded(ray, tmin, tmax, ctx);
 }

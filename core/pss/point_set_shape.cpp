@@ -52,6 +52,11 @@ bool PointSetShape::intersect(const Ray& ray, double tmin, double tmax, std::vec
   return intersector_->intersect(ray, tmin, tmax, out, ctx);
 }
 
+bool PointSetShape::first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit,
+                              ThreadContext& ctx) const {
+  return intersector_->first_hit(ray, tmin, tmax, hit, ctx);
+}
+
 bool PointSetShape::occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const {
   return intersector_->occluded(ray, tmin, tmax, ctx);
 }
