@@ -35,7 +35,7 @@ struct PssIntersector::FirstHitSweep {
   bool have = false;        // `first` holds the first crossing kept in range
   bool past_range = false;  // the first change of state lies at or past tmax: none is kept
   bool confirmed = false;   // an exit follows `first`
-  LocalCrossing first;
+  LocalCrossing first{};
 
   bool decided() const { return past_range || (have && (!first.entering || !need_exit || confirmed)); }
   bool kept() const { return have && (!first.entering || !need_exit || confirmed); }
