@@ -10,6 +10,7 @@
 
 namespace pss {
 
+class MeshCamera;
 class Normal;
 
 struct Camera {
@@ -34,6 +35,9 @@ struct Camera {
   double confidence = 0.9, variance = 1.0 / 128;
   // camera { normal { } }: every ray's direction is perturbed by it (null: none).
   std::shared_ptr<const Normal> normal;
+  // mesh_camera { }: rays start on mesh faces, per pixel (core/cameras/mesh_camera.h); when
+  // set, `type` and the vectors other than location.z and direction.z are not used.
+  std::shared_ptr<const MeshCamera> mesh;
 
   bool focal_blur() const { return aperture > 0 && blur_samples > 0; }
 

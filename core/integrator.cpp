@@ -35,22 +35,22 @@ const void* medium_key(const Primitive& prim) {
 
 }  // namespace
 
-TraceResult Integrator::trace_camera_ray(const Ray& ray, RenderContext& ctx) const {
+TraceResult Integrator::trace_camera_ray(const Ray& ray, RenderContext& ctx, double max_distance) const {
   ++ctx.stats.camera_rays;
   TraceResult result;
   // The thread's interior stack, reused from ray to ray (rays push and pop in place).
   InteriorStack& stack = ctx.scratch.get<InteriorStack>();
   stack.clear();
-  result.color = trace(ray, 1, 1.0, stack, ctx, &result);
+  result.color = trace(ray, 1, 1.0, stack, ctx, &result, max_distance);
   return result;
 }
 
 RGB Integrator::trace(const Ray& ray, int level, double weight, InteriorStack& stack,
-                      RenderContext& ctx, TraceResult* first_hit) const {
+                      RenderContext& ctx, TraceResult* first_hit, double max_distance) const {
   const GlobalSettings& g = scene_.globals;
   if (level > g.max_trace_level || weight < g.adc_bailout) return RGB::Zero();
   const RaySight sight = ctx.after_reflection ? RaySight::Reflection : RaySight::Camera;
-  const Hit hit = bvh_.closest(ray, kMinHitDistance, kInfinity, ctx, sight);
+  const Hit hit = bvh_.closest(ray, kMinHitDistance, max_distance, ctx, sight);
   if (!hit.found()) {
     const RGB c = scene_.sky ? sky(ray, ctx) : scene_.background.rgb;
     return atmosphere_ ? fogged(ray, kFogMissDistance, stack, c) : c;

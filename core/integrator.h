@@ -40,7 +40,8 @@ class Integrator {
   Integrator(const Scene& scene, const SceneBvh& bvh)
       : scene_(scene), bvh_(bvh), atmosphere_(!scene.fogs.empty() || !scene.rainbows.empty()) {}
 
-  TraceResult trace_camera_ray(const Ray& ray, RenderContext& ctx) const;
+  // max_distance: the farthest the camera ray itself may hit (mesh_camera's limit).
+  TraceResult trace_camera_ray(const Ray& ray, RenderContext& ctx, double max_distance = kInfinity) const;
 
  private:
   // The interiors a ray is inside, innermost last (POV-Ray's interior list). An object
@@ -63,7 +64,7 @@ class Integrator {
   };
 
   RGB trace(const Ray& ray, int level, double weight, InteriorStack& stack, RenderContext& ctx,
-            TraceResult* first_hit) const;
+            TraceResult* first_hit, double max_distance = kInfinity) const;
   // What a ray that meets nothing sees: the sky sphere over the background, or the background.
   RGB sky(const Ray& ray, RenderContext& ctx) const;
   // The rainbows and fogs between the ray's start and `length` along it, over `color`.
@@ -89,9 +90,10 @@ class Integrator {
   // Every ray leaving the surface (here and below) carries the crossing `from` it leaves.
   RGB transmit(const SurfacePoint& s, const Vec3& n, const RGB& pass, const Depth& depth,
                InteriorStack& stack, RenderContext& ctx) const;
-  // Light reaching `p` (on `from`) from the light sample at `light_pos`, filtered by what
-  // lies between.
-  RGB light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos,
+  // Light reaching `p` (on `from`) from the sample at `light_pos` of `light`, filtered by
+  // what lies between (none for a shadowless light), and nothing unless the way crosses the
+  // light's projected_through object.
+  RGB light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos, const Light& light,
                        RenderContext& ctx) const;
   // An area light's samples (each computed once) for one shading point: thread scratch.
   struct AreaSamples {

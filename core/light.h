@@ -2,9 +2,13 @@
 // lights, optional fading and area-light shadows.
 #pragma once
 
+#include <memory>
+
 #include "core/math.h"
 
 namespace pss {
+
+class Object;
 
 struct Light {
   enum class Kind { Point, Spot, Cylinder };
@@ -28,6 +32,10 @@ struct Light {
   // only shadow visibility is sampled (POV-Ray semantics). size1 = size2 = 1: point light.
   Vec3 axis1 = Vec3::Zero(), axis2 = Vec3::Zero();
   int size1 = 1, size2 = 1;
+  // projected_through { object }: light reaches a point only along rays that cross this
+  // object (in world space, not in the scene); only what lies between the point and the
+  // object's nearest crossing casts shadows (POV-Ray 3.7). Null: none.
+  std::shared_ptr<const Object> projected_through;
 
   // Derived by prepare() once the light is in world space.
   Vec3 axis = Vec3::UnitZ();            // unit, position -> point_at

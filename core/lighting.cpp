@@ -13,6 +13,9 @@ namespace {
 
 // Shadow rays ignore t <= 1e-3 (POV-Ray's SHADOW_TOLERANCE).
 constexpr double kShadowTolerance = 1e-3;
+// The nearest a projected_through object's surface may be to the point it lights (POV-Ray's
+// intersection depth tolerance).
+constexpr double kMinSurfaceDistance = 1e-4;
 constexpr double kEpsilon = 1e-10;  // lights at N.L below this are behind the surface
 
 // The diffuse, phong and specular amounts with POV-Ray's `albedo` normalisation: the value
@@ -25,6 +28,22 @@ double entered_at(const CrossingList& list, size_t i) {
   while (i-- > 0)
     if (list.crossings[i].prim == prim && list.crossings[i].entering) return list.crossings[i].t;
   return 0.0;
+}
+
+// The nearest surface crossing of `o` along the ray in (kMinSurfaceDistance, tmax); tmax when
+// there is none.
+double first_surface(const Object& o, const Ray& ray, double tmax, RenderContext& ctx) {
+  const size_t mark = ctx.lists.mark();
+  CrossingList& list = ctx.lists.acquire();
+  o.intersect(ray, kMinSurfaceDistance, tmax, list, ctx);
+  double t = tmax;
+  for (const Crossing& c : list.crossings)
+    if (c.surface) {
+      t = c.t;
+      break;
+    }
+  ctx.lists.release(ctx.lists.mark() - mark);
+  return t;
 }
 
 double specular_scale(const Finish& f) {
@@ -69,10 +88,10 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
       if (beam <= 0) continue;  // outside the cone: no shadow ray either (POV-Ray)
       lc *= beam;
     }
-    if (shadowed) {
+    if (shadowed || light.projected_through) {  // shadowless: only the projected_through test
       ++ctx.stats.shadow_rays;
       lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, ctx)
-                                               : light_visibility(*s.crossing, s.p, shadow_target, ctx);
+                                               : light_visibility(*s.crossing, s.p, shadow_target, light, ctx);
     }
     if (light.media_attenuation && !scene_.fogs.empty())
       lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
@@ -105,12 +124,18 @@ RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, con
   return color;
 }
 
-RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos,
+RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos, const Light& light,
                                  RenderContext& ctx) const {
   const Vec3 delta = light_pos - p;
   const double length = delta.norm();
   const Ray ray{p, delta / length, &from};
-  const double dist = length - kShadowTolerance;  // surfaces at the light itself do not shadow
+  double dist = length - kShadowTolerance;  // surfaces at the light itself do not shadow
+  if (light.projected_through) {
+    const double t = first_surface(*light.projected_through, ray, length, ctx);
+    if (t >= length) return RGB::Zero();  // the way misses the object (or meets it past the light)
+    if (light.shadowless) return RGB::Ones();
+    dist = std::min(dist, t - kShadowTolerance);  // POV-Ray: only what lies before it shadows
+  }
   RGB filter = RGB::Ones();
   bool blocked = false;
   const size_t mark = ctx.lists.mark();
@@ -151,30 +176,24 @@ RGB Integrator::area_light_visibility(const Crossing& from, const Vec3& p, const
   return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, s, ctx);
 }
 
-// POV-Ray's recursive 4-corner average over the light's sample grid: sub-rectangles share
-// their edge samples, so the result is not a plain mean of the samples.
+// POV-Ray's recursive 4-corner average over the light's sample grid: a rectangle wider than
+// one step either way is split at floor/ceil of its middle into 4 (so an even grid's halves
+// share no edge, an odd one's do; a one-step span gives two equal halves), each averaged the
+// same way.
 RGB Integrator::area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2,
                             AreaSamples& s, RenderContext& ctx) const {
   auto sample = [&](int u, int v) -> const RGB& {
     const size_t i = size_t(v) * size_t(light.size1) + size_t(u);
     if (!s.done[i]) {
-      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v), ctx);
+      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v), light, ctx);
       s.done[i] = 1;
     }
     return s.grid[i];
   };
   if (u2 - u1 > 1 || v2 - v1 > 1) {
-    const int um = (u1 + u2) / 2, vm = (v1 + v2) / 2;
-    if (u2 - u1 > 1 && v2 - v1 > 1)
-      return 0.25 * (area_subset(p, light, u1, v1, um, vm, s, ctx) +
-                     area_subset(p, light, um, v1, u2, vm, s, ctx) +
-                     area_subset(p, light, u1, vm, um, v2, s, ctx) +
-                     area_subset(p, light, um, vm, u2, v2, s, ctx));
-    if (u2 - u1 > 1)
-      return 0.5 * (area_subset(p, light, u1, v1, um, v2, s, ctx) +
-                    area_subset(p, light, um, v1, u2, v2, s, ctx));
-    return 0.5 * (area_subset(p, light, u1, v1, u2, vm, s, ctx) +
-                  area_subset(p, light, u1, vm, u2, v2, s, ctx));
+    const int ul = (u1 + u2) / 2, uh = (u1 + u2 + 1) / 2, vl = (v1 + v2) / 2, vh = (v1 + v2 + 1) / 2;
+    return 0.25 * (area_subset(p, light, u1, v1, ul, vl, s, ctx) + area_subset(p, light, uh, v1, u2, vl, s, ctx) +
+                   area_subset(p, light, u1, vh, ul, v2, s, ctx) + area_subset(p, light, uh, vh, u2, v2, s, ctx));
   }
   return 0.25 * (sample(u1, v1) + sample(u2, v1) + sample(u1, v2) + sample(u2, v2));
 }

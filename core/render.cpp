@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "core/cameras/focal_blur.h"
+#include "core/cameras/mesh_camera.h"
 #include "core/integrator.h"
 #include "core/parallel.h"
 #include "core/scene_bvh.h"
@@ -162,6 +163,7 @@ class TilePasses {
   TraceResult sample(double px, double py, RenderContext& ctx) const {
     const double x0 = px / img_.width - 0.5, y0 = 0.5 - py / img_.height;
     const Camera& cam = scene_.camera;
+    if (cam.mesh) return mesh_sample(*cam.mesh, px, py, ctx);
     if (cam.focal_blur()) return blurred_sample(px, py, x0, y0, ctx);
     Ray ray;
     if (!cam.make_ray(x0, y0, ray)) return {};  // outside the projection: black, as POV-Ray
@@ -177,6 +179,7 @@ class TilePasses {
   }
 
   TraceResult blurred_sample(double px, double py, double x0, double y0, RenderContext& ctx) const;
+  TraceResult mesh_sample(const MeshCamera& mc, double px, double py, RenderContext& ctx) const;
 
   // Cancellation is polled once per tile row: a row is short enough to stop within a
   // fraction of a second, and a relaxed load per row costs nothing.
@@ -248,6 +251,27 @@ TraceResult TilePasses::blurred_sample(double px, double py, double x0, double y
     if ((var_of_mean < blur_threshold(cam, n)).all()) break;
   }
   first.color = sum / n;
+  return first;
+}
+
+// mesh_camera: the mean of the pixel's rays that have a face (POV-Ray leaves the others out of
+// the mean); black when none has. A camera normal is taken at <0, 0, 0>, where POV-Ray's mesh
+// camera leaves its image position.
+TraceResult TilePasses::mesh_sample(const MeshCamera& mc, double px, double py, RenderContext& ctx) const {
+  const Camera& cam = scene_.camera;
+  TraceResult first;
+  RGB sum = RGB::Zero();
+  int n = 0;
+  for (int k = 0; k < mc.rays_per_pixel(); ++k) {
+    Ray ray;
+    if (!mc.make_ray(cam, px, py, img_.width, img_.height, k, ray)) continue;
+    if (cam.normal) perturb_camera_ray(ray, 0, 0, ctx);
+    const TraceResult r = integrator_.trace_camera_ray(ray, ctx, mc.max_distance());
+    if (n == 0) first = r;
+    sum += r.color;
+    ++n;
+  }
+  if (n > 0) first.color = sum / n;
   return first;
 }
 

@@ -121,6 +121,7 @@ class Builder {
         l.point_at = world.point(l.point_at);
         l.axis1 = world.vector(l.axis1);
         l.axis2 = world.vector(l.axis2);
+        if (d.projected_through) l.projected_through = build_alone(*d.projected_through, world);
         l.prepare();
         scene_.lights.push_back(l);
         // looks_like: the shape is placed at the light's position, then moves with the light.
@@ -176,6 +177,14 @@ class Builder {
   }
 
  private:
+  // An object built on its own, outside the scene (a light's projected_through).
+  std::shared_ptr<const Object> build_alone(const ObjectDesc& d, const Transform& world) {
+    std::vector<std::unique_ptr<Object>> built;
+    build(d, world, Inherited{}, built);
+    if (built.size() != 1) throw_error(d.loc, "projected_through needs an object with surfaces");
+    return std::shared_ptr<const Object>(std::move(built[0]));
+  }
+
   // clipped_by / bounded_by wrap the built object; their objects are placed by the object's
   // own world transform (they carry the inverse of what it had when they were given).
   std::unique_ptr<Object> clipped_and_bounded(const ObjectDesc& d, const Transform& world,

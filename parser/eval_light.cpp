@@ -1,4 +1,5 @@
-// light_source { }: point lights, spotlight, cylinder, parallel, area lights, looks_like.
+// light_source { }: point lights, spotlight, cylinder, parallel, area lights, looks_like,
+// projected_through.
 #include <cmath>
 #include <cstdio>
 
@@ -10,6 +11,7 @@ namespace pss {
 // light_source -> '{' position [','] colour { modifier } '}'
 // modifier -> spotlight | cylinder | parallel | point_at v | radius f | falloff f
 //           | tightness f | fade_distance f | fade_power f | shadowless | looks_like { object }
+//           | projected_through { object }
 //           | area_light a1, a2, n1, n2 | adaptive n | jitter | circular | orient
 //           | media_interaction [b] | media_attenuation [b] | area_illumination [b] | transform
 std::shared_ptr<ObjectDesc> Evaluator::eval_light(const Block& b) {
@@ -65,6 +67,15 @@ void Evaluator::light_item(ObjectDesc& d, const Item& it) {
     shape->no_shadow = true;
     d.children.clear();
     add_child(d, std::move(shape), it.loc);
+  } else if (w == "projected_through") {
+    // Only its surfaces matter (POV-Ray drops its texture and interior); it is not in the scene.
+    if (d.projected_through) throw_error(it.loc, "a light_source takes only one projected_through");
+    auto through = std::make_shared<ObjectDesc>();
+    through->loc = it.loc;
+    through->keyword = "object";
+    eval_object_ref(*it.block, *through);
+    if (through->kind == ObjectDesc::Kind::Light) throw_error(it.loc, "projected_through needs an object, not a light_source");
+    d.projected_through = std::move(through);
   } else if (w == "area_light") {
     area_light_item(l, it);
   } else if (w == "adaptive") {

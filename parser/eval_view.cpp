@@ -15,7 +15,7 @@ struct Evaluator::CameraItems {
   FileLoc angle_loc, look_at_loc;
 };
 
-// camera -> '{' [Name { transform }] | { projection | location v | look_at v | angle f [, f]
+// camera -> '{' [Name { transform }] | { projection | mesh_camera { } | location v | look_at v | angle f [, f]
 //                 | right v | up v | sky v | direction v | aperture f | focal_point v
 //                 | blur_samples [n,] n | confidence f | variance f | normal { } | transform } '}'
 // POV-Ray 3.5+ applies the items in a fixed order whatever the order written: right,
@@ -26,6 +26,7 @@ Camera Evaluator::eval_camera(const Block& b) {
   CameraItems items;
   std::vector<Transform> xfs;
   bool first = true, from_name = false;
+  FileLoc mesh_loc;
   auto fin = [&](const Item& it, const char* what) {
     return require_finite(eval_vec3(*it.args[0]), it.args[0]->loc, what);
   };
@@ -49,6 +50,10 @@ Camera Evaluator::eval_camera(const Block& b) {
         if (!t || n != std::floor(n)) throw_error(it.args[0]->loc, "camera '" + w + "' takes a type of 1, 2, 3 or 4");
       }
       c.type = t->type;
+      c.mesh = nullptr;  // the last projection given wins, as in POV-Ray
+    } else if (w == "mesh_camera" && it.kind == ItemKind::Block) {
+      c.mesh = eval_mesh_camera(*it.block);
+      mesh_loc = it.loc;
     } else if (w == "location") items.location = fin(it, "camera location");
     else if (w == "look_at") {
       items.look_at = fin(it, "camera look_at");
@@ -66,6 +71,7 @@ Camera Evaluator::eval_camera(const Block& b) {
     else if (w == "normal" && it.kind == ItemKind::Block) c.normal = eval_normal(*it.block, nullptr);
     else eval_focal_blur_item(c, it);
   });
+  if (c.mesh && !from_name) check_mesh_camera(c, items, mesh_loc);
   if (!from_name) resolve_camera(c, items);
   for (const Transform& t : xfs) {
     c.location = t.point(c.location);
@@ -108,6 +114,13 @@ void Evaluator::eval_focal_blur_item(Camera& c, const Item& it) {
   } else {
     not_allowed(it, "camera");
   }
+}
+
+// What a mesh camera refuses: angle (POV-Ray: not a mesh camera modifier) and focal blur
+// (POV-Ray's lens samples would index its meshes).
+void Evaluator::check_mesh_camera(const Camera& c, const CameraItems& items, const FileLoc& at) {
+  if (items.angle) throw_error(items.angle_loc, "a mesh_camera takes no 'angle' (its meshes give the view)");
+  if (c.focal_blur()) throw_error(at, "a mesh_camera takes no focal blur (aperture with blur_samples)");
 }
 
 void Evaluator::resolve_camera(Camera& c, const CameraItems& items) {

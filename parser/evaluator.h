@@ -277,6 +277,9 @@ class Evaluator {
   struct CameraItems;
   void resolve_camera(Camera& c, const CameraItems& items);
   void eval_focal_blur_item(Camera& c, const Item& it);
+  // mesh_camera { } (eval_mesh_camera.cpp)
+  std::shared_ptr<const MeshCamera> eval_mesh_camera(const Block& b);
+  void check_mesh_camera(const Camera& c, const CameraItems& items, const FileLoc& at);
   Color eval_background(const Block& b);
   // ---- atmosphere (eval_atmosphere.cpp)
   std::shared_ptr<const SkySphere> eval_sky_sphere(const Block& b);

@@ -92,7 +92,11 @@ const Entry kCamera[] = {
     {"right", Arg::Expr},        {"up", Arg::Expr},           {"sky", Arg::Expr},
     {"direction", Arg::Expr},    {"aperture", Arg::Expr},     {"focal_point", Arg::Expr},
     {"blur_samples", Arg::OptExprs2}, {"confidence", Arg::Expr}, {"variance", Arg::Expr},
-    {"normal", Arg::Block, Ctx::Normal}};
+    {"normal", Arg::Block, Ctx::Normal}, {"mesh_camera", Arg::Block, Ctx::MeshCamera}};
+
+// mesh_camera { rays_per_pixel distribution [max_distance] mesh { } | mesh2 { } ... [smooth] }
+// (parser/eval_mesh_camera.cpp): the numbers and meshes are positional, smooth the keyword.
+const Entry kMeshCamera[] = {{"smooth", Arg::None}};
 
 const Entry kLight[] = {
     {"fade_distance", Arg::Expr}, {"fade_power", Arg::Expr}, {"shadowless", Arg::None},
@@ -100,7 +104,8 @@ const Entry kLight[] = {
     {"circular", Arg::None},      {"orient", Arg::None},     {"spotlight", Arg::None},
     {"cylinder", Arg::None},      {"parallel", Arg::None},   {"point_at", Arg::Expr},
     {"radius", Arg::Expr},        {"falloff", Arg::Expr},    {"tightness", Arg::Expr},
-    {"looks_like", Arg::Block, Ctx::ObjectRef}, {"media_interaction", Arg::OptExpr},
+    {"looks_like", Arg::Block, Ctx::ObjectRef}, {"projected_through", Arg::Block, Ctx::ObjectRef},
+    {"media_interaction", Arg::OptExpr},
     {"media_attenuation", Arg::OptExpr}, {"area_illumination", Arg::OptExpr}};
 
 // sky_sphere { [Name] pigment { } ... [emission colour] transforms }
@@ -278,6 +283,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
         return true;
       }
       return look(kCamera, word, out) || look(kTransforms, word, out);
+    case Ctx::MeshCamera:
+      return look(kMeshCamera, word, out);
     case Ctx::SkySphere:
       return look(kSkySphere, word, out) || look(kTransforms, word, out);
     case Ctx::Fog:
@@ -486,7 +493,7 @@ bool is_supported_keyword(const std::string& word) {
     w.insert("gamma"), w.insert("premultiplied");
     for (const CameraType& t : all_camera_types()) w.insert(t.keyword);
     add(kDeclarable), add(kPatternModifiers), add(kNormal), add(kMaterial), add(kWarp), add(kDefault);
-    add(kMesh), add(kMesh2), add(kSpline);
+    add(kMesh), add(kMesh2), add(kSpline), add(kMeshCamera);
     w.insert("default");
     for (const PatternEntry& p : all_patterns()) {
       w.insert(p.keyword);

@@ -5,7 +5,9 @@
 
 namespace pss {
 
-enum class Ctx { Top, Shape, Csg, ObjectRef, Camera, Light, Background, Globals, SkySphere, Fog, Rainbow,
+enum class Ctx { Top, Shape, Csg, ObjectRef, Camera,
+                 MeshCamera,  // mesh_camera { rays distribution [max_distance] mesh { } ... [smooth] }
+                 Light, Background, Globals, SkySphere, Fog, Rainbow,
                  Texture, Pigment,
                  Finish, Reflection, Interior, Irid,
                  Normal, Material, Warp,

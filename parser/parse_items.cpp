@@ -20,7 +20,8 @@ bool ends_item_list(const Token& t) {
 
 bool allows_objects(Ctx c) {
   return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr || c == Ctx::Clip ||
-         c == Ctx::Mesh;  // mesh { triangle { } }: the evaluator refuses other objects there
+         c == Ctx::Mesh ||      // mesh { triangle { } }: the evaluator refuses other objects there
+         c == Ctx::MeshCamera;  // mesh_camera { mesh { } }: likewise
 }
 
 bool allows_expressions(Ctx c) {
@@ -29,6 +30,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::Light:
     case Ctx::Background:
     case Ctx::Camera:     // camera { Name transforms }
+    case Ctx::MeshCamera: // mesh_camera { rays distribution [max_distance] ... }
     case Ctx::SkySphere:  // sky_sphere { Name ... }
     case Ctx::Fog:        // fog { Name ... colour distance }
     case Ctx::Texture:
@@ -311,6 +313,15 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 // positional -> shape arguments (commas optional) | light position [','] | object reference
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
+    // triangle { <a> <a> + F(x) <c> } (ess-persp-camera.pov): as in a map entry, a bare '<'
+    // after an argument begins the next vector (POV-Ray compares only inside parentheses).
+    const bool saved_entry = in_map_entry_;
+    in_map_entry_ = true;
+    struct Restore {
+      bool& flag;
+      const bool saved;
+      ~Restore() { flag = saved; }
+    } restore{in_map_entry_, saved_entry};
     const ShapeEntry* entry = find_shape(bc.shape);
     static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector", "a value",
                                        "a function"};

@@ -24,6 +24,7 @@
 namespace pss {
 
 struct ObjectDesc;
+struct MeshData;
 struct ArrayValue;  // parser/language/array_value.h
 
 enum class ValueKind { Float, Vector, Color, String, Object, Texture, Pigment, Finish, Interior, Macro,
@@ -115,6 +116,8 @@ struct ShapeValues {
   // A shape the evaluator made itself (mesh, mesh2, polygon, blob,
   // height_field: their data is not positional).
   std::shared_ptr<const Shape> built;
+  // mesh and mesh2: the data `built` was made of (mesh { Identifier } and mesh_camera read it).
+  std::shared_ptr<const MeshData> mesh;
 };
 
 struct ObjectDesc {
@@ -131,6 +134,7 @@ struct ObjectDesc {
   std::vector<std::shared_ptr<const ObjectDesc>> children;
 
   Light light;  // Light, before xf
+  std::shared_ptr<const ObjectDesc> projected_through;  // Light: projected_through { object }
 
   // Object to (parent) world. A texture is kept in the frame after xf: a transform applied
   // to the object after its texture was given moves the texture too.

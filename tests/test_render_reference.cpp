@@ -133,7 +133,7 @@ constexpr Gate kGates[] = {
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
-    {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
+    {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0}, {"77_mesh_camera", 0, 0}, {"78_projected_through", 0, 0},
     // animation frames (76: +KFI1 +KFF3)
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
     // sweeps, revolutions, text (80-89)
@@ -341,6 +341,8 @@ TEST_CASE("render reference: 71_camera_cylinder3") { check_scene("71_camera_cyli
 TEST_CASE("render reference: 72_camera_cylinder4") { check_scene("72_camera_cylinder4"); }
 TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_focal_blur"); }
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
+TEST_CASE("render reference: 77_mesh_camera") { check_scene("77_mesh_camera"); }
+TEST_CASE("render reference: 78_projected_through") { check_scene("78_projected_through"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }

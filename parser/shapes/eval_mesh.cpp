@@ -54,6 +54,7 @@ class MeshEvaluation {
   void mesh_triangle(const Item& it);
   void mesh_file(const Expr& name);
   bool mesh_keyword(const Item& it);
+  bool copy_declared_mesh(const Expr& e);
   // A list block's values after its count, which must match.
   std::vector<Value> list_values(const Block& list, size_t& count);
   void face_list(const Block& list, std::vector<std::array<int, 3>>& faces, std::vector<int>* face_textures);
@@ -122,8 +123,36 @@ void MeshEvaluation::mesh_file(const Expr& name_expr) {
   }
 }
 
+// mesh { Identifier modifiers }: a copy of a declared mesh (POV-Ray takes any object's
+// identifier in its own keyword's braces), then modified; false when the name is no object
+// (a string variable: a file name).
+bool MeshEvaluation::copy_declared_mesh(const Expr& e) {
+  if (e.kind != ExprKind::Ident) return false;
+  const Value v = ev_.eval(e);
+  if (v.kind != ValueKind::Object) return false;
+  if (!v.object->args || !v.object->args->mesh)
+    throw_error(e.loc, "'mesh { Identifier }' needs a declared mesh or mesh2, found a " + v.object->keyword);
+  d_ = *v.object;
+  ev_.walk(b_.items, [&](const Item& it) {
+    if (it.kind == ItemKind::Block && is_object_keyword(it.word))
+      throw_error(it.loc, "a copy of a declared mesh takes no '" + it.word + "'");
+    if (!mesh_keyword(it)) ev_.object_modifier(d_, it, "mesh");
+  });
+  if (inside_vector_) {  // a new inside_vector makes a new shape over the same data
+    auto values = std::make_shared<ShapeValues>(*d_.args);
+    try {
+      values->built = make_mesh(values->mesh, inside_vector_, "mesh");
+    } catch (const ShapeError& err) {
+      throw_error(b_.loc, err.what());
+    }
+    d_.args = values;
+  }
+  return true;
+}
+
 void MeshEvaluation::mesh() {
   d_.shape = &kMeshEntry;
+  if (!b_.positional.empty() && copy_declared_mesh(*b_.positional[0])) return;
   if (!b_.positional.empty()) mesh_file(*b_.positional[0]);
   ev_.walk(b_.items, [&](const Item& it) {
     if (it.kind == ItemKind::Block && is_object_keyword(it.word)) {
@@ -289,6 +318,7 @@ void MeshEvaluation::finish(const char* keyword) {
   } catch (const ShapeError& e) {
     throw_error(b_.loc, e.what());
   }
+  values->mesh = data_;
   d_.args = values;
 }
 
