@@ -132,7 +132,7 @@ TEST_CASE("mesh_camera: errors") {
   CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } 3 } }") ==
         "scene.pss:4:39: error: mesh_camera: its numbers come before its meshes");
   CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } } angle 60 }") ==
-        "scene.pss:4:48: error: a mesh_camera takes no 'angle' (its meshes give the view)");
+        "scene.pss:4:47: error: a mesh_camera takes no 'angle' (its meshes give the view)");
   CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } } aperture 1 blur_samples 4 }") ==
         "scene.pss:4:10: error: a mesh_camera takes no focal blur (aperture with blur_samples)");
   CHECK(first_line("#declare S = sphere { 0, 1 }\nmesh { S }") ==
@@ -149,13 +149,15 @@ TEST_CASE("mesh { Identifier }: a copy of a declared mesh, modified") {
 
 TEST_CASE("omnimax: the polar centre and the angle polynomial") {
   Ray r;
-  // A square frame: polar about the image centre; the rim (r = 1) is 90.16 degrees off the axis.
+  // A square frame: polar about the image centre, the angle an odd polynomial of r.
   const Camera sq = load37("camera { omnimax right x up y }").camera;
   REQUIRE(sq.make_ray(0, 0, r));
   CHECK(r.dir.isApprox(Vec3(0, 0, 1)));
-  const double rim = 1.411269 - 0.09439 + 0.25674;
-  REQUIRE(sq.make_ray(0.5, 0, r));
-  CHECK(r.dir.isApprox(Vec3(std::sin(rim), 0, std::cos(rim))));
+  const double half = 1.411269 * 0.5 - 0.09439 * 0.125 + 0.25674 * 0.03125;  // r = 0.5
+  REQUIRE(sq.make_ray(0, 0.25, r));
+  CHECK(r.dir.isApprox(Vec3(0, std::sin(half), std::cos(half))));
+  // The rim (r = 1) is 90.16 degrees off the axis: beyond 90 it is cut at the horizon.
+  CHECK(!sq.make_ray(0.5, 0, r));
   CHECK(!sq.make_ray(0.5, 0.5, r));  // outside the circle
   // The default 4:3 frame: the centre 0.1417 image heights below the image centre.
   const Camera wide = load37("camera { omnimax }").camera;
@@ -171,5 +173,5 @@ TEST_CASE("light_source: projected_through") {
   CHECK(s.objects.empty());  // not in the scene itself
   CHECK(s.lights[0].projected_through->bounds().lo.isApprox(Vec3(0, 2, -1)));  // moved with the light
   CHECK(first_line("light_source { 0, 1 projected_through { sphere { 0, 1 } } projected_through { sphere { 0, 1 } } }") ==
-        "scene.pss:3:56: error: a light_source takes only one projected_through");
+        "scene.pss:3:59: error: a light_source takes only one projected_through");
 }
