@@ -163,7 +163,10 @@ TEST_CASE("omnimax: the polar centre and the angle polynomial") {
   const Camera wide = load37("camera { omnimax }").camera;
   REQUIRE(wide.make_ray(0, -(1.283458 - 1) / 2, r));
   CHECK(r.dir.isApprox(Vec3(0, 0, 1), 1e-9));
-  CHECK(!wide.make_ray(0, -0.5, r));  // the bottom edge: more than 45 degrees below the axis
+  // Nothing more than 45 degrees below the axis: straight down, r = 0.4 (32 degrees) is seen,
+  // r = 0.8 (67 degrees) is not.
+  CHECK(sq.make_ray(0, -0.2, r));
+  CHECK(!sq.make_ray(0, -0.4, r));
 }
 
 TEST_CASE("light_source: projected_through") {
