@@ -133,9 +133,10 @@ constexpr Gate kGates[] = {
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
-    {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0}, {"77_mesh_camera", 0, 0}, {"78_projected_through", 0, 0},
+    {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
     // animation frames (76: +KFI1 +KFF3)
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
+    {"77_mesh_camera", 0, 0}, {"78_projected_through", 0, 0},
     // sweeps, revolutions, text (80-89)
     {"80_sweeps", 1, 3},
     // implicit shapes (90-99)
