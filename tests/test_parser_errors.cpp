@@ -114,9 +114,9 @@ TEST_CASE("parser errors: unsupported forms of supported keywords") {
         "scene.pss:1:47: error: reflection takes at most two colours (minimum, maximum)\n"
         "sphere { 0, 1 finish { reflection { 0.1, 0.6, 0.7 } } }\n"
         "                                              ^");
-  CHECK(error_of("light_source { 0, 1 projected_through { X } }") ==
-        "scene.pss:1:21: error: unsupported keyword 'projected_through'\n"
-        "light_source { 0, 1 projected_through { X } }\n"
+  CHECK(error_of("light_source { 0, 1 photons { reflection on } }") ==
+        "scene.pss:1:21: error: unsupported keyword 'photons'\n"
+        "light_source { 0, 1 photons { reflection on } }\n"
         "                    ^");
 }
 
