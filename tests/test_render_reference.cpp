@@ -129,13 +129,14 @@ constexpr Gate kGates[] = {
     // atmosphere, lights, cameras (60-79)
     {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
     {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
-    {"66_camera_omnimax", 254, 14797},  // open: README
+    {"66_camera_omnimax", 1, 2},
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
     {"74_camera_normal", 0, 0}, {"75_rainbow", 0, 0},
     // animation frames (76: +KFI1 +KFF3)
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
+    {"77_mesh_camera", 0, 0}, {"78_projected_through", 0, 0},
     // sweeps, revolutions, text (80-89)
     {"80_sweeps", 1, 3},
     // implicit shapes (90-99)
@@ -341,6 +342,8 @@ TEST_CASE("render reference: 71_camera_cylinder3") { check_scene("71_camera_cyli
 TEST_CASE("render reference: 72_camera_cylinder4") { check_scene("72_camera_cylinder4"); }
 TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_focal_blur"); }
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
+TEST_CASE("render reference: 77_mesh_camera") { check_scene("77_mesh_camera"); }
+TEST_CASE("render reference: 78_projected_through") { check_scene("78_projected_through"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }
