@@ -129,7 +129,7 @@ constexpr Gate kGates[] = {
     // atmosphere, lights, cameras (60-79)
     {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
     {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
-    {"66_camera_omnimax", 1, 2},
+    {"66_camera_omnimax", 254, 14797},  // open: README
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB

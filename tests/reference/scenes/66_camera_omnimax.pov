@@ -1,4 +1,4 @@
-// omnimax camera: its polar centre below the image centre on a 4:3 frame, its angle polynomial.
+// omnimax camera (open: POV-Ray places its view centre differently).
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { omnimax location <0, 1.5, -3> look_at <0, 1, 0> right x * 1.33 }
