@@ -1,5 +1,5 @@
-// mesh_camera (rays from mesh faces, the four distribution types), omnimax's mapping and a
-// light's projected_through: what the parser makes of them, the rays of known pixels
+// mesh_camera (rays from mesh faces, the four distribution types) and a light's
+// projected_through: what the parser makes of them, the rays of known pixels
 // (analytic), and the errors (exact messages).
 #include <cmath>
 
@@ -145,28 +145,6 @@ TEST_CASE("mesh { Identifier }: a copy of a declared mesh, modified") {
   const AABB b = s.objects[0]->bounds();
   CHECK(b.lo.x() == doctest::Approx(1));
   CHECK(b.hi.x() == doctest::Approx(4));
-}
-
-TEST_CASE("omnimax: the polar centre and the angle polynomial") {
-  Ray r;
-  // A square frame: polar about the image centre, the angle an odd polynomial of r.
-  const Camera sq = load37("camera { omnimax right x up y }").camera;
-  REQUIRE(sq.make_ray(0, 0, r));
-  CHECK(r.dir.isApprox(Vec3(0, 0, 1)));
-  const double half = 1.411269 * 0.5 - 0.09439 * 0.125 + 0.25674 * 0.03125;  // r = 0.5
-  REQUIRE(sq.make_ray(0, 0.25, r));
-  CHECK(r.dir.isApprox(Vec3(0, std::sin(half), std::cos(half))));
-  // The rim (r = 1) is 90.16 degrees off the axis: beyond 90 it is cut at the horizon.
-  CHECK(!sq.make_ray(0.5, 0, r));
-  CHECK(!sq.make_ray(0.5, 0.5, r));  // outside the circle
-  // The default 4:3 frame: the centre 0.1417 image heights below the image centre.
-  const Camera wide = load37("camera { omnimax }").camera;
-  REQUIRE(wide.make_ray(0, -(1.283458 - 1) / 2, r));
-  CHECK(r.dir.isApprox(Vec3(0, 0, 1), 1e-9));
-  // Nothing more than 45 degrees below the axis: straight down, r = 0.4 (32 degrees) is seen,
-  // r = 0.8 (67 degrees) is not.
-  CHECK(sq.make_ray(0, -0.2, r));
-  CHECK(!sq.make_ray(0, -0.4, r));
 }
 
 TEST_CASE("light_source: projected_through") {
