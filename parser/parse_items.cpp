@@ -354,7 +354,8 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
   }
 }
 
-// leading flags -> { flag the shape reads before its arguments }   (prism { cubic_spline ... })
+// leading flags -> { flag | keyword value [','] the shape reads before its arguments }
+//                  (prism { cubic_spline ... }, bicubic_patch { type 1 ... })
 void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
   while (cur().kind == TokenKind::Word) {
     const KeywordArg* k = entry.find_keyword(cur().text);
@@ -364,6 +365,17 @@ void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
     it.loc = cur().loc;
     it.word = cur().text;
     advance();
+    // A leading keyword with a value (bicubic_patch { type 1 u_steps 3, ... }), then an
+    // optional comma, as POV-Ray reads them.
+    if (k->type == KeywordType::Float) {
+      // A bare '<' after the value begins the first point (`v_steps 4 <0, 0, 2>`), as in a
+      // map entry: POV-Ray takes comparisons only inside parentheses.
+      const bool was = in_map_entry_;
+      in_map_entry_ = true;
+      it.args.push_back(expr());
+      in_map_entry_ = was;
+      accept_punct(",");
+    }
     b.items.push_back(std::move(it));
   }
 }

@@ -3,6 +3,7 @@
 #include "core/pss/point_set.h"
 #include "core/shapes/implicit/isosurface.h"
 #include "core/shapes/shapes.h"
+#include "core/shapes/mesh/bicubic_patch.h"
 #include "core/shapes/mesh/mesh_shape.h"
 #include "core/shapes/sweep/sweep_shapes.h"
 
@@ -77,6 +78,14 @@ const std::vector<ShapeEntry>& all_shapes() {
        &make_sphere_sweep,
        true},
       {"text", {{A::String}, {A::String}, {A::Float}, {A::Vector}}, {{"ttf", K::Flag, true}}, &make_text, true},
+      // uv_vectors' 4 corners, when given, lead the Values list, before the 16 points.
+      {"bicubic_patch",
+       {{A::Values}},
+       {{"type", K::Float, true}, {"flatness", K::Float, true}, {"u_steps", K::Float, true},
+        {"v_steps", K::Float, true}, {"accuracy", K::Float, true}, {"uv_vectors", K::Flag, true}},
+       &make_bicubic_patch,
+       true},
+      {"ovus", {{A::Float}, {A::Float}}, {}, &make_ovus},
   };
   return entries;
 }

@@ -122,6 +122,7 @@ constexpr Gate kGates[] = {
     {"50_image_map", 0, 0}, {"51_bump_map", 3, 1398}, {"52_image_pattern", 5, 2426}, {"53_uv_mapping", 87, 8},
     // meshes (54-57)
     {"54_mesh_bunny", 110, 24}, {"55_mesh_shapes", 0, 0},  // 54: README
+    {"56_bicubic_patch", 69, 18},  // one pixel on the flatness-0.05 patch's edge; the rest 1 level
     // object modifiers: no_image, no_reflection, double_illuminate (59)
     {"59_visibility", 0, 0},
     // atmosphere, lights, cameras (60-79)
@@ -136,6 +137,7 @@ constexpr Gate kGates[] = {
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
     // sweeps, revolutions, text (80-89)
     {"80_sweeps", 1, 3},
+    {"81_ovus", 0, 0},
     // implicit shapes (90-99)
     {"90_isosurface", 70, 19},    // the root at the far end of POV-Ray's last interval: rims
     {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
@@ -301,6 +303,7 @@ TEST_CASE("render reference: 54_mesh_bunny as mesh2") {
   std::filesystem::remove_all(dir);
 }
 TEST_CASE("render reference: 55_mesh_shapes") { check_scene("55_mesh_shapes"); }
+TEST_CASE("render reference: 56_bicubic_patch") { check_scene("56_bicubic_patch"); }
 TEST_CASE("render reference: 59_visibility") { check_scene("59_visibility"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed
@@ -339,6 +342,7 @@ TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_foc
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
+TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }
 TEST_CASE("render reference: 91_blob") { check_scene("91_blob"); }
 TEST_CASE("render reference: 92_height_field") { check_scene("92_height_field"); }

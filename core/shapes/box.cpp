@@ -62,7 +62,8 @@ class Box final : public Shape {
   // side by side in the middle third (-x, +z... as the image wraps around y) and -y, +y below
   // and above; no face is mirrored seen from outside.
   bool uv(const Vec3& p, int face, double& u, double& v) const override {
-    const Vec3 q = ((p - lo_).array() / (hi_ - lo_).array()).matrix();
+    Vec3 q;  // a flat box's flat axis has no extent to divide by
+    for (int a = 0; a < 3; ++a) q[a] = hi_[a] > lo_[a] ? (p[a] - lo_[a]) / (hi_[a] - lo_[a]) : 0;
     switch (face) {
       case 0: u = q.z() / 4, v = (1 + q.y()) / 3; break;          // -x
       case 1: u = 0.75 - q.z() / 4, v = (1 + q.y()) / 3; break;   // +x
