@@ -60,6 +60,10 @@ class ShapeArgs {
     (void)keyword;
     return std::nullopt;
   }
+  // The linear part of the object's transform to world space, for a shape POV-Ray builds
+  // after transforming it (bicubic_patch measures its flatness there). A shape shared by
+  // copies of a declared object gets its first copy's.
+  virtual Eigen::Matrix3d world_linear() const { return Eigen::Matrix3d::Identity(); }
   // "file:line:col: warning: <shape>: ", for messages the shape gives later (render notes).
   virtual std::string warning_prefix() const { return ""; }
   // Resolves a data file path the way the scene language does (scene folder, then +L paths);

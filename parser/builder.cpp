@@ -14,8 +14,9 @@ namespace {
 // ShapeArgs over a primitive's evaluated arguments.
 class EvaluatedShapeArgs final : public ShapeArgs {
  public:
-  EvaluatedShapeArgs(const ObjectDesc& d, const FileFinder& find, std::vector<std::string>& warnings)
-      : d_(d), v_(*d.args), find_(find), warnings_(warnings) {}
+  EvaluatedShapeArgs(const ObjectDesc& d, const FileFinder& find, std::vector<std::string>& warnings,
+                     const Transform& world)
+      : d_(d), v_(*d.args), find_(find), warnings_(warnings), world_(world) {}
 
   double number(int i) const override { return at(i, ValueKind::Float).v[0]; }
   Vec3 vector(int i) const override {
@@ -65,12 +66,14 @@ class EvaluatedShapeArgs final : public ShapeArgs {
   void warn(const std::string& message) const override {
     warnings_.push_back(format_warning(d_.loc, d_.keyword + ": " + message));
   }
+  Eigen::Matrix3d world_linear() const override { return world_.matrix().topLeftCorner<3, 3>(); }
 
  private:
   const ObjectDesc& d_;
   const ShapeValues& v_;
   const FileFinder& find_;
   std::vector<std::string>& warnings_;
+  const Transform& world_;
 
   // Factories pass resolve_path a string argument they read: the first one equal to it.
   FileLoc location_of_string(const std::string& s) const {
@@ -139,7 +142,7 @@ class Builder {
           if (!shape && !d.shape->factory) throw ShapeError("this primitive is not available in this build");
           if (!shape) {
             const auto t0 = std::chrono::steady_clock::now();
-            EvaluatedShapeArgs args(d, find_, scene_.warnings);
+            EvaluatedShapeArgs args(d, find_, scene_.warnings, world);
             shape = d.shape->factory(args);
             scene_.shapes.push_back(shape);
             scene_.seconds_shape_setup += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -311,6 +311,14 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 // positional -> shape arguments (commas optional) | light position [','] | object reference
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
+    // A bare '<' after a value begins the next vector (`poly { 4 <1, 0, ...> }`, `v_steps 4
+    // <0, 0, 2>`), as in a map entry: POV-Ray compares only inside parentheses.
+    struct EntryFlag {
+      bool& flag;
+      const bool saved;
+      ~EntryFlag() { flag = saved; }
+    } entry_flag{in_map_entry_, in_map_entry_};
+    in_map_entry_ = true;
     const ShapeEntry* entry = find_shape(bc.shape);
     static const char* type_names[] = {"a float", "a vector", "a string", "a coefficient vector", "a value",
                                        "a function"};
@@ -368,12 +376,7 @@ void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
     // A leading keyword with a value (bicubic_patch { type 1 u_steps 3, ... }), then an
     // optional comma, as POV-Ray reads them.
     if (k->type == KeywordType::Float) {
-      // A bare '<' after the value begins the first point (`v_steps 4 <0, 0, 2>`), as in a
-      // map entry: POV-Ray takes comparisons only inside parentheses.
-      const bool was = in_map_entry_;
-      in_map_entry_ = true;
       it.args.push_back(expr());
-      in_map_entry_ = was;
       accept_punct(",");
     }
     b.items.push_back(std::move(it));

@@ -84,7 +84,10 @@ class Tessellator {
 
   // u and v as grid steps [u0, u1] x [v0, v1].
   void subdivide(const Net& p, int u0, int u1, int v0, int v1, int depth) {
-    const double flat = distance_from_plane(p);
+    Net seen;  // the piece as POV-Ray measures it, in world space
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) seen[size_t(i)][size_t(j)] = spec_.world * p[size_t(i)][size_t(j)];
+    const double flat = distance_from_plane(seen);
     const bool below_u = depth < spec_.u_steps, below_v = depth < spec_.v_steps;
     if ((flat >= 0 && flat < spec_.flatness) || (!below_u && !below_v)) return piece(p, u0, u1, v0, v1);
     const int um = (u0 + u1) / 2, vm = (v0 + v1) / 2;
@@ -230,6 +233,7 @@ std::unique_ptr<Shape> make_bicubic_patch(const ShapeArgs& args) {
   spec.u_steps = steps(args, "u_steps");
   spec.v_steps = steps(args, "v_steps");
   spec.flatness = keyword(args, "flatness", 0);
+  spec.world = args.world_linear();
   keyword(args, "accuracy", 0.01);  // read and checked; POV-Ray 3.7 keeps it unused
   const int corners = args.flag("uv_vectors") ? 4 : 0;
   if (args.count() != corners + 16)

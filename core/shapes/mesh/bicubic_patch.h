@@ -30,6 +30,9 @@ struct BicubicPatchSpec {
   std::array<Vec3, 16> points{};
   int u_steps = 0, v_steps = 0;
   double flatness = 0;
+  // POV-Ray transforms the control points and then subdivides, so flatness is a distance in
+  // world space: the linear part of the object's transform (translation changes nothing).
+  Eigen::Matrix3d world = Eigen::Matrix3d::Identity();
   // uv_vectors: the texture uv of the corners (u, v) = (0, 0), (1, 0), (1, 1), (0, 1) of
   // POV-Ray's uv square, whose first axis is the patch's v and second its u.
   std::array<Eigen::Vector2d, 4> uv_corners{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1),

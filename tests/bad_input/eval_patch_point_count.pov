@@ -1,0 +1,3 @@
+// expect: tests/bad_input/eval_patch_point_count.pov:3:1: error: bicubic_patch: needs 16 control points, got 15 values
+#version 3.7;
+bicubic_patch { type 1 <0,0,2>, <1,0,0>, <2,0,0>, <3,0,-2>, <0,1,0>, <1,1,0>, <2,1,0>, <3,1,0>, <0,2,0>, <1,2,0>, <2,2,0>, <3,2,0>, <0,3,2>, <1,3,0>, <2,3,0> }
