@@ -122,7 +122,7 @@ constexpr Gate kGates[] = {
     {"50_image_map", 0, 0}, {"51_bump_map", 3, 1398}, {"52_image_pattern", 5, 2426}, {"53_uv_mapping", 87, 8},
     // meshes (54-57)
     {"54_mesh_bunny", 110, 24}, {"55_mesh_shapes", 0, 0},  // 54: README
-    {"56_bicubic_patch", 69, 18},  // one pixel on the flatness-0.05 patch's edge; the rest 1 level
+    {"56_bicubic_patch", 0, 0},
     // object modifiers: no_image, no_reflection, double_illuminate (59)
     {"59_visibility", 0, 0},
     // atmosphere, lights, cameras (60-79)
