@@ -169,11 +169,14 @@ class BicubicPatch final : public Shape {
   std::array<Eigen::Vector2d, 4> st_;
 };
 
+// A number for a message; NaN without the sign printf gives it ("-nan" from sqrt(-1)).
+std::string shown(double x) { return std::isnan(x) ? "nan" : num(x); }
+
 // A keyword's number, finite, or the default.
 double keyword(const ShapeArgs& args, const char* word, double otherwise) {
   const std::optional<double> x = args.keyword_number(word);
   if (!x) return otherwise;
-  if (!std::isfinite(*x)) fail("bicubic_patch", std::string(word) + " must be finite, got " + num(*x));
+  if (!std::isfinite(*x)) fail("bicubic_patch", std::string(word) + " must be finite, got " + shown(*x));
   return *x;
 }
 
@@ -219,7 +222,7 @@ std::shared_ptr<MeshData> tessellate_bicubic_patch(const BicubicPatchSpec& spec)
 std::unique_ptr<Shape> make_bicubic_patch(const BicubicPatchSpec& spec) {
   for (const Vec3& p : spec.points)
     if (!p.allFinite()) fail("bicubic_patch", "control points must be finite, got " + vec(p));
-  if (!std::isfinite(spec.flatness)) fail("bicubic_patch", "flatness must be finite, got " + num(spec.flatness));
+  if (!std::isfinite(spec.flatness)) fail("bicubic_patch", "flatness must be finite, got " + shown(spec.flatness));
   return std::make_unique<BicubicPatch>(make_mesh(tessellate_bicubic_patch(spec), std::nullopt, "bicubic_patch"),
                                         spec.uv_corners);
 }
@@ -227,7 +230,7 @@ std::unique_ptr<Shape> make_bicubic_patch(const BicubicPatchSpec& spec) {
 std::unique_ptr<Shape> make_bicubic_patch(const ShapeArgs& args) {
   const std::optional<double> type = args.keyword_number("type");
   if (!type) fail("bicubic_patch", "needs its type: 'type 0' or 'type 1'");
-  if (!(*type >= 0 && std::isfinite(*type))) fail("bicubic_patch", "type must be 0 or 1, got " + num(*type));
+  if (!(*type >= 0 && std::isfinite(*type))) fail("bicubic_patch", "type must be 0 or 1, got " + shown(*type));
   if (*type >= 2) args.warn("patch type " + num(std::trunc(*type)) + " is no longer supported, using type 1 (as POV-Ray does)");
   BicubicPatchSpec spec;
   spec.u_steps = steps(args, "u_steps");

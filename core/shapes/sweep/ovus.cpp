@@ -156,10 +156,13 @@ class Ovus final : public Shape {
 
 }  // namespace
 
+// A number for a message; NaN without the sign printf gives it ("-nan" from sqrt(-1)).
+static std::string shown(double x) { return std::isnan(x) ? "nan" : num(x); }
+
 std::unique_ptr<Shape> make_ovus(const ShapeArgs& args) {
   const double r1 = args.number(0), r2 = args.number(1);
   if (!std::isfinite(r1) || !std::isfinite(r2))
-    fail("ovus", "radii must be finite, got " + num(r1) + " and " + num(r2));
+    fail("ovus", "radii must be finite, got " + shown(r1) + " and " + shown(r2));
   if (r1 < 0 || r2 < 0) fail("ovus", "both radii must be positive, got " + num(r1) + " and " + num(r2));
   if (r1 == 0 && r2 == 0) fail("ovus", "both radii are 0 (no surface)");
   if (r2 >= 2 * r1) {
