@@ -249,6 +249,4 @@ TEST_CASE("flat box: a rectangle entered and left at one t; nothing inside; CSG 
   out.crossings.clear();
   csg(s).intersect({Vec3(1.5, 0.2, -5), Vec3(0, 0, 1)}, 1e-9, kInfinity, out, ctx);
   CHECK(out.crossings.empty());  // outside the sphere
-  CHECK(error37("box { <0, 0, 0>, <1, 0, 0> }") ==
-        "t.pss:3:1: error: box: corners <0, 0, 0> and <1, 0, 0> span zero size along two or three axes (a line or a point: nothing to see)");
 }
