@@ -313,7 +313,7 @@ std::unique_ptr<Block> Parser::block(const std::string& word, const FileLoc& loc
 // positional -> shape arguments (commas optional) | light position [','] | object reference
 void Parser::positional_args(const BodyCtx& bc, Block& b) {
   if (bc.ctx == Ctx::Shape) {
-    // triangle { <a> <a> + F(x) <c> } (ess-persp-camera.pov): as in a map entry, a bare '<'
+    // triangle { <a> <a> + F(x) <c> } (ess-persp-camera.pov), poly { 4 <1, 0, ...> }: as in a map entry, a bare '<'
     // after an argument begins the next vector (POV-Ray compares only inside parentheses).
     const bool saved_entry = in_map_entry_;
     in_map_entry_ = true;
@@ -365,7 +365,8 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
   }
 }
 
-// leading flags -> { flag the shape reads before its arguments }   (prism { cubic_spline ... })
+// leading flags -> { flag | keyword value [','] the shape reads before its arguments }
+//                  (prism { cubic_spline ... }, bicubic_patch { type 1 ... })
 void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
   while (cur().kind == TokenKind::Word) {
     const KeywordArg* k = entry.find_keyword(cur().text);
@@ -375,6 +376,12 @@ void Parser::leading_flags(const ShapeEntry& entry, Block& b) {
     it.loc = cur().loc;
     it.word = cur().text;
     advance();
+    // A leading keyword with a value (bicubic_patch { type 1 u_steps 3, ... }), then an
+    // optional comma, as POV-Ray reads them.
+    if (k->type == KeywordType::Float) {
+      it.args.push_back(expr());
+      accept_punct(",");
+    }
     b.items.push_back(std::move(it));
   }
 }
