@@ -104,7 +104,10 @@ LevelComparison compare_levels(const std::vector<double>& ours, const std::vecto
     const double d = std::fabs(ours[k] - ref[k]) * 255;
     c.max_levels = std::max(c.max_levels, d);
     if (d > 0.5) ++c.differing;
+    c.psnr += d * d;  // the squared-error sum until the end
   }
+  const double mse = c.psnr / double(std::max<size_t>(1, std::min(ours.size(), ref.size())));
+  c.psnr = mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99;
   return c;
 }
 
@@ -137,7 +140,8 @@ namespace pss::test {
 
 void check_against_povray(const std::string& name, const Pattern& p, double max_levels, int max_differing) {
   const LevelComparison c = compare_levels(evaluate_on_reference_plane(p), read_reference(name));
-  MESSAGE(name << ": max " << c.max_levels << " levels, " << c.differing << " of 4096 pixels differ");
+  MESSAGE(name << ": max " << c.max_levels << " levels, " << c.differing << " of 4096 pixels differ, PSNR "
+               << c.psnr << " dB");
   CHECK_MESSAGE(c.max_levels <= max_levels, name << " max level difference " << c.max_levels);
   CHECK_MESSAGE(c.differing <= max_differing, name << " differing pixels " << c.differing);
 }
@@ -148,7 +152,8 @@ void check_stats_against_povray(const std::string& name, const Pattern& p, doubl
   const ValueStats pov = value_stats(read_reference(name));
   const double dm = std::fabs(ours.mean - pov.mean), ds = std::fabs(ours.sd - pov.sd);
   const double dh = ours.hist_distance(pov);
-  MESSAGE(name << ": mean " << ours.mean << " vs " << pov.mean << ", sd " << ours.sd << " vs " << pov.sd
+  MESSAGE(name << ": PSNR " << compare_levels(evaluate_on_reference_plane(p), read_reference(name)).psnr
+               << " dB, mean " << ours.mean << " vs " << pov.mean << ", sd " << ours.sd << " vs " << pov.sd
                << ", histogram distance " << dh << ", roughness " << ours.roughness << " vs " << pov.roughness);
   CHECK_MESSAGE(dm <= max_mean_diff, name << " mean differs by " << dm);
   CHECK_MESSAGE(ds <= max_sd_diff, name << " spread differs by " << ds);

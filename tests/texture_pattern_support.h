@@ -55,6 +55,7 @@ std::vector<double> evaluate_on_reference_plane(const Pattern& p);
 struct LevelComparison {
   double max_levels = 0;  // largest |ours - POV-Ray| in 8-bit levels
   int differing = 0;      // pixels more than half a level apart
+  double psnr = 0;        // dB over 8-bit levels (99 when identical)
 };
 LevelComparison compare_levels(const std::vector<double>& ours, const std::vector<double>& ref);
 

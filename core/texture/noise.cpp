@@ -1,5 +1,7 @@
 #include "core/texture/noise.h"
 
+#include "core/texture/noise_tables.h"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -7,12 +9,11 @@
 namespace pss::noise {
 namespace {
 
-// A fixed shuffle of 0..255 (so images do not depend on any library's random numbers) and a
-// table of random unit gradients for the classic noise; both built once, then read only.
-struct Tables {
+// noise_generator 3 only: a fixed shuffle of 0..255 (so images do not depend on any library's
+// random numbers), built once, then read only.
+struct Permutation {
   std::array<uint8_t, 512> perm{};
-  std::array<Vec3, 256> grad{};
-  Tables() {
+  Permutation() {
     uint64_t s = 0x9e3779b97f4a7c15ull;
     auto next = [&s]() {  // splitmix64
       uint64_t z = (s += 0x9e3779b97f4a7c15ull);
@@ -24,18 +25,11 @@ struct Tables {
     for (int i = 0; i < 256; ++i) p[i] = static_cast<uint8_t>(i);
     for (int i = 255; i > 0; --i) std::swap(p[i], p[next() % uint64_t(i + 1)]);
     for (int i = 0; i < 512; ++i) perm[i] = p[i & 255];
-    for (auto& g : grad) {  // uniform on the sphere: rejection from the cube
-      Vec3 v;
-      do {
-        for (int k = 0; k < 3; ++k) v[k] = double(next() >> 11) / double(1ull << 53) * 2 - 1;
-      } while (v.squaredNorm() > 1 || v.squaredNorm() < 1e-4);
-      g = v.normalized();
-    }
   }
 };
 
-const Tables& tables() {
-  static const Tables t;
+const Permutation& permutation() {
+  static const Permutation t;
   return t;
 }
 
@@ -52,7 +46,6 @@ struct Axis {
 };
 
 double lerp(double t, double a, double b) { return a + t * (b - a); }
-double fade_cubic(double t) { return t * t * (3 - 2 * t); }
 double fade_quintic(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
 
 // Perlin's improved noise gradients: the 12 cube edges (16 with 4 repeated).
@@ -63,20 +56,16 @@ double edge_grad(int h, double x, double y, double z) {
   return ((h & 1) ? -u : u) + ((h & 2) ? -v : v);
 }
 
-// Gradient noise, in about [-1,1]: classic (random unit gradients, cubic fade) when
-// `improved` is false, Perlin's improved noise otherwise.
-double raw(const Vec3& p, bool improved) {
-  const Tables& t = tables();
+// Perlin's improved noise, in about [-1,1].
+double improved(const Vec3& p) {
+  const Permutation& t = permutation();
   const Axis ax(p.x()), ay(p.y()), az(p.z());
   const double x = ax.f, y = ay.f, z = az.f;
   auto corner = [&](int dx, int dy, int dz) {
     const int h = t.perm[t.perm[t.perm[ax.i + dx] + ay.i + dy] + az.i + dz];
-    if (improved) return edge_grad(h, x - dx, y - dy, z - dz);
-    return t.grad[h].dot(Vec3(x - dx, y - dy, z - dz));
+    return edge_grad(h, x - dx, y - dy, z - dz);
   };
-  const double u = improved ? fade_quintic(x) : fade_cubic(x);
-  const double v = improved ? fade_quintic(y) : fade_cubic(y);
-  const double w = improved ? fade_quintic(z) : fade_cubic(z);
+  const double u = fade_quintic(x), v = fade_quintic(y), w = fade_quintic(z);
   const double x00 = lerp(u, corner(0, 0, 0), corner(1, 0, 0));
   const double x10 = lerp(u, corner(0, 1, 0), corner(1, 1, 0));
   const double x01 = lerp(u, corner(0, 0, 1), corner(1, 0, 1));
@@ -84,46 +73,80 @@ double raw(const Vec3& p, bool improved) {
   return lerp(w, lerp(v, x00, x10), lerp(v, x01, x11));
 }
 
-// Gains from raw noise to POV-Ray's spread, fitted to bozo on the reference plane
-// (tests/test_texture_patterns_noise.cpp): standard deviation of the 8-bit values, POV-Ray
-// against ours, generator 1 61.6 / 65.3 (clipped), 2 31.3 / 31.7, 3 30.4 / 30.2.
-constexpr double kGainClassicClipped = 1.5;  // generator 1: clipped to [0,1]
-constexpr double kGainClassic = 0.7;         // generator 2: stays inside [0,1]
-constexpr double kGainImproved = 0.55;       // generator 3
-constexpr double kGainVector = 1.0;          // dnoise components
+// POV-Ray's lattice noise (noise_generator 1 and 2, and the vector noise of every generator):
+// value-plus-gradient noise on the measured lattice of core/texture/noise_tables.h, blended
+// with the cubic s-curve. Measured against POV-Ray to its 16-bit output step (1.5e-5).
+struct Lattice {
+  int entry[8];  // data entry of each corner, corner c at offset (c & 1, c >> 1 & 1, c >> 2)
+  double f[3];  // position inside the cell, [0,1)
+  double s[3];  // the s-curve of f
+  explicit Lattice(const Vec3& p) {
+    int64_t i[3];
+    for (int k = 0; k < 3; ++k) {
+      const double fl = std::floor(p[k]);
+      i[k] = static_cast<int64_t>(fl);
+      f[k] = p[k] - fl;
+      s[k] = f[k] * f[k] * (3 - 2 * f[k]);
+    }
+    for (int c = 0; c < 8; ++c)
+      entry[c] = corner_entry(i[0] + (c & 1), i[1] + ((c >> 1) & 1), i[2] + ((c >> 2) & 1));
+  }
+  static int corner_entry(int64_t x, int64_t y, int64_t z) {
+    using namespace tables;
+    const unsigned hx = kHashX[x & 4095];
+    const unsigned hy = kHashY[((y + kOffsetY) & 4095) ^ hx];
+    return kEntryZ[((z + kOffsetZ) & 4095) ^ hy];
+  }
+  // Sum over the corners of weight * (value + gradient . offset from the corner).
+  double blend(const tables::Entry* table) const {
+    double sum = 0;
+    for (int c = 0; c < 8; ++c) {
+      const tables::Entry& e = table[entry[c]];
+      double w = 1, v = e.value;
+      for (int k = 0; k < 3; ++k) {
+        const int d = (c >> k) & 1;
+        w *= d ? s[k] : 1 - s[k];
+        v += e.grad[k] * (f[k] - d);
+      }
+      sum += w * v;
+    }
+    return sum;
+  }
+};
 
-// Decorrelates the three components of dnoise() (any fixed, far apart offsets do).
-const Vec3 kOffsetY(31.416, -47.853, 12.917);
-const Vec3 kOffsetZ(-23.719, 17.341, 53.127);
+// noise_generator 1 is generator 2 stretched (measured: n1 = 2.041417 n2 - 0.552420 to 1e-7)
+// and clipped to [0,1], which makes its plateaus.
+constexpr double kGen1Gain = 2.04141701;
+constexpr double kGen1Offset = -0.55242000;
+// Generator 3 (Perlin noise) is not measured yet: our improved noise with its statistics
+// (standard deviation of bozo's 8-bit values, POV-Ray 30.4, ours 30.2).
+constexpr double kGainImproved = 0.55;
+
+double scalar(const Vec3& p, int generator) {
+  if (generator == 3) return 0.5 + kGainImproved * improved(p);
+  const double n = Lattice(p).blend(tables::kNoise);
+  return generator == 1 ? kGen1Gain * n + kGen1Offset : n;
+}
 
 }  // namespace
 
-double noise(const Vec3& p, int generator) {
-  double v;
-  if (generator == 3)
-    v = 0.5 + kGainImproved * raw(p, true);
-  else if (generator == 1)
-    v = 0.5 + kGainClassicClipped * raw(p, false);
-  else
-    v = 0.5 + kGainClassic * raw(p, false);
-  return std::clamp(v, 0.0, 1.0);
-}
+double noise(const Vec3& p, int generator) { return std::clamp(scalar(p, generator), 0.0, 1.0); }
 
-Vec3 dnoise(const Vec3& p, int generator) {
-  const bool improved = generator == 3;
-  return kGainVector * Vec3(raw(p, improved), raw(p + kOffsetY, improved), raw(p + kOffsetZ, improved));
+// Measured the same for every noise_generator (turbulence displacements of a function pattern).
+Vec3 dnoise(const Vec3& p, int) {
+  const Lattice l(p);
+  return Vec3(l.blend(tables::kVectorNoise[0]), l.blend(tables::kVectorNoise[1]),
+              l.blend(tables::kVectorNoise[2]));
 }
 
 Vec3 noise_gradient(const Vec3& p, int generator) {
-  const bool improved = generator == 3;
-  const double gain = improved ? kGainImproved : (generator == 1 ? kGainClassicClipped : kGainClassic);
   constexpr double h = 1e-4;
   Vec3 g;
   for (int k = 0; k < 3; ++k) {
     Vec3 a = p, b = p;
     a[k] += h;
     b[k] -= h;
-    g[k] = gain * (raw(a, improved) - raw(b, improved)) / (2 * h);
+    g[k] = (scalar(a, generator) - scalar(b, generator)) / (2 * h);
   }
   return g;
 }

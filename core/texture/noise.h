@@ -1,13 +1,12 @@
 // Solid noise for the patterns: POV-Ray 3.7's noise_generator 1, 2 and 3, its vector form
 // (what turbulence displaces points by), and turbulence summed over octaves.
 //
-// Our own gradient noise, not POV-Ray's code: it keeps POV-Ray's documented characteristics
-// and measured statistics (r3_4 "Noise Generators"; bozo on a plane, see docs):
-//   1  the POV-Ray 3.1 noise: a wide range clipped to [0,1], so it shows plateaus at 0 and 1;
-//   2  the same noise range corrected (scaled to stay inside [0,1]; POV-Ray's default);
-//   3  Perlin's improved noise (quintic fade, edge gradients).
-// Tables are built once (thread-safe static initialisation) and only read afterwards; nothing
-// allocates.
+// noise_generator 1 and 2 and the vector noise are POV-Ray's, measured from its renders
+// (tools/measure_noise/measure.py wrote the lattice tables, core/texture/noise_tables.h):
+// value-plus-gradient lattice noise with a cubic s-curve. Images of bozo and turbulence agree
+// with POV-Ray to its 16-bit output step. Generator 3 (Perlin noise) is not measured yet: our
+// own improved noise with POV-Ray's statistics (quintic fade, edge gradients).
+// Tables are constant or built once (thread-safe static initialisation); nothing allocates.
 #pragma once
 
 #include "core/math.h"
