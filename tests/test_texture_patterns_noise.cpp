@@ -1,8 +1,11 @@
-// The noise patterns cannot match POV-Ray pixel for pixel (POV-Ray's noise tables are its
-// own): they are gated on the statistics of their values over POV-Ray's 64x64 render of the
-// same plane (tests/reference/patterns): mean and spread in levels, and the histogram
-// distance (half the L1 distance of 16-bin histograms). Gates: measured plus about 4 levels
-// and 0.05 (figures in the case messages).
+// The noise patterns against POV-Ray's 64x64 renders of the same plane (tests/reference/patterns).
+// Noise generators 1 and 2 and the vector noise are POV-Ray's own (measured lattice tables,
+// tools/measure_noise): bozo, its turbulence, dents and marble's turbulence are gated pixel by
+// pixel (largest level difference, differing pixels). The patterns whose formula on top of the
+// noise is not measured yet (and generator 3, whose noise is not) are gated on the statistics
+// of their values: mean and spread in levels, and the histogram distance (half the L1
+// distance of 16-bin histograms). Gates: measured plus about 4 levels and 0.05 (figures and
+// PSNR in the case messages).
 #include <doctest/doctest.h>
 
 #include "core/texture/noise.h"
@@ -43,25 +46,28 @@ TEST_CASE("patterns: noise ranges") {
   CHECK(noise::turbulate(Vec3(1, 2, 3), t, 2) == Vec3(1, 2, 3));  // no amount: no motion
 }
 
-TEST_CASE("patterns: noise generators against POV-Ray's statistics") {
-  check_stats_against_povray("bozo", make_test_pattern("bozo", kNone), 10, 4, 0.15);
-  check_stats_against_povray("bozo_1", make_test_pattern("bozo", kNone, generator(1)), 22, 8, 0.17);
-  check_stats_against_povray("bozo_3", make_test_pattern("bozo", kNone, generator(3)), 5, 4, 0.11);
+TEST_CASE("patterns: noise generators 1 and 2 and turbulence are POV-Ray's pixel for pixel") {
+  check_against_povray("bozo", make_test_pattern("bozo", kNone), 1, 4);
+  check_against_povray("bozo_1", make_test_pattern("bozo", kNone, generator(1)), 1, 4);
   PatternModifiers turb;
   turb.turbulence.amount = Vec3::Constant(0.6);
-  check_stats_against_povray("bozo_turb", make_test_pattern("bozo", kNone, turb), 9, 6, 0.13);
+  check_against_povray("bozo_turb", make_test_pattern("bozo", kNone, turb), 1, 4);
+  check_against_povray("dents", make_test_pattern("dents", kNone), 1, 4);
+  PatternModifiers marble;
+  marble.turbulence.amount = Vec3::Constant(0.8);
+  check_against_povray("marble_turb", make_test_pattern("marble", kNone, marble), 1, 4);
+}
+
+TEST_CASE("patterns: noise generator 3 against POV-Ray's statistics") {
+  check_stats_against_povray("bozo_3", make_test_pattern("bozo", kNone, generator(3)), 5, 4, 0.11);
 }
 
 TEST_CASE("patterns: noise patterns against POV-Ray's statistics") {
   PatternModifiers s2;
   s2.space = scaled(2);
   check_stats_against_povray("granite", make_test_pattern("granite", kNone, s2), 12, 6, 0.15);
-  check_stats_against_povray("dents", make_test_pattern("dents", kNone), 8, 8, 0.13);
   check_stats_against_povray("wrinkles", make_test_pattern("wrinkles", kNone), 5, 4, 0.12);
   check_stats_against_povray("agate", make_test_pattern("agate", kNone), 6, 4, 0.09);
-  PatternModifiers marble;
-  marble.turbulence.amount = Vec3::Constant(0.8);
-  check_stats_against_povray("marble_turb", make_test_pattern("marble", kNone, marble), 10, 5, 0.09);
   PatternModifiers wood;
   wood.turbulence.amount = Vec3::Constant(0.1);
   wood.space = scaled(0.5);

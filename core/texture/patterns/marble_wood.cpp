@@ -2,6 +2,7 @@
 // "Turbulence": agate, marble, spiral1, spiral2, wood): marble and the spirals add scalar
 // turbulence to the band position, wood bends its rings by the vector turbulence, agate
 // has its own turbulence (agate_turb). All but agate use the triangle wave by default.
+#include <algorithm>
 #include <cmath>
 
 #include "core/texture/noise.h"
@@ -20,10 +21,27 @@ double band_turbulence(const Vec3& p, const PatternModifiers& m) {
   return t.amount.x() * 2 * (noise::turbulence(p, t, m.noise_generator) - mean);
 }
 
+// Marble's band offset, measured exact (marble turbulence a ramp_wave read back from POV-Ray
+// against the measured noise): a (clamp(2 n(p) - 1/2, 0, 1) + sum_i omega^i (2 n(lambda^i p) - 1/2)),
+// i = 1..octaves-1: only the first octave is clipped.
+double marble_turbulence(const Vec3& p, const PatternModifiers& m) {
+  const Turbulence& t = m.turbulence;
+  if (!t.active()) return 0;
+  const int gen = m.noise_generator;
+  double sum = std::clamp(2 * noise::noise(p, gen) - 0.5, 0.0, 1.0);
+  double scale = t.lambda, weight = t.omega;
+  for (int i = 1; i < t.octaves; ++i) {
+    sum += weight * (2 * noise::noise(p * scale, gen) - 0.5);
+    scale *= t.lambda;
+    weight *= t.omega;
+  }
+  return t.amount.x() * sum;
+}
+
 class Marble final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    return fract(p.x() + band_turbulence(p, m));
+    return fract(p.x() + marble_turbulence(p, m));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
