@@ -127,7 +127,7 @@ constexpr Gate kGates[] = {
     // object modifiers: no_image, no_reflection, double_illuminate (59)
     {"59_visibility", 0, 0},
     // atmosphere, lights, cameras (60-79)
-    {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 4, 9418},  // 62: turbulence noise
+    {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 2, 3220},  // 62: fog turbulence formula
     {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
     {"66_camera_omnimax", 254, 14797},  // open: README
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},

@@ -152,10 +152,10 @@ Vec3 noise_gradient(const Vec3& p, int generator) {
 }
 
 double turbulence(const Vec3& p, const Turbulence& t, int generator) {
-  double sum = noise(p, generator);
+  double sum = std::clamp(2 * noise(p, generator) - 0.5, 0.0, 1.0);
   double scale = t.lambda, weight = t.omega;
   for (int i = 1; i < t.octaves; ++i) {
-    sum += weight * noise(p * scale, generator);
+    sum += weight * (2 * noise(p * scale, generator) - 0.5);
     scale *= t.lambda;
     weight *= t.omega;
   }

@@ -20,7 +20,9 @@ double noise(const Vec3& p, int generator);
 Vec3 dnoise(const Vec3& p, int generator);
 // Gradient of noise() at p (central differences on the smooth noise).
 Vec3 noise_gradient(const Vec3& p, int generator);
-// noise() summed over octaves: noise(p) + sum_i omega^i noise(p lambda^i), i = 1..octaves-1.
+// POV-Ray's scalar turbulence, measured through marble (exact, see marble_wood.cpp):
+// clamp(2 noise(p) - 1/2, 0, 1) + sum_i omega^i (2 noise(p lambda^i) - 1/2), i = 1..octaves-1
+// (only the first octave is clipped).
 double turbulence(const Vec3& p, const Turbulence& t, int generator);
 // The same sum of dnoise(): the displacement direction of classic turbulence.
 Vec3 dturbulence(const Vec3& p, const Turbulence& t, int generator);

@@ -11,31 +11,21 @@
 namespace pss {
 namespace {
 
-// The classic turbulence as a scalar offset of the band: turbulence() is centred (its mean
-// over octaves removed) and scaled by the amount's x component.
+// The spirals' band offset (not measured yet): the scalar turbulence centred on its mean,
+// W / 2 (W the sum of the octave weights), and scaled by the amount's x component.
 double band_turbulence(const Vec3& p, const PatternModifiers& m) {
   const Turbulence& t = m.turbulence;
   if (!t.active()) return 0;
-  double mean = 0.5, w = 1;
-  for (int i = 1; i < t.octaves; ++i) mean += 0.5 * (w *= t.omega);
-  return t.amount.x() * 2 * (noise::turbulence(p, t, m.noise_generator) - mean);
+  double weights = 1, w = 1;
+  for (int i = 1; i < t.octaves; ++i) weights += (w *= t.omega);
+  return t.amount.x() * (noise::turbulence(p, t, m.noise_generator) - weights / 2);
 }
 
-// Marble's band offset, measured exact (marble turbulence a ramp_wave read back from POV-Ray
-// against the measured noise): a (clamp(2 n(p) - 1/2, 0, 1) + sum_i omega^i (2 n(lambda^i p) - 1/2)),
-// i = 1..octaves-1: only the first octave is clipped.
+// Marble's band offset: the amount times POV-Ray's scalar turbulence (measured exact through
+// marble turbulence a ramp_wave, see noise::turbulence).
 double marble_turbulence(const Vec3& p, const PatternModifiers& m) {
   const Turbulence& t = m.turbulence;
-  if (!t.active()) return 0;
-  const int gen = m.noise_generator;
-  double sum = std::clamp(2 * noise::noise(p, gen) - 0.5, 0.0, 1.0);
-  double scale = t.lambda, weight = t.omega;
-  for (int i = 1; i < t.octaves; ++i) {
-    sum += weight * (2 * noise::noise(p * scale, gen) - 0.5);
-    scale *= t.lambda;
-    weight *= t.omega;
-  }
-  return t.amount.x() * sum;
+  return t.active() ? t.amount.x() * noise::turbulence(p, t, m.noise_generator) : 0;
 }
 
 class Marble final : public PatternFunction {

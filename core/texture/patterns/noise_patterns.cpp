@@ -11,11 +11,11 @@ namespace {
 
 enum class NoiseKind { Bozo, Bumps, Dents, Granite, Wrinkles };
 
-// Normal tilt per unit of bump amount, fitted to the spread of POV-Ray's lit-plane renders
-// (tests/test_texture_patterns_normals.cpp). POV-Ray's wrinkles tilts normals on average
-// toward +x+y+z (measured: a plane lit from +x renders 30 levels brighter); kWrinklesBias
-// reproduces that.
-constexpr double kBumpsGain = 1.42;
+// Normal tilt per unit of bump amount. bumps adds amount * dnoise (measured exact on POV-Ray's
+// lit-plane render, tests/test_texture_patterns_normals.cpp); wrinkles' gain is fitted to the
+// spread of that render. POV-Ray's wrinkles tilts normals on average toward +x+y+z
+// (measured: a plane lit from +x renders 30 levels brighter); kWrinklesBias reproduces that.
+constexpr double kBumpsGain = 1.0;
 constexpr double kWrinklesGain = 0.83;
 constexpr double kWrinklesBias = 0.36;
 
