@@ -1,7 +1,7 @@
 // The noise patterns against POV-Ray's 64x64 renders of the same plane (tests/reference/patterns).
 // Noise generators 1 and 2 and the vector noise are POV-Ray's own (measured lattice tables,
-// tools/measure_noise): bozo, its turbulence, dents and marble's turbulence are gated pixel by
-// pixel (largest level difference, differing pixels). The patterns whose formula on top of the
+// tools/measure_noise): bozo, its turbulence, dents, granite, wrinkles and marble's turbulence are
+// gated pixel by pixel (largest level difference, differing pixels). The patterns whose formula on top of the
 // noise is not measured yet (and generator 3, whose noise is not) are gated on the statistics
 // of their values: mean and spread in levels, and the histogram distance (half the L1
 // distance of 16-bin histograms). Gates: measured plus about 4 levels and 0.05 (figures and
@@ -53,6 +53,10 @@ TEST_CASE("patterns: noise generators 1 and 2 and turbulence are POV-Ray's pixel
   turb.turbulence.amount = Vec3::Constant(0.6);
   check_against_povray("bozo_turb", make_test_pattern("bozo", kNone, turb), 1, 4);
   check_against_povray("dents", make_test_pattern("dents", kNone), 1, 4);
+  PatternModifiers s2;
+  s2.space = scaled(2);
+  check_against_povray("granite", make_test_pattern("granite", kNone, s2), 1, 4);
+  check_against_povray("wrinkles", make_test_pattern("wrinkles", kNone), 1, 4);
   PatternModifiers marble;
   marble.turbulence.amount = Vec3::Constant(0.8);
   check_against_povray("marble_turb", make_test_pattern("marble", kNone, marble), 1, 4);
@@ -63,10 +67,6 @@ TEST_CASE("patterns: noise generator 3 against POV-Ray's statistics") {
 }
 
 TEST_CASE("patterns: noise patterns against POV-Ray's statistics") {
-  PatternModifiers s2;
-  s2.space = scaled(2);
-  check_stats_against_povray("granite", make_test_pattern("granite", kNone, s2), 12, 6, 0.15);
-  check_stats_against_povray("wrinkles", make_test_pattern("wrinkles", kNone), 5, 4, 0.12);
   check_stats_against_povray("agate", make_test_pattern("agate", kNone), 6, 4, 0.09);
   PatternModifiers wood;
   wood.turbulence.amount = Vec3::Constant(0.1);

@@ -1,6 +1,7 @@
-// The noise patterns: bozo, spotted, bumps, dents, granite, wrinkles. Their values follow
-// POV-Ray's measured statistics on a plane (see core/texture/noise.h); bumps, dents and
-// wrinkles perturb normals by a formula of their own.
+// The noise patterns: bozo, spotted, bumps, dents, granite, wrinkles, on POV-Ray's measured
+// noise (core/texture/noise.h); their values are POV-Ray's (measured, docs/language.md 5.7.1).
+// bumps, dents and wrinkles perturb normals by a formula of their own.
+#include <algorithm>
 #include <cmath>
 
 #include "core/texture/noise.h"
@@ -19,25 +20,31 @@ constexpr double kBumpsGain = 1.0;
 constexpr double kWrinklesGain = 0.83;
 constexpr double kWrinklesBias = 0.36;
 
-// Wrinkles: ten octaves of centred noise, each half the size and weight of the one before.
+// The noise as granite and wrinkles use it: clamp(2 n - 1/2, 0, 1), as the first octave of
+// the scalar turbulence (noise::turbulence).
+double clipped_noise(const Vec3& p, int gen) { return std::clamp(2 * noise::noise(p, gen) - 0.5, 0.0, 1.0); }
+
+// Wrinkles: ten octaves, sum_i clipped(2^i p) / 2^(i+1) (measured exact: a fit of POV-Ray's
+// values on the octaves returns these weights with no residual).
 double wrinkles_value(const Vec3& p, int gen) {
-  double sum = 0.5, scale = 1, weight = 1;
+  double sum = 0, scale = 1, weight = 0.5;
   for (int i = 0; i < 10; ++i) {
-    sum += weight * (noise::noise(p * scale, gen) - 0.5);
+    sum += weight * clipped_noise(p * scale, gen);
     scale *= 2;
     weight *= 0.5;
   }
   return sum;
 }
 
-// Granite: 1/f sum of |noise - 0.5| over six octaves at four times the pattern's scale.
+// Granite: six octaves from four times the pattern's scale, sum_i |clipped(4 2^i p) - 1/2| / 2^i
+// (measured exact as wrinkles).
 double granite_value(const Vec3& p, int gen) {
   double sum = 0, freq = 1;
   for (int i = 0; i < 6; ++i) {
-    sum += std::fabs(0.5 - noise::noise(p * (4 * freq), gen)) / freq;
+    sum += std::fabs(clipped_noise(p * (4 * freq), gen) - 0.5) / freq;
     freq *= 2;
   }
-  return 2.1 * sum;
+  return sum;
 }
 
 Vec3 wrinkles_gradient(const Vec3& p, int gen) {
