@@ -114,10 +114,8 @@ struct Lattice {
   }
 };
 
-// noise_generator 1 is generator 2 stretched (measured: n1 = 2.041417 n2 - 0.552420 to 1e-7)
-// and clipped to [0,1], which makes its plateaus.
-constexpr double kGen1Gain = 2.04141701;
-constexpr double kGen1Offset = -0.55242000;
+// noise_generator 1 is generator 2 stretched (measured: n1 = 2.041417 n2 - 0.552420 to 1e-7,
+// tables::kGenerator1Gain and Offset) and clipped to [0,1], which makes its plateaus.
 // Generator 3 (Perlin noise) is not measured yet: our improved noise with its statistics
 // (standard deviation of bozo's 8-bit values, POV-Ray 30.4, ours 30.2).
 constexpr double kGainImproved = 0.55;
@@ -125,7 +123,7 @@ constexpr double kGainImproved = 0.55;
 double scalar(const Vec3& p, int generator) {
   if (generator == 3) return 0.5 + kGainImproved * improved(p);
   const double n = Lattice(p).blend(tables::kNoise);
-  return generator == 1 ? kGen1Gain * n + kGen1Offset : n;
+  return generator == 1 ? tables::kGenerator1Gain * n + tables::kGenerator1Offset : n;
 }
 
 }  // namespace

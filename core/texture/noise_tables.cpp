@@ -7,6 +7,9 @@ namespace pss::noise::tables {
 const int kOffsetY = 784;
 const int kOffsetZ = 784;
 
+const double kGenerator1Gain = 2.04141701;
+const double kGenerator1Offset = -0.55242000;
+
 const uint16_t kHashX[4096] = {
     0, 2184, 3717, 1147, 49, 1657, 2308, 1030, 2322, 3943, 2295, 926, 46, 720, 3798, 4079,
     3982, 3857, 124, 3270, 2362, 1105, 3514, 1346, 2409, 2120, 1682, 2224, 746, 1167, 1714, 2686,

@@ -17,6 +17,9 @@ struct Entry {
 
 extern const int kOffsetY;
 extern const int kOffsetZ;
+// noise_generator 1 = kGenerator1Gain * generator 2 + kGenerator1Offset, clipped to [0,1].
+extern const double kGenerator1Gain;
+extern const double kGenerator1Offset;
 extern const uint16_t kHashX[4096];
 extern const uint16_t kHashY[4096];
 extern const uint16_t kEntryZ[4096];
