@@ -84,7 +84,10 @@ struct Lattice {
     int64_t i[3];
     for (int k = 0; k < 3; ++k) {
       const double fl = std::floor(p[k]);
-      i[k] = static_cast<int64_t>(fl);
+      // The lattice repeats every 4096: the remainder keeps far (or non-finite) coordinates
+      // inside int64_t; its sign does not matter to the & 4095 below.
+      const double wrapped = std::fmod(fl, 4096.0);
+      i[k] = std::isfinite(wrapped) ? static_cast<int64_t>(wrapped) : 0;
       f[k] = p[k] - fl;
       s[k] = f[k] * f[k] * (3 - 2 * f[k]);
     }
