@@ -2,6 +2,7 @@
 // "Turbulence": agate, marble, spiral1, spiral2, wood): marble and the spirals add scalar
 // turbulence to the band position, wood bends its rings by the vector turbulence, agate
 // has its own turbulence (agate_turb). All but agate use the triangle wave by default.
+#include <algorithm>
 #include <cmath>
 
 #include "core/texture/noise.h"
@@ -10,20 +11,27 @@
 namespace pss {
 namespace {
 
-// The classic turbulence as a scalar offset of the band: turbulence() is centred (its mean
-// over octaves removed) and scaled by the amount's x component.
+// The spirals' band offset (not measured yet): the scalar turbulence centred on its mean,
+// W / 2 (W the sum of the octave weights), and scaled by the amount's x component.
 double band_turbulence(const Vec3& p, const PatternModifiers& m) {
   const Turbulence& t = m.turbulence;
   if (!t.active()) return 0;
-  double mean = 0.5, w = 1;
-  for (int i = 1; i < t.octaves; ++i) mean += 0.5 * (w *= t.omega);
-  return t.amount.x() * 2 * (noise::turbulence(p, t, m.noise_generator) - mean);
+  double weights = 1, w = 1;
+  for (int i = 1; i < t.octaves; ++i) weights += (w *= t.omega);
+  return t.amount.x() * (noise::turbulence(p, t, m.noise_generator) - weights / 2);
+}
+
+// Marble's band offset: the amount times POV-Ray's scalar turbulence (measured exact through
+// marble turbulence a ramp_wave, see noise::turbulence).
+double marble_turbulence(const Vec3& p, const PatternModifiers& m) {
+  const Turbulence& t = m.turbulence;
+  return t.active() ? t.amount.x() * noise::turbulence(p, t, m.noise_generator) : 0;
 }
 
 class Marble final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    return fract(p.x() + band_turbulence(p, m));
+    return fract(p.x() + marble_turbulence(p, m));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
