@@ -30,22 +30,6 @@ double entered_at(const CrossingList& list, size_t i) {
   return 0.0;
 }
 
-// The nearest surface crossing of `o` along the ray in (kMinSurfaceDistance, tmax); tmax when
-// there is none.
-double first_surface(const Object& o, const Ray& ray, double tmax, RenderContext& ctx) {
-  const size_t mark = ctx.lists.mark();
-  CrossingList& list = ctx.lists.acquire();
-  o.intersect(ray, kMinSurfaceDistance, tmax, list, ctx);
-  double t = tmax;
-  for (const Crossing& c : list.crossings)
-    if (c.surface) {
-      t = c.t;
-      break;
-    }
-  ctx.lists.release(ctx.lists.mark() - mark);
-  return t;
-}
-
 double specular_scale(const Finish& f) {
   if (!f.specular_albedo) return 1.0;
   return (1.0 / f.roughness + 2.0) / (4.0 * (2.0 - std::pow(2.0, -0.5 / f.roughness)));
@@ -131,10 +115,11 @@ RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3
   const Ray ray{p, delta / length, &from};
   double dist = length - kShadowTolerance;  // surfaces at the light itself do not shadow
   if (light.projected_through) {
-    const double t = first_surface(*light.projected_through, ray, length, ctx);
-    if (t >= length) return RGB::Zero();  // the way misses the object (or meets it past the light)
+    Crossing through;
+    if (!light.projected_through->nearest(ray, kMinSurfaceDistance, length, RaySight::All, through, ctx))
+      return RGB::Zero();  // the way misses the object (or meets it past the light)
     if (light.shadowless) return RGB::Ones();
-    dist = std::min(dist, t - kShadowTolerance);  // POV-Ray: only what lies before it shadows
+    dist = std::min(dist, through.t - kShadowTolerance);  // POV-Ray: only what lies before it shadows
   }
   RGB filter = RGB::Ones();
   bool blocked = false;
