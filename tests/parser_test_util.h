@@ -75,6 +75,17 @@ inline std::string error_of(const std::string& text, const std::string& name = "
   return {};
 }
 
+// The error line of the message a 3.7 scene around `body` produces (location and text, without
+// warnings before it or the quoted source after it); the whole message when it has none.
+inline std::string error_line37(const std::string& body) {
+  const std::string e = error_of(scene37(body));
+  const size_t at = e.find(": error: ");
+  if (at == std::string::npos) return e;
+  const size_t start = e.rfind('\n', at);
+  const size_t from = start == std::string::npos ? 0 : start + 1;
+  return e.substr(from, e.find('\n', at) - from);
+}
+
 // Evaluates a vector expression through a light position (floats are promoted).
 inline Vec3 eval_vec(const std::string& expr, const std::string& decls = "") {
   Scene s = load37(decls + "\nlight_source { " + expr + ", rgb 1 }\n");

@@ -10,20 +10,6 @@
 using namespace pss;
 using namespace pss::test;
 
-namespace {
-
-// The error's line of the message (location and text, without warnings or quoted source).
-std::string first_line(const std::string& body) {
-  const std::string e = error_of(scene37(body));
-  const size_t at = e.find(": error: ");
-  if (at == std::string::npos) return e;
-  const size_t start = e.rfind('\n', at);
-  const size_t from = start == std::string::npos ? 0 : start + 1;
-  return e.substr(from, e.find('\n', at) - from);
-}
-
-}  // namespace
-
 TEST_CASE("parser sky_sphere: layers, transforms, emission, declared") {
   Scene s = load37(
       "#declare S = sky_sphere { pigment { rgb <1, 0, 0> } pigment { rgbt <0, 0, 1, 0.5> } "
@@ -45,10 +31,10 @@ TEST_CASE("parser sky_sphere: layers, transforms, emission, declared") {
 }
 
 TEST_CASE("parser sky_sphere: errors") {
-  CHECK(first_line("sky_sphere { }") == "scene.pss:3:1: error: sky_sphere needs at least one pigment");
-  CHECK(first_line("sky_sphere { pigment { rgb 1 } finish { ambient 1 } }") ==
+  CHECK(error_line37("sky_sphere { }") == "scene.pss:3:1: error: sky_sphere needs at least one pigment");
+  CHECK(error_line37("sky_sphere { pigment { rgb 1 } finish { ambient 1 } }") ==
         "scene.pss:3:32: error: 'finish' is not allowed inside 'sky_sphere'");
-  CHECK(first_line("#declare F = fog { distance 3 }\nsky_sphere { F }") ==
+  CHECK(error_line37("#declare F = fog { distance 3 }\nsky_sphere { F }") ==
         "scene.pss:4:14: error: unexpected expression inside 'sky_sphere'");
 }
 
@@ -91,11 +77,11 @@ TEST_CASE("parser fog: constant fog attenuation is exp(-d / distance)") {
 }
 
 TEST_CASE("parser fog: errors") {
-  CHECK(first_line("fog { fog_type 3 }") == "scene.pss:3:16: error: fog_type must be 1 (constant) or 2 (ground fog)");
-  CHECK(first_line("fog { fog_type 2 distance 1 }") ==
+  CHECK(error_line37("fog { fog_type 3 }") == "scene.pss:3:16: error: fog_type must be 1 (constant) or 2 (ground fog)");
+  CHECK(error_line37("fog { fog_type 2 distance 1 }") ==
         "scene.pss:3:1: error: ground fog (fog_type 2) needs a fog_alt other than 0");
-  CHECK(first_line("fog { up 0 }") == "scene.pss:3:1: error: fog up vector must not be zero");
-  CHECK(first_line("fog { pigment { rgb 1 } }") == "scene.pss:3:7: error: 'pigment' is not allowed inside 'fog'");
+  CHECK(error_line37("fog { up 0 }") == "scene.pss:3:1: error: fog up vector must not be zero");
+  CHECK(error_line37("fog { pigment { rgb 1 } }") == "scene.pss:3:7: error: 'pigment' is not allowed inside 'fog'");
 }
 
 TEST_CASE("parser camera: projections and their angles") {
@@ -137,9 +123,9 @@ TEST_CASE("parser camera: projection rays") {
 TEST_CASE("parser camera: declared camera, transforms only after it") {
   Scene s = load37("#declare C = camera { location <0, 0, -5> look_at 0 angle 60 }\ncamera { C translate x }");
   CHECK(s.camera.location.isApprox(Vec3(1, 0, -5)));
-  CHECK(first_line("#declare C = camera { location -5*z }\ncamera { C angle 20 }") ==
+  CHECK(error_line37("#declare C = camera { location -5*z }\ncamera { C angle 20 }") ==
         "scene.pss:4:12: error: 'angle' cannot follow a declared camera (only transforms can)");
-  CHECK(first_line("#declare F = fog { distance 3 }\ncamera { F }") ==
+  CHECK(error_line37("#declare F = fog { distance 3 }\ncamera { F }") ==
         "scene.pss:4:10: error: unexpected expression inside 'camera'");
 }
 
@@ -164,17 +150,17 @@ TEST_CASE("parser camera: focal blur and normal") {
 }
 
 TEST_CASE("parser camera: errors") {
-  CHECK(first_line("camera { cylinder 5 }") == "scene.pss:3:19: error: camera 'cylinder' takes a type of 1, 2, 3 or 4");
-  CHECK(first_line("camera { fisheye angle 400 }") ==
+  CHECK(error_line37("camera { cylinder 5 }") == "scene.pss:3:19: error: camera 'cylinder' takes a type of 1, 2, 3 or 4");
+  CHECK(error_line37("camera { fisheye angle 400 }") ==
         "scene.pss:3:24: error: camera angle must be between 0 and 360 degrees");
-  CHECK(first_line("camera { angle 180 }") == "scene.pss:3:16: error: camera angle must be between 0 and 180 degrees");
-  CHECK(first_line("camera { aperture -1 }") == "scene.pss:3:19: error: camera aperture must not be negative");
-  CHECK(first_line("camera { blur_samples 0 }") == "scene.pss:3:23: error: blur_samples must be between 1 and 4096");
-  CHECK(first_line("camera { blur_samples 9, 4 }") ==
+  CHECK(error_line37("camera { angle 180 }") == "scene.pss:3:16: error: camera angle must be between 0 and 180 degrees");
+  CHECK(error_line37("camera { aperture -1 }") == "scene.pss:3:19: error: camera aperture must not be negative");
+  CHECK(error_line37("camera { blur_samples 0 }") == "scene.pss:3:23: error: blur_samples must be between 1 and 4096");
+  CHECK(error_line37("camera { blur_samples 9, 4 }") ==
         "scene.pss:3:23: error: blur_samples: the minimum must not exceed the maximum");
-  CHECK(first_line("camera { confidence 1 }") ==
+  CHECK(error_line37("camera { confidence 1 }") ==
         "scene.pss:3:21: error: camera confidence must be at least 0 and less than 1");
-  CHECK(first_line("camera { variance 2 }") == "scene.pss:3:19: error: camera variance must be between 0 and 1");
+  CHECK(error_line37("camera { variance 2 }") == "scene.pss:3:19: error: camera variance must be between 0 and 1");
 }
 
 TEST_CASE("parser lights: spotlight, cylinder, parallel, looks_like") {
@@ -213,10 +199,10 @@ TEST_CASE("parser lights: spotlight, cylinder, parallel, looks_like") {
 }
 
 TEST_CASE("parser lights: errors") {
-  CHECK(first_line("light_source { 0, 1 cylinder falloff 0 }") ==
+  CHECK(error_line37("light_source { 0, 1 cylinder falloff 0 }") ==
         "scene.pss:3:1: error: a cylinder light needs a falloff greater than 0");
-  CHECK(first_line("light_source { 0, 1 radius 1/0 }") == "scene.pss:3:29: error: light_source radius must be finite");
-  CHECK(first_line("light_source { 0, 1 looks_like { pigment { rgb 1 } } }") ==
+  CHECK(error_line37("light_source { 0, 1 radius 1/0 }") == "scene.pss:3:29: error: light_source radius must be finite");
+  CHECK(error_line37("light_source { 0, 1 looks_like { pigment { rgb 1 } } }") ==
         "scene.pss:3:34: error: expected an object identifier or an object first in 'object'");
 }
 
@@ -240,12 +226,12 @@ TEST_CASE("parser rainbow: keywords, arc and errors") {
   const RGB c = apply_rainbows(t.rainbows, up_ray, kFogMissDistance, RGB::Zero());
   CHECK(c[0] == doctest::Approx(0.5));
   CHECK(c[2] == doctest::Approx(0.5));
-  CHECK(first_line("rainbow { direction z angle 40 width 5 }") == "scene.pss:3:1: error: rainbow needs a color_map");
-  CHECK(first_line("rainbow { direction y up y color_map { [0 rgb 1] } }") ==
+  CHECK(error_line37("rainbow { direction z angle 40 width 5 }") == "scene.pss:3:1: error: rainbow needs a color_map");
+  CHECK(error_line37("rainbow { direction y up y color_map { [0 rgb 1] } }") ==
         "scene.pss:3:1: error: rainbow up and direction vectors must not be parallel");
-  CHECK(first_line("rainbow { direction z arc_angle 90 falloff_angle 100 color_map { [0 rgb 1] } }") ==
+  CHECK(error_line37("rainbow { direction z arc_angle 90 falloff_angle 100 color_map { [0 rgb 1] } }") ==
         "scene.pss:3:50: error: rainbow falloff_angle must not exceed arc_angle");
-  CHECK(first_line("rainbow { direction z arc_angle 400 color_map { [0 rgb 1] } }") ==
+  CHECK(error_line37("rainbow { direction z arc_angle 400 color_map { [0 rgb 1] } }") ==
         "scene.pss:3:33: error: rainbow arc_angle must be between 0 and 360 degrees");
 }
 

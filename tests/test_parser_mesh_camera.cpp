@@ -11,15 +11,6 @@ using namespace pss::test;
 
 namespace {
 
-std::string first_line(const std::string& body) {
-  const std::string e = error_of(scene37(body));
-  const size_t at = e.find(": error: ");
-  if (at == std::string::npos) return e;
-  const size_t start = e.rfind('\n', at);
-  const size_t from = start == std::string::npos ? 0 : start + 1;
-  return e.substr(from, e.find('\n', at) - from);
-}
-
 // Two faces whose normal, (p3 - p1) x (p2 - p1), is -z: centroids (1/3, 1/3, 0) and
 // (7/3, 1/3, 0); and a third at (13/3, 1/3, 0).
 const char* const kTwoFaces =
@@ -107,35 +98,35 @@ TEST_CASE("mesh_camera: distribution 3 maps pixels through uv, smooth interpolat
 
 TEST_CASE("mesh_camera: errors") {
   const std::string m = kTwoFaces;
-  CHECK(first_line(m + "camera { mesh_camera { 0 0 mesh { M } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 0 0 mesh { M } } }") ==
         "scene.pss:4:24: error: mesh_camera: rays per pixel must be a whole number from 1 to 4096, found 0");
-  CHECK(first_line(m + "camera { mesh_camera { 1e9 0 mesh { M } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1e9 0 mesh { M } } }") ==
         "scene.pss:4:24: error: mesh_camera: rays per pixel must be a whole number from 1 to 4096, found 1e+09");
-  CHECK(first_line(m + "camera { mesh_camera { 1 4 mesh { M } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 4 mesh { M } } }") ==
         "scene.pss:4:26: error: mesh_camera: the distribution type must be a whole number from 0 to 3, found 4");
-  CHECK(first_line(m + "camera { mesh_camera { 1 } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 } }") ==
         "scene.pss:4:24: error: mesh_camera needs its rays per pixel and its distribution type (0 to 3) first");
-  CHECK(first_line(m + "camera { mesh_camera { 1 0 } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 0 } }") ==
         "scene.pss:4:10: error: mesh_camera needs a mesh or mesh2 after its numbers");
-  CHECK(first_line(m + "camera { mesh_camera { 2 0 mesh { M } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 2 0 mesh { M } } }") ==
         "scene.pss:4:24: error: mesh_camera: distribution type 0 gives ray k of a pixel to mesh k, so 2 rays per "
         "pixel need 2 meshes, found 1");
-  CHECK(first_line(m + "camera { mesh_camera { 2 2 mesh { M } mesh { M } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 2 2 mesh { M } mesh { M } } }") ==
         "scene.pss:4:24: error: mesh_camera: distribution type 2 takes 1 ray per pixel, found 2");
-  CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } smooth } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 0 mesh { M } smooth } }") ==
         "scene.pss:4:10: error: mesh_camera: 'smooth' works only with distribution type 3, found 0");
-  CHECK(first_line(m + "camera { mesh_camera { 1 3 mesh { M } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 3 mesh { M } } }") ==
         "scene.pss:4:28: error: mesh_camera: distribution type 3 maps pixels through the mesh's uv coordinates, "
         "and face 0 has none (give uv_vectors)");
-  CHECK(first_line(m + "camera { mesh_camera { 1 0 sphere { 0, 1 } } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 0 sphere { 0, 1 } } }") ==
         "scene.pss:4:28: error: mesh_camera takes only mesh and mesh2 objects, found 'sphere'");
-  CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } 3 } }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 0 mesh { M } 3 } }") ==
         "scene.pss:4:39: error: mesh_camera: its numbers come before its meshes");
-  CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } } angle 60 }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 0 mesh { M } } angle 60 }") ==
         "scene.pss:4:47: error: a mesh_camera takes no 'angle' (its meshes give the view)");
-  CHECK(first_line(m + "camera { mesh_camera { 1 0 mesh { M } } aperture 1 blur_samples 4 }") ==
+  CHECK(error_line37(m + "camera { mesh_camera { 1 0 mesh { M } } aperture 1 blur_samples 4 }") ==
         "scene.pss:4:10: error: a mesh_camera takes no focal blur (aperture with blur_samples)");
-  CHECK(first_line("#declare S = sphere { 0, 1 }\nmesh { S }") ==
+  CHECK(error_line37("#declare S = sphere { 0, 1 }\nmesh { S }") ==
         "scene.pss:4:8: error: 'mesh { Identifier }' needs a declared mesh or mesh2, found a sphere");
 }
 
@@ -153,6 +144,6 @@ TEST_CASE("light_source: projected_through") {
   REQUIRE(s.lights[0].projected_through);
   CHECK(s.objects.empty());  // not in the scene itself
   CHECK(s.lights[0].projected_through->bounds().lo.isApprox(Vec3(0, 2, -1)));  // moved with the light
-  CHECK(first_line("light_source { 0, 1 projected_through { sphere { 0, 1 } } projected_through { sphere { 0, 1 } } }") ==
+  CHECK(error_line37("light_source { 0, 1 projected_through { sphere { 0, 1 } } projected_through { sphere { 0, 1 } } }") ==
         "scene.pss:3:59: error: a light_source takes only one projected_through");
 }
