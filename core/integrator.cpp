@@ -154,8 +154,9 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
   for (size_t i = 0; i < layers && grey(filter) > g.adc_bailout; ++i) {
     const Texture& layer = layers == 1 ? tex : resolve_layer(*tex.list[layers - 1 - i], s.at, ctx);
     const Finish& f = layer.finish;
+    // A perturbed normal that turns away from the viewer stays turned away, as POV-Ray's does
+    // (measured: a bump across a pattern's step can flip it; lit from behind, it shades dark).
     Vec3 n = layer.normal ? layer.normal->perturb(s.raw_normal, s.at, ctx) : s.raw_normal;
-    if (n.dot(s.raw_normal) < 0) n = -n;
     if (i == 0) top_normal = n;
     const Color pc = layer.pigment->eval(s.at, ctx);
     // Share of the surface's own colour; the rest of the light passes through.

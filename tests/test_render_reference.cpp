@@ -114,7 +114,7 @@ constexpr Gate kGates[] = {
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
     // finishes and interiors (40-49)
     {"40_variable_reflection", 0, 0}, {"41_interior_fade", 49, 2}, {"42_finish_albedo_back", 0, 0},
-    {"43_normals", 137, 300}, {"44_layered", 71, 8}, {"45_texture_map", 118, 799},  // open: README
+    {"43_normals", 98, 11}, {"44_layered", 0, 0}, {"45_texture_map", 87, 791},  // open: README
     // shapes (46-)
     {"46_quadric", 0, 0},
     {"47_poly", 0, 0},
