@@ -105,7 +105,8 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, const Depth& depth, Interi
   s.p = ray.at(hit.t);
   s.d = ray.dir.normalized();
   s.raw_normal = hit.crossing.normal.normalized();
-  if (s.raw_normal.dot(s.d) > 0) s.raw_normal = -s.raw_normal;  // shade two-sided
+  const bool from_inside = s.raw_normal.dot(s.d) > 0;
+  if (from_inside) s.raw_normal = -s.raw_normal;  // shade two-sided
   s.at.p = s.p;
   s.at.normal = s.raw_normal;
   s.at.ray_dir = s.d;
@@ -116,7 +117,7 @@ RGB Integrator::shade(const Ray& ray, const Hit& hit, const Depth& depth, Interi
   // by the distance travelled inside (POV-Ray: only where the ray leaves the same object,
   // and only the transmitted light, not the surface's own colour; measured).
   s.fade = f.leaving && prim.interior ? interior_fade(*prim.interior, hit.t * ray.dir.norm()) : RGB::Ones();
-  return shade_texture(prim.texture_at(hit.crossing.surface_id), s, depth, stack, ctx);
+  return shade_texture(prim.texture_at(hit.crossing.surface_id, from_inside), s, depth, stack, ctx);
 }
 
 RGB Integrator::shade_texture(const Texture& tex, const SurfacePoint& s, const Depth& depth,

@@ -139,7 +139,7 @@ RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3
       at.p = ray.at(c.t);
       at.ray_dir = ray.dir;
       at.has_uv = c.prim->uv_at(at.p, c.surface_id, at.u, at.v);
-      filter *= shadow_filter(c.prim->texture_at(c.surface_id), at, ctx);
+      filter *= shadow_filter(c.prim->texture_at(c.surface_id, c.normal.dot(ray.dir) > 0), at, ctx);
       if (!c.entering && c.prim->interior) filter *= interior_fade(*c.prim->interior, c.t - entered_at(list, i));
       if ((filter <= 0).all()) {
         blocked = true;

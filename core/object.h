@@ -116,8 +116,11 @@ class Primitive final : public Object {
            (sight == RaySight::Reflection && visibility.no_reflection);
   }
 
-  // The texture shown at a crossing with this surface_id: a triangle's own, else `texture`.
-  const Texture& texture_at(int surface_id) const {
+  // The texture shown at a crossing with this surface_id: interior_texture where the surface
+  // is seen from inside (its outward normal faces along the ray), else a triangle's own, else
+  // `texture`.
+  const Texture& texture_at(int surface_id, bool from_inside = false) const {
+    if (from_inside && interior_texture) return *interior_texture;
     const int slot = shape_->texture_slot(surface_id);
     const bool own = slot >= 0 && size_t(slot) < surface_textures.size() && surface_textures[size_t(slot)];
     return own ? *surface_textures[size_t(slot)] : *texture;
