@@ -192,6 +192,7 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
       }
       object_modifier(*d, it, b.word);
     });
+    warn_patch_in_intersection(*d);
   }
   return d;
 }
@@ -245,6 +246,17 @@ void Evaluator::eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& 
     object_modifier(d, it, b.word);
   });
   d.args = args;
+}
+
+// POV-Ray 3.7 warns of a parametric (a "patch object": a surface, nothing inside) in an
+// intersection or a difference ("Patch objects not allowed in intersection") and renders
+// it there as a surface of which only the nearest hit counts (core/shapes/implicit/parametric.h).
+void Evaluator::warn_patch_in_intersection(const ObjectDesc& d) {
+  if (d.op != CsgOp::Intersection) return;
+  for (const auto& c : d.children)
+    if (c->keyword == "parametric")
+      warn(c->loc, "a parametric is a surface, not a solid: in an intersection or difference only its nearest "
+                   "hit counts (POV-Ray: \"Patch objects not allowed in intersection\")");
 }
 
 // One value of a shape's Values list: a finite number or vector (a colour is neither).

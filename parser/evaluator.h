@@ -218,6 +218,7 @@ class Evaluator {
   std::shared_ptr<ObjectDesc> eval_object(const Block& b);
   void eval_shape(const Block& b, const ShapeEntry& entry, ObjectDesc& d);
   void eval_object_ref(const Block& b, ObjectDesc& d);
+  void warn_patch_in_intersection(const ObjectDesc& d);  // a parametric in an intersection or difference
   // parser/shapes/shape_keywords.cpp: a `function { }` argument, and the Object and Floats3
   // keywords of a shape (false: not one of those).
   Value eval_function_arg(const Expr& e, const std::string& shape, size_t index);

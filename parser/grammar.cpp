@@ -256,6 +256,9 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
                     : k->type == KeywordType::Word ? Arg::Word
                     : k->type == KeywordType::Object ? Arg::Block
                     : k->type == KeywordType::Floats3 ? Arg::Exprs3
+                    : k->type == KeywordType::Values2 ? Arg::Exprs2
+                    : k->type == KeywordType::Call2 ? Arg::ParenExprs2
+                    : k->type == KeywordType::FloatAxes ? Arg::ExprAxes
                                                     : Arg::Expr;
           if (k->type == KeywordType::Object) out.sub = Ctx::Clip;
           return true;

@@ -38,6 +38,8 @@ enum class Arg {
   AlbedoExprs,  // diffuse [albedo] a [, b] | phong [albedo] a (has_arg: albedo given)
   Exprs2,       // black_hole <c>, r   (two expressions, the comma optional)
   Exprs3,       // evaluate a, b, c
+  ParenExprs2,  // pwr(x, y)
+  ExprAxes,     // precompute 10 x, y, z  (an expression, then a list of x, y and z)
   OptExprs2,    // planar [<n>, d]     (none, one or two expressions)
   PaletteAmount,  // filter all a | filter index, a (image_map; has_arg: the index form)
   Pattern,      // a pattern of the registry (parser/texture/pattern_registry.h): its positional

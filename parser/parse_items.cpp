@@ -239,6 +239,26 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
         it.args.push_back(expr());
       }
       break;
+    case Arg::ParenExprs2:  // pwr(x, y)
+      expect_punct("(", "'(' after '" + it.word + "'");
+      it.args.push_back(expr());
+      expect_punct(",", "',' between the values of '" + it.word + "'");
+      it.args.push_back(expr());
+      expect_punct(")", "')' to close '" + it.word + "('");
+      break;
+    case Arg::ExprAxes:  // precompute 10 x, y, z: the axes as String expressions
+      it.args.push_back(expr());
+      accept_punct(",");
+      while (cur().is_word("x") || cur().is_word("y") || cur().is_word("z")) {
+        auto e = std::make_unique<Expr>();
+        e->kind = ExprKind::String;
+        e->loc = cur().loc;
+        e->text = cur().text;
+        advance();
+        it.args.push_back(std::move(e));
+        if (!accept_punct(",")) break;
+      }
+      break;
     case Arg::PaletteAmount:  // filter all a | filter index, a
       if (cur().is_word("all")) {
         advance();

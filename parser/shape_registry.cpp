@@ -2,6 +2,8 @@
 
 #include "core/pss/point_set.h"
 #include "core/shapes/implicit/isosurface.h"
+#include "core/shapes/implicit/julia_fractal.h"
+#include "core/shapes/implicit/parametric.h"
 #include "core/shapes/shapes.h"
 #include "core/shapes/mesh/bicubic_patch.h"
 #include "core/shapes/mesh/mesh_shape.h"
@@ -86,6 +88,12 @@ const std::vector<ShapeEntry>& all_shapes() {
        &make_bicubic_patch,
        true},
       {"ovus", {{A::Float}, {A::Float}}, {}, &make_ovus},
+      {"julia_fractal", {{A::Coefficients}}, julia_fractal_keywords(), &make_julia_fractal, true},
+      {"parametric",
+       {{A::Function}, {A::Function}, {A::Function}, {A::Vector}, {A::Vector}},
+       {{"contained_by", K::Object}, {"max_gradient", K::Float}, {"accuracy", K::Float}, {"precompute", K::FloatAxes}},
+       &make_parametric,
+       true},
   };
   return entries;
 }

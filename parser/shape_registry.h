@@ -17,7 +17,11 @@ namespace pss {
 // Function: a `function { }` (isosurface, parametric).
 enum class ArgType { Float, Vector, String, Coefficients, Values, Function };
 // Object: `contained_by { box { } }`, a body holding one object; Floats3: `evaluate a, b, c`.
-enum class KeywordType { Flag, Float, Word, Object, Floats3 };
+// Values2: two values, numbers or vectors, the comma optional (`slice <n>, d`), read as their
+// components in a row; Call2: `pwr(X, Y)`; FloatAxes: `precompute 10 x, y, z`, a number and
+// the axes as a word ("xyz").
+enum class KeywordType { Flag, Float, Word, Object, Floats3,
+                         Values2, Call2, FloatAxes };
 
 struct PositionalArg {
   ArgType type;
@@ -48,6 +52,9 @@ struct ShapeEntry {
 
   const KeywordArg* find_keyword(const std::string& w) const;
 };
+
+// julia_fractal's keywords (parser/shapes/julia_keywords.cpp), from its function list.
+std::vector<KeywordArg> julia_fractal_keywords();
 
 // Every registered primitive, in registry order.
 const std::vector<ShapeEntry>& all_shapes();

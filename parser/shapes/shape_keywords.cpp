@@ -1,6 +1,7 @@
 // The shape arguments richer than numbers and words: `function { }` positionals (isosurface,
-// parametric), keywords holding an object (contained_by { box { } }) and keywords taking
-// three numbers (evaluate P0, P1, P2).
+// parametric), keywords holding an object (contained_by { box { } }), keywords taking
+// three numbers (evaluate P0, P1, P2) or two values (slice <n>, d; pwr(X, Y)), and
+// precompute's depth and axes.
 #include "parser/evaluator.h"
 
 namespace pss {
@@ -20,6 +21,22 @@ bool Evaluator::shape_keyword_value(const Item& it, const ShapeEntry& entry, Sha
     std::vector<double>& list = args.lists[it.word];
     list.clear();
     for (const ExprPtr& e : it.args) list.push_back(eval_float(*e));
+    return true;
+  }
+  if (k->type == KeywordType::Values2 || k->type == KeywordType::Call2) {  // slice <n>, d; pwr(X, Y)
+    std::vector<double>& list = args.lists[it.word];
+    list.clear();
+    for (const ExprPtr& e : it.args) {
+      const Value v = eval_shape_value(*e);
+      list.insert(list.end(), v.v.begin(), v.v.end());
+    }
+    return true;
+  }
+  if (k->type == KeywordType::FloatAxes) {  // precompute 10 x, y, z
+    args.numbers[it.word] = eval_float(*it.args[0]);
+    std::string& axes = args.words[it.word];
+    axes.clear();
+    for (size_t i = 1; i < it.args.size(); ++i) axes += it.args[i]->text;
     return true;
   }
   if (k->type != KeywordType::Object) return false;

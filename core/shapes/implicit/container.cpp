@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "core/shapes/shape_util.h"
+
 namespace pss {
 
 Container Container::box(const Vec3& corner1, const Vec3& corner2) {
@@ -66,6 +68,30 @@ Vec3 Container::normal(const Vec3& p, int side) const {
 AABB Container::bounds() const {
   if (sphere_) return {center_ - Vec3::Constant(radius_), center_ + Vec3::Constant(radius_)};
   return {lo_, hi_};
+}
+
+// contained_by { box { c1, c2 } | sphere { c, r } }
+Container container_of(const NestedShapeArgs& n, const char* shape) {
+  using shapes_detail::fail;
+  if (n.transformed) fail(shape, "the contained_by object takes no transforms or other modifiers");
+  const auto vec3 = [&](size_t i) {
+    const std::vector<double>& v = n.values.at(i);
+    return Vec3(v.at(0), v.at(1), v.at(2));
+  };
+  if (n.keyword == "box" && n.values.size() == 2) {
+    const Vec3 a = vec3(0), b = vec3(1);
+    if (!a.allFinite() || !b.allFinite() || !((a - b).array() != 0).all())
+      fail(shape, "the contained_by box must have finite corners and a positive size");
+    return Container::box(a, b);
+  }
+  if (n.keyword == "sphere" && n.values.size() == 2) {
+    const Vec3 c = vec3(0);
+    const double r = n.values[1].at(0);
+    if (!c.allFinite() || !(r > 0) || !std::isfinite(r))
+      fail(shape, "the contained_by sphere must have a finite centre and a positive radius");
+    return Container::sphere(c, r);
+  }
+  fail(shape, "contained_by takes a box or a sphere, found '" + n.keyword + "'");
 }
 
 double Container::diagonal() const { return sphere_ ? 2 * radius_ : (hi_ - lo_).norm(); }

@@ -5,6 +5,7 @@
 
 #include "core/math.h"
 #include "core/ray.h"
+#include "core/shape_args.h"
 
 namespace pss {
 
@@ -28,5 +29,8 @@ class Container {
   Vec3 center_ = Vec3::Zero();                      // sphere
   double radius_ = 1;
 };
+
+// contained_by { box { c1, c2 } | sphere { c, r } } as a shape reads it; errors name `shape`.
+Container container_of(const NestedShapeArgs& n, const char* shape);
 
 }  // namespace pss

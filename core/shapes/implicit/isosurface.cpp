@@ -210,38 +210,11 @@ std::unique_ptr<Shape> make_isosurface(IsosurfaceParams p) {
 }  // namespace pss
 
 namespace pss {
-namespace {
-
-// contained_by { box { c1, c2 } | sphere { c, r } }
-Container container_of(const NestedShapeArgs& n) {
-  using shapes_detail::fail;
-  if (n.transformed) fail("isosurface", "the contained_by object takes no transforms or other modifiers");
-  const auto vec3 = [&](size_t i) {
-    const std::vector<double>& v = n.values.at(i);
-    return Vec3(v.at(0), v.at(1), v.at(2));
-  };
-  if (n.keyword == "box" && n.values.size() == 2) {
-    const Vec3 a = vec3(0), b = vec3(1);
-    if (!a.allFinite() || !b.allFinite() || !((a - b).array() != 0).all())
-      fail("isosurface", "the contained_by box must have finite corners and a positive size");
-    return Container::box(a, b);
-  }
-  if (n.keyword == "sphere" && n.values.size() == 2) {
-    const Vec3 c = vec3(0);
-    const double r = n.values[1].at(0);
-    if (!c.allFinite() || !(r > 0) || !std::isfinite(r))
-      fail("isosurface", "the contained_by sphere must have a finite centre and a positive radius");
-    return Container::sphere(c, r);
-  }
-  fail("isosurface", "contained_by takes a box or a sphere, found '" + n.keyword + "'");
-}
-
-}  // namespace
 
 std::unique_ptr<Shape> make_isosurface(const ShapeArgs& args) {
   IsosurfaceParams p;
   p.function = args.function(0);
-  if (const auto c = args.keyword_object("contained_by")) p.container = container_of(*c);
+  if (const auto c = args.keyword_object("contained_by")) p.container = container_of(*c, "isosurface");
   p.threshold = args.keyword_number("threshold").value_or(p.threshold);
   p.accuracy = args.keyword_number("accuracy").value_or(p.accuracy);
   p.max_gradient = args.keyword_number("max_gradient").value_or(p.max_gradient);
