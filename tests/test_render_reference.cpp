@@ -145,6 +145,8 @@ constexpr Gate kGates[] = {
     {"90_isosurface", 70, 19},    // the root at the far end of POV-Ray's last interval: rims
     {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
     {"92_height_field", 134, 1218},  // smooth: POV-Ray interpolates 16-bit normals after the whole transform
+    {"93_julia_fractal", 162, 2045},  // thin slabs met between samples; POV-Ray misses more of the hypercomplex one's
+    {"94_parametric", 153, 2584},     // hits at the entry of boxes within the accuracy: edges and the ribbon's rims
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least
@@ -353,3 +355,5 @@ TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }
 TEST_CASE("render reference: 91_blob") { check_scene("91_blob"); }
 TEST_CASE("render reference: 92_height_field") { check_scene("92_height_field"); }
+TEST_CASE("render reference: 93_julia_fractal") { check_scene("93_julia_fractal"); }
+TEST_CASE("render reference: 94_parametric") { check_scene("94_parametric"); }

@@ -1,4 +1,4 @@
-// expect: tests/bad_input/eval_julia_max_iteration.pov:5:58: error: julia_fractal: max_iteration must be from 1 to 100000, got 1e+12
+// expect: tests/bad_input/eval_julia_max_iteration.pov:5:1: error: julia_fractal: max_iteration must be from 1 to 100000, got 1e+12
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 0, -5> look_at 0 }

@@ -1,4 +1,4 @@
-// expect: tests/bad_input/eval_julia_precision_nan.pov:6:54: error: julia_fractal: precision must be positive and finite, got -nan
+// expect: tests/bad_input/eval_julia_precision_nan.pov:6:1: error: julia_fractal: precision must be positive, got NaN
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 0, -5> look_at 0 }

@@ -1,4 +1,4 @@
-// expect: tests/bad_input/eval_julia_precision_zero.pov:5:54: error: julia_fractal: precision must be positive and finite, got 0
+// expect: tests/bad_input/eval_julia_precision_zero.pov:5:1: error: julia_fractal: precision must be positive, got 0
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 0, -5> look_at 0 }

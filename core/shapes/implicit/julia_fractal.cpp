@@ -151,7 +151,7 @@ std::unique_ptr<Shape> make_julia_fractal(JuliaFractalParams p) {
     fail(shape, "max_iteration must be from 1 to " + std::to_string(kMaxJuliaIterations) + ", got " +
                     std::to_string(it.max_iteration));
   if (!(p.precision > 0) || !std::isfinite(p.precision))
-    fail(shape, "precision must be positive, got " + num(p.precision));
+    fail(shape, "precision must be positive, got " + (std::isnan(p.precision) ? std::string("NaN") : num(p.precision)));
   if (!std::isfinite(it.power.real()) || !std::isfinite(it.power.imag())) fail(shape, "pwr's values must be finite");
   double n2 = 0;
   for (double v : p.slice_normal) {

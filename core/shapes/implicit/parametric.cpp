@@ -24,8 +24,8 @@ struct Hit {
 // Halvings never go deeper (the factory bounds range / accuracy by 2^40 on each side).
 constexpr int kMaxLevels = 96;
 // A ray stops searching after this many pieces (a surface folded onto one point would
-// otherwise take hours); the factory's bounds keep real surfaces far below it.
-constexpr long kMaxPiecesPerRay = 4000000;
+// otherwise take hours); real surfaces need a few thousand.
+constexpr long kMaxPiecesPerRay = 100000;
 
 class Parametric final : public Shape {
  public:

@@ -31,7 +31,7 @@ struct ParametricParams {
   std::shared_ptr<const Function> f[3];  // x, y, z of (u, v)
   double u1 = 0, v1 = 0, u2 = 1, v2 = 1;
   Container container = Container::box(Vec3(-1, -1, -1), Vec3(1, 1, 1));
-  double max_gradient = 1;
+  double max_gradient = 2;  // POV-Ray's holes start at the same steepness (measured with trace())
   double accuracy = 0.001;
   int precompute_depth = 0;               // 0: none
   bool precompute_axis[3] = {false, false, false};
