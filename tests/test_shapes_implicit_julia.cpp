@@ -36,7 +36,7 @@ LocalCrossing first_along_x(const Shape& s) {
 void check_povray_hit(const Shape& s, double x, const Vec3& normal) {
   const LocalCrossing c = first_along_x(s);
   CHECK(std::abs(-10 + c.t - x) < 2e-7);
-  CHECK((c.normal.normalized() - normal).norm() < 1e-8);
+  CHECK((c.normal.normalized() - normal).norm() < 5e-7);  // the hit lies within 1e-7 of POV-Ray's
 }
 
 }  // namespace

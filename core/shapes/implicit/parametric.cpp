@@ -143,8 +143,14 @@ bool Parametric::window(const Ray& ray, double tmin, double tmax, double& ta, do
   int side_in, side_out;
   const double dlen = ray.dir.norm();
   if (!(dlen > 0) || !p_.container.span(ray, ta, tb, side_in, side_out)) return false;
-  // A ray leaving one of our hits starts past the boxes that found it.
-  const double skip = ray.leaves ? 8 * p_.max_gradient * p_.accuracy / dlen : 0;
+  // A ray leaving one of our hits starts past the boxes that found it; they reach further
+  // along a ray that leaves at a grazing angle.
+  double skip = 0;
+  if (ray.leaves) {
+    const Vec3& n = ray.leaves->local_normal;
+    const double cosine = n.squaredNorm() > 0 ? std::abs(n.dot(ray.dir)) / (n.norm() * dlen) : 1;
+    skip = 8 * p_.max_gradient * p_.accuracy / (dlen * std::max(cosine, 0.05));
+  }
   ta = std::max(ta, tmin + skip), tb = std::min(tb, tmax);
   return ta < tb;
 }
