@@ -2,7 +2,7 @@
 // max_iteration N  precision P  slice <n>, d }: the 3-D slice of a 4-D Julia set, a solid.
 //
 // What POV-Ray 3.7 does, measured with inside() and trace() (its manual gives only the
-// iteration and the algebras; /tmp measurements described in julia_fractal.cpp):
+// iteration and the algebras; how each was measured is in julia_fractal.cpp):
 // - a point is inside when h(0) .. h(max_iteration - 1) stay within the escape radius:
 //   quaternion 1 + |p|, at most 2; hypercomplex 4;
 // - the 3-D point (x, y, z) is the 4-D point (x, y, z, w) of the hyperplane n.h = d (n made
