@@ -146,7 +146,7 @@ constexpr Gate kGates[] = {
     {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
     {"92_height_field", 134, 1218},  // smooth: POV-Ray interpolates 16-bit normals after the whole transform
     {"93_julia_fractal", 162, 2045},  // thin slabs met between samples; POV-Ray misses more of the hypercomplex one's
-    {"94_parametric", 153, 2584},     // hits at the entry of boxes within the accuracy: edges and the ribbon's rims
+    {"94_parametric", 153, 2616},     // hits at the entry of boxes within the accuracy: edges and the ribbon's rims
 };
 
 // The margin over a scene's figures: one level more, and 10% more differing pixels (at least

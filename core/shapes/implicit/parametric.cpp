@@ -35,8 +35,9 @@ class Parametric final : public Shape {
                  ThreadContext& ctx) const override;
   bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const override;
   bool occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const override {
-    LocalCrossing c;
-    return first_hit(ray, tmin, tmax, c, ctx);
+    double ta, tb;
+    Hit h;
+    return window(ray, tmin, tmax, ta, tb) && search(ray, ta, tb, true, h, ctx);
   }
   bool inside(const Vec3&) const override { return false; }  // a surface: nothing is inside
   AABB bounds() const override { return p_.container.bounds(); }
@@ -56,8 +57,8 @@ class Parametric final : public Shape {
   bool small(const Piece& pc) const { return pc.u1 - pc.u0 < p_.accuracy && pc.v1 - pc.v0 < p_.accuracy; }
   void split(const Piece& pc, Piece& a, Piece& b) const;
   bool window(const Ray& ray, double tmin, double tmax, double& ta, double& tb) const;
-  // The nearest small piece whose box the ray meets in [ta, tb].
-  bool search(const Ray& ray, double ta, double tb, Hit& hit, ThreadContext& ctx) const;
+  // The nearest small piece whose box the ray meets in [ta, tb] (any: the first found).
+  bool search(const Ray& ray, double ta, double tb, bool any, Hit& hit, ThreadContext& ctx) const;
   LocalCrossing crossing(const Ray& ray, const Hit& h, ThreadContext& ctx) const;
 };
 
@@ -155,29 +156,43 @@ bool Parametric::window(const Ray& ray, double tmin, double tmax, double& ta, do
   return ta < tb;
 }
 
-bool Parametric::search(const Ray& ray, double ta, double tb, Hit& hit, ThreadContext& ctx) const {
-  Piece stack[kMaxLevels + 2];
+// Depth first, the nearer child first, so a hit found prunes every box behind it; `any`
+// stops at the first hit (shadow rays).
+bool Parametric::search(const Ray& ray, double ta, double tb, bool any, Hit& hit, ThreadContext& ctx) const {
+  struct Entry {
+    Piece pc;
+    double t;  // where the ray enters the piece's box
+  };
+  Entry stack[kMaxLevels + 2];
   int n = 0;
-  stack[n++] = {p_.u1, p_.u2, p_.v1, p_.v2, 0, p_.precompute_depth > 0 ? 0L : -1L};
-  long visited = 0;
   double best = tb;
-  bool found = false;
-  while (n > 0 && ++visited < kMaxPiecesPerRay) {
-    const Piece pc = stack[--n];
+  const auto enter = [&](const Piece& pc, double& t) {
     Vec3 lo, hi;
     piece_box(pc, lo, hi, ctx);
-    double t0 = ta, t1 = best;
-    if (!slab(ray, lo, hi, t0, t1)) continue;
-    if (small(pc) || pc.level >= kMaxLevels) {
-      if (!found || t0 < best) hit = {t0, 0.5 * (pc.u0 + pc.u1), 0.5 * (pc.v0 + pc.v1)};
-      best = std::min(best, t0);
+    double t1 = best;
+    t = ta;
+    return slab(ray, lo, hi, t, t1);
+  };
+  const Piece root{p_.u1, p_.u2, p_.v1, p_.v2, 0, p_.precompute_depth > 0 ? 0L : -1L};
+  double t_root;
+  if (enter(root, t_root)) stack[n++] = {root, t_root};
+  bool found = false;
+  for (long visited = 0; n > 0 && visited < kMaxPiecesPerRay; visited += 2) {
+    const Entry e = stack[--n];
+    if (e.t > best) continue;
+    if (small(e.pc) || e.pc.level >= kMaxLevels) {
+      hit = {e.t, 0.5 * (e.pc.u0 + e.pc.u1), 0.5 * (e.pc.v0 + e.pc.v1)};
+      best = e.t;
       found = true;
+      if (any) return true;
       continue;
     }
-    Piece a, b;
-    split(pc, a, b);
-    stack[n++] = b;
-    stack[n++] = a;
+    Entry a, b;
+    split(e.pc, a.pc, b.pc);
+    const bool in_a = enter(a.pc, a.t), in_b = enter(b.pc, b.t);
+    if (in_a && in_b && a.t > b.t) std::swap(a, b);
+    if (in_b) stack[n++] = b;
+    if (in_a) stack[n++] = a;
   }
   return found;
 }
@@ -203,7 +218,7 @@ bool Parametric::first_hit(const Ray& ray, double tmin, double tmax, LocalCrossi
   double ta, tb;
   if (!window(ray, tmin, tmax, ta, tb)) return false;
   Hit h;
-  if (!search(ray, ta, tb, h, ctx)) return false;
+  if (!search(ray, ta, tb, false, h, ctx)) return false;
   hit = crossing(ray, h, ctx);
   return true;
 }
