@@ -30,7 +30,7 @@ bool Object::nearest(const Ray& ray, double tmin, double tmax, RaySight sight, C
 }
 
 Primitive::Primitive(std::shared_ptr<const Shape> shape, Transform object_to_world)
-    : shape_(std::move(shape)), xf_(object_to_world) {
+    : shape_(std::move(shape)), xf_(object_to_world), own_first_hit_(shape_->has_first_hit()) {
   update_bounds();
 }
 
@@ -48,22 +48,26 @@ void Primitive::intersect(const Ray& ray, double tmin, double tmax, CrossingList
   for (const LocalCrossing& c : ctx.local) out.crossings.push_back(world(c));
 }
 
-Crossing Primitive::world(const LocalCrossing& c) const {
-  Vec3 n = xf_.normal(c.normal);
-  if (inverted_) n = -n;
-  const bool entering = c.entering != inverted_;
-  return {c.t, n, this, entering, c.surface_id, entering, c.normal, c.surface};
-}
-
 bool Primitive::nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
                         RenderContext& ctx) const {
   ++ctx.stats.shape_tests;
   if (hidden_from(sight)) return false;  // every crossing is this primitive's
-  LocalCrossing c;
-  if (!shape_->first_hit(local(ray), tmin, tmax, c, ctx)) return false;
-  ++ctx.stats.shape_hits;
-  out = world(c);
-  return true;
+  if (own_first_hit_) {
+    LocalCrossing c;
+    if (!shape_->first_hit(local(ray), tmin, tmax, c, ctx)) return false;
+    ++ctx.stats.shape_hits;
+    out = world(c);
+    return true;
+  }
+  ctx.local.clear();
+  shape_->intersect(local(ray), tmin, tmax, ctx.local, ctx);
+  for (const LocalCrossing& c : ctx.local)
+    if (c.surface) {
+      ++ctx.stats.shape_hits;
+      out = world(c);
+      return true;
+    }
+  return false;
 }
 
 bool Primitive::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {

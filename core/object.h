@@ -140,11 +140,17 @@ class Primitive final : public Object {
   std::shared_ptr<const Shape> shape_;
   Transform xf_;
   bool inverted_ = false;
+  bool own_first_hit_;  // shape_->has_first_hit(), asked once
   AABB bounds_;  // cached world bounds
 
   void update_bounds();
-  // A kernel's crossing in world space, for this primitive.
-  Crossing world(const LocalCrossing& c) const;
+  // A kernel's crossing in world space, for this primitive (inline: once per crossing).
+  Crossing world(const LocalCrossing& c) const {
+    Vec3 n = xf_.normal(c.normal);
+    if (inverted_) n = -n;
+    const bool entering = c.entering != inverted_;
+    return {c.t, n, this, entering, c.surface_id, entering, c.normal, c.surface};
+  }
   // The ray in object space; it keeps the crossing it leaves only when that is this one's.
   Ray local(const Ray& ray) const;
 };

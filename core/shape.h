@@ -50,6 +50,10 @@ class Shape {
   // nearest hit (SceneBvh::closest: camera, reflected and refracted rays; CSG keeps using
   // intersect). Shapes whose intersect() does real work past the first crossing (point sets)
   // override this; their answer must stay exactly intersect()'s first crossing.
+  // has_first_hit() says whether a shape overrides it: Primitive::nearest takes the first
+  // surface crossing of intersect() straight from its own list for the others (no scratch
+  // lookup, no second virtual call: analytic shapes' nearest costs what intersect() did).
+  virtual bool has_first_hit() const { return false; }
   virtual bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const {
     std::vector<LocalCrossing>& found = ctx.scratch.get<OccludedScratch>().crossings;
     found.clear();

@@ -105,6 +105,11 @@ void BoundedObject::intersect(const Ray& ray, double tmin, double tmax, Crossing
   else out.clear(false);  // a ray that misses the bound sees nothing of the object
 }
 
+bool BoundedObject::nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
+                            RenderContext& ctx) const {
+  return ray_meets_bound(ray, tmin, tmax, ctx) && object_->nearest(ray, tmin, tmax, sight, out, ctx);
+}
+
 bool BoundedObject::occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const {
   return ray_meets_bound(ray, tmin, tmax, ctx) && object_->occludes(ray, tmin, tmax, ctx);
 }

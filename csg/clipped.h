@@ -46,6 +46,9 @@ class BoundedObject final : public Object {
 
   void intersect(const Ray& ray, double tmin, double tmax, CrossingList& out,
                  RenderContext& ctx) const override;
+  // The object's own nearest (a point set's first_hit) behind the same cull as intersect().
+  bool nearest(const Ray& ray, double tmin, double tmax, RaySight sight, Crossing& out,
+               RenderContext& ctx) const override;
   bool occludes(const Ray& ray, double tmin, double tmax, RenderContext& ctx) const override;
   bool inside(const Vec3& p) const override { return object_->inside(p); }
   AABB bounds() const override { return bounds_; }

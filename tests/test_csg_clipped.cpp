@@ -104,3 +104,45 @@ TEST_CASE("bounded_by: rays that miss the bound skip the object, rays that meet 
   CHECK(b.occludes(Ray{Vec3(-3, 0, 0), Vec3(1, 0, 0)}, 0, 10, ctx));
   CHECK(b.bounds().hi.x() == doctest::Approx(0.9));
 }
+
+TEST_CASE("bounded_by: nearest is the first surface crossing of intersect(), behind the same cull") {
+  // A box bounded by a smaller sphere, and a clipped half sphere inside it (the object's own
+  // nearest is the intersect() path there), over a fan of rays through, past and beside both.
+  std::vector<std::unique_ptr<Object>> bound;
+  bound.push_back(prim(make_sphere(Vec3::Zero(), 0.9)));
+  BoundedObject box(prim(make_box(Vec3(-1, -1, -1), Vec3(1, 1, 1))), std::move(bound));
+  std::vector<std::unique_ptr<Object>> bound2;
+  bound2.push_back(prim(make_sphere(Vec3(0, -0.3, 0), 0.8)));
+  BoundedObject half(lower_half_sphere(), std::move(bound2));
+  RenderContext ctx;
+  int hits = 0, misses = 0;
+  for (const BoundedObject* b : {&box, &half}) {
+    for (int i = 0; i <= 40; ++i) {
+      for (int j = 0; j <= 8; ++j) {
+        const Ray ray{Vec3(-3, -1.2 + 0.06 * i, -0.4 + 0.1 * j), Vec3(1, 0.1 * (j - 4), 0.05 * (i - 20)).normalized()};
+        for (const double tmax : {kInfinity, 2.5}) {
+          Crossing got, want;
+          const bool found = b->nearest(ray, 1e-4, tmax, RaySight::All, got, ctx);
+          const bool expected = b->Object::nearest(ray, 1e-4, tmax, RaySight::All, want, ctx);  // from intersect()
+          REQUIRE(found == expected);
+          if (!found) {
+            ++misses;
+            continue;
+          }
+          ++hits;
+          CHECK(got.t == want.t);
+          CHECK(got.entering == want.entering);
+          CHECK(got.normal == want.normal);
+          CHECK(got.surface);
+        }
+      }
+    }
+  }
+  CHECK(hits > 100);  // both answers occur
+  CHECK(misses > 100);
+  // A ray that meets the box but not the bounding sphere sees nothing.
+  Crossing c;
+  CHECK_FALSE(box.nearest(Ray{Vec3(-3, 0.95, 0.95), Vec3(1, 0, 0)}, 0, 10, RaySight::All, c, ctx));
+  CHECK(box.nearest(Ray{Vec3(-3, 0, 0), Vec3(1, 0, 0)}, 0, 10, RaySight::All, c, ctx));
+  CHECK(c.t == doctest::Approx(2));
+}

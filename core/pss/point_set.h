@@ -28,6 +28,7 @@ class SharedPointSet final : public Shape {
   explicit SharedPointSet(std::shared_ptr<const PointSetShape> s);
   bool intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
                  ThreadContext& ctx) const override;
+  bool has_first_hit() const override { return true; }
   bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const override;
   bool occluded(const Ray& ray, double tmin, double tmax, ThreadContext& ctx) const override;
   bool inside(const Vec3& p) const override;
