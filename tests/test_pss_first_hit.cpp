@@ -1,11 +1,17 @@
-// PssIntersector::first_hit (Shape::first_hit of a point set) against the all-crossings query
-// on the bunny: over random rays of every kind a renderer casts (from outside, with a finite
-// tmax, from inside the box, and secondary rays leaving a hit in both directions), the first
-// hit must be exactly the first crossing intersect() lists: the same t, orientation and
-// normal, or none when the list is empty. A first hit that skipped a nearer crossing, or
-// stopped at one the full list drops, fails here.
+// PssIntersector::first_hit (Shape::first_hit of a point set), checked two ways on the bunny:
+// - against the all-crossings query: over random rays of every kind a renderer casts (from
+//   outside, with a finite tmax, from inside the box, and secondary rays leaving a hit in both
+//   directions), the first hit must be exactly the first crossing intersect() lists (the same
+//   t, orientation and normal, or none when the list is empty), except where intersect()
+//   drops a lone last entry whose exit it missed (a CSG list must alternate; first_hit keeps
+//   such an entry, as a mesh shows it): there the brute force below decides. A first hit that
+//   skipped a nearer crossing, or stopped at one the full list drops, fails here.
+// - against a brute force that shares nothing with the intersector but the projection: a
+//   fine march of the MLS implicit function (x's offset from its projection) along camera-like
+//   rays, within the balls, with its first sign change bisected.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/crossing.h"
@@ -31,8 +37,52 @@ const PointSetShape& bunny_shape() {
   return *shape;
 }
 
+// The brute force: the MLS implicit f(x) = offset of x from its projection (a fresh
+// neighbourhood per point), sampled every h/8 along the unit-direction ray in (t0, t1) where
+// x lies within a ball (Br of a point: beyond every ball the intersector looks for nothing),
+// and its first sign change between neighbouring samples near the surface (|f| < h, so not
+// a far-field flip of a fit) bisected to 1e-9 h. Crossings closer than h/8 to each other
+// (grazing) can hide between samples.
+struct MarchHit {
+  double t;
+  bool entering;
+};
+bool march_first(const PointSetShape& s, const Ray& ray, double t0, double t1, MarchHit& out) {
+  const double h = s.params().h, br = s.params().ball(), step = h / 8;
+  auto f_at = [&](double t, double& f) {
+    const Vec3 x = ray.at(t);
+    const auto near = s.tree().nearest(x, 1);
+    if (near.empty() || near[0].second >= br * br) return false;
+    const LocalSurface fit = s.projector().fit(x);
+    f = fit.offset;
+    return fit.valid() && std::abs(f) < h;
+  };
+  double prev_t = 0, prev_f = 0;
+  bool have_prev = false;
+  for (double t = t0 + 0.5 * step; t < t1; t += step) {
+    double f;
+    if (!f_at(t, f)) {
+      have_prev = false;
+      continue;
+    }
+    if (have_prev && (prev_f > 0) != (f > 0)) {
+      double lo = prev_t, hi = t, f_lo = prev_f, f_mid;
+      while (hi - lo > 1e-9 * h) {
+        const double mid = 0.5 * (lo + hi);
+        if (!f_at(mid, f_mid)) break;
+        if ((f_mid > 0) == (f_lo > 0)) lo = mid, f_lo = f_mid;
+        else hi = mid;
+      }
+      out = {0.5 * (lo + hi), prev_f > 0};
+      return true;
+    }
+    prev_t = t, prev_f = f, have_prev = true;
+  }
+  return false;
+}
+
 struct Comparison {
-  int rays = 0, hits = 0, mismatches = 0;
+  int rays = 0, hits = 0, mismatches = 0, lone = 0;
   uint64_t full_projections = 0, first_projections = 0;
 };
 
@@ -45,6 +95,10 @@ void compare(const PointSetShape& s, const Ray& ray, double tmin, double tmax, C
   s.intersect(ray, tmin, tmax, all, full_ctx);
   LocalCrossing first;
   const bool found = s.first_hit(ray, tmin, tmax, first, first_ctx);
+  // The list alternates; only its last crossing may be surface-less (a lone entry's exit).
+  for (size_t i = 1; i < all.size(); ++i) CHECK(all[i].entering != all[i - 1].entering);
+  for (size_t i = 0; i + 1 < all.size(); ++i) CHECK(all[i].surface);
+
   cmp.full_projections += full_ctx.stats.pss_projections - full_before;
   cmp.first_projections += first_ctx.stats.pss_projections - first_before;
   ++cmp.rays;
@@ -52,6 +106,15 @@ void compare(const PointSetShape& s, const Ray& ray, double tmin, double tmax, C
   bool same = found == expected;
   if (found && expected)
     same = first.t == all.front().t && first.entering == all.front().entering && first.normal == all.front().normal;
+  if (found && !expected) {
+    // intersect() dropped a lone last entry (no exit found behind it); first_hit keeps it, so
+    // the brute force decides: the implicit function's first crossing after the start.
+    ++cmp.lone;
+    MarchHit m{};
+    const double h = s.params().h, from = std::max(tmin, 0.0) + (ray.leaves ? 0.25 * h : 0.0);
+    same = first.entering && march_first(s, ray, from, std::min(tmax, 10.0), m) && m.entering &&
+           std::abs(m.t - first.t) < 1e-3 * h;
+  }
   if (!same) {
     ++cmp.mismatches;
     MESSAGE("ray " << ray.origin.transpose() << " -> " << ray.dir.transpose() << " in (" << tmin << ", " << tmax
@@ -66,7 +129,58 @@ void compare(const PointSetShape& s, const Ray& ray, double tmin, double tmax, C
 
 }  // namespace
 
-TEST_CASE("bunny first_hit is intersect()'s first crossing, over random rays of every kind") {
+TEST_CASE("bunny first_hit is the first crossing of the MLS implicit function, marched along the ray") {
+  const PointSetShape& s = bunny_shape();
+  AABB box;
+  for (const Vec3& q : s.cloud().points) box.extend(q);
+  const Vec3 c = box.center(), ext = box.hi - box.lo;
+  const double r = 0.5 * ext.norm() + 0.05, h = s.params().h;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> u(0, 1);
+  ThreadContext ctx;
+  int rays = 0, both = 0, neither = 0, agree = 0, only_march = 0, only_first = 0;
+  double worst = 0;
+  for (int i = 0; i < 150; ++i) {
+    const Vec3 o = c + r * Vec3(g(rng), g(rng), g(rng)).normalized();
+    const Vec3 target = box.lo + Vec3(u(rng) * ext.x(), u(rng) * ext.y(), u(rng) * ext.z());
+    const Ray ray{o, (target - o).normalized()};
+    double t0, t1;
+    if (!s.bounds().hit(ray.origin, ray.dir.cwiseInverse(), 0, kInfinity)) continue;
+    t0 = std::max(0.0, (o - c).norm() - r - 0.1), t1 = (o - c).norm() + r + 0.1;
+    ++rays;
+    LocalCrossing first;
+    MarchHit march{};
+    const bool found = s.first_hit(ray, 1e-4, kInfinity, first, ctx);
+    const bool marched = march_first(s, ray, t0, t1, march);
+    if (found && marched) {
+      ++both;
+      // The same crossing: its distance along the ray, in h, over the cosine's floor.
+      const double dt = std::abs(first.t - march.t) / h;
+      if (dt < 1e-3 && first.entering == march.entering) ++agree;
+      else MESSAGE("ray " << i << ": first_hit " << first.t << (first.entering ? " in" : " out") << ", march "
+                          << march.t << (march.entering ? " in" : " out") << " (" << dt << " h)");
+      worst = std::max(worst, dt);
+    } else if (found) {
+      ++only_first;
+      MESSAGE("ray " << i << ": first_hit " << first.t << ", the march none");
+    } else if (marched) {
+      ++only_march;
+      MESSAGE("ray " << i << ": the march " << march.t << ", first_hit none");
+    } else {
+      ++neither;
+    }
+  }
+  MESSAGE(rays << " rays: both " << both << " (agree " << agree << ", worst " << worst << " h), neither " << neither
+               << ", only first_hit " << only_first << ", only the march " << only_march);
+  CHECK(both > rays / 3);
+  CHECK(neither > rays / 10);
+  CHECK(agree == both);
+  CHECK(only_first == 0);
+  CHECK(only_march == 0);
+}
+
+TEST_CASE("bunny first_hit is intersect()'s first crossing where intersect() keeps it, over random rays of every kind") {
   const PointSetShape& s = bunny_shape();
   AABB box;
   for (const Vec3& q : s.cloud().points) box.extend(q);
@@ -110,7 +224,9 @@ TEST_CASE("bunny first_hit is intersect()'s first crossing, over random rays of 
   }
   MESSAGE("hits: outside " << outside.hits << "/" << outside.rays << ", limited " << limited.hits << "/"
                            << limited.rays << ", from the box " << inner.hits << "/" << inner.rays << ", secondary "
-                           << secondary.hits << "/" << secondary.rays);
+                           << secondary.hits << "/" << secondary.rays << "; lone entries intersect() drops: outside "
+                           << outside.lone << ", limited " << limited.lone << ", from the box " << inner.lone
+                           << ", secondary " << secondary.lone);
   for (const Comparison* k : {&outside, &limited, &inner, &secondary}) {
     CHECK(k->mismatches == 0);
     CHECK(k->hits > k->rays / 10);              // not a test of empty answers

@@ -421,7 +421,10 @@ void PssIntersector::keep_alternating(const std::vector<LocalCrossing>& found, b
     if (f.t > tmin && f.t < tmax) out.push_back(f);
   }
   // The ray leaves the box within range, so around a solid it must end outside: a lone last
-  // entry is spurious. An open scan keeps it: that is where the ray meets the sheet.
+  // entry, whose exit the repair did not find, is dropped so that CSG sees a closed solid. An
+  // open scan keeps it: that is where the ray meets the sheet. first_hit() keeps it too (an
+  // entry is an entry, as on a mesh): near the bunny's open base such entries are mostly real
+  // (docs/performance.md, "First hit"), but a CSG list must alternate.
   if (!params_.open_surface && inside && ends_in_range && out.size() > first_out && out.back().entering)
     out.pop_back();
 }

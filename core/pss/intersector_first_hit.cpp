@@ -3,15 +3,15 @@
 //
 // intersect() (trace()) collects the crossings of every crossed ball in entry order
 // (ball_crossings), repairs the entry/exit alternation of rays from outside the box
-// (repair_alternation), keeps the crossings that change the state (keep_alternating) and drops
-// a lone last entry of a ray that leaves the box inside. Here the same steps run on the
-// crossings as they become final: a ball's crossings lie inside its segment, so once the walk
-// reaches the ball whose segment starts at T, every crossing before T is known exactly as in
-// the full list (the balls before it were walked in the same order, each seeing the same
-// crossings already found). The first crossing the sweeps keep is then the full list's first
-// crossing, with one condition left: an entering one is dropped when nothing after it leaves
-// the solid again, so when the ray leaves the box within range the walk goes on until any
-// exit after it appears (the full sweeps keep that exit, or one the repair inserts before it).
+// (repair_alternation) and keeps the crossings that change the state (keep_alternating). Here
+// the same steps run on the crossings as they become final: a ball's crossings lie inside its
+// segment, so once the walk reaches the ball whose segment starts at T, every crossing before
+// T is known exactly as in the full list (the balls before it were walked in the same order,
+// each seeing the same crossings already found). The first crossing the sweeps keep is then
+// the full list's first crossing, and the walk stops there, with one difference: intersect()
+// drops a lone last entry (a ray from outside that leaves the box within range with no exit
+// found after it), first_hit keeps it, as a mesh would show it. So a first hit behind an entry
+// solves no exit: camera rays do not pay for the far side of the solid.
 #include <algorithm>
 
 #include "core/pss/intersector.h"
@@ -24,21 +24,18 @@ struct PssIntersector::FirstHitSweep {
   const Ray& ray;
   Scratch& s;
   TraceStats& stats;
-  double tmin, tmax, tb1;
+  double tmin, tmax;
   bool repair;       // repair_alternation's rays: from outside the box, closed surface
   bool start_known;  // keep_alternating's start state is the first crossing's (start in the box, or open)
-  bool need_exit;    // an entering first crossing stands only with an exit after it
   double prev_t;     // repair_alternation's last crossing (tb0 at first) ...
   bool repair_inside = false;  // ... and its state
   bool keep_inside = false;    // keep_alternating's state
   bool started = false;
   bool have = false;        // `first` holds the first crossing kept in range
   bool past_range = false;  // the first change of state lies at or past tmax: none is kept
-  bool confirmed = false;   // an exit follows `first`
   LocalCrossing first{};
 
-  bool decided() const { return past_range || (have && (!first.entering || !need_exit || confirmed)); }
-  bool kept() const { return have && (!first.entering || !need_exit || confirmed); }
+  bool decided() const { return have || past_range; }
 
   // The next final crossing from the balls, in order: repair_alternation's step.
   void feed(const LocalCrossing& e) {
@@ -59,30 +56,17 @@ struct PssIntersector::FirstHitSweep {
 
   // keep_alternating's step.
   void keep(const LocalCrossing& e) {
+    if (decided()) return;
     if (!started) keep_inside = start_known && !e.entering;  // trace(): an exit first, started inside
     started = true;
     if (e.entering == keep_inside) return;  // repeats the state: dropped
     keep_inside = e.entering;
-    if (have) {
-      confirmed = confirmed || !e.entering;
-    } else if (e.t >= tmax) {
+    if (e.t >= tmax) {
       past_range = true;
     } else if (e.t > tmin) {
       have = true;
       first = e;
     }
-  }
-
-  // Any exit found after `first`, final or not, is kept by the full sweeps, or an exit the
-  // repair inserts before it is.
-  void look_for_exit(const std::vector<LocalCrossing>& found) {
-    for (const LocalCrossing& f : found) confirmed = confirmed || (!f.entering && f.t > first.t);
-  }
-
-  // The balls are done: repair_alternation's search for the last exit of a ray that ends inside.
-  void finish() {
-    LocalCrossing missing;
-    if (repair && repair_inside && pss.find_missing(ray, prev_t, tb1, false, missing, s, stats)) keep(missing);
   }
 };
 
@@ -94,8 +78,9 @@ bool PssIntersector::first_hit(const Ray& ray, double tmin, double tmax, LocalCr
   if (!prepare(ray, tmin, tmax, tb0, tb1, s, stats)) return false;
   const bool start_in_box = tb0 <= tmin, open = params_.open_surface;
   const StartSurface start = start_surface(ray, s, stats);
-  FirstHitSweep sweep{*this, ray, s, stats, tmin, tmax, tb1, !start_in_box && !open, start_in_box || open,
-                      !open && tb1 < tmax, tb0};
+  // (The repair's search for the last exit of a ray that ends inside, after the balls, is
+  // not needed: that state follows a kept entry, which is the answer.)
+  FirstHitSweep sweep{*this, ray, s, stats, tmin, tmax, !start_in_box && !open, start_in_box || open, tb0};
   std::vector<LocalCrossing>& found = s.found;
   found.clear();
   size_t fed = 0;
@@ -106,14 +91,12 @@ bool PssIntersector::first_hit(const Ray& ray, double tmin, double tmax, LocalCr
     const double final_to = last ? kInfinity : s.segs[k].t0;  // every crossing before it is known
     std::sort(found.begin() + static_cast<std::ptrdiff_t>(fed), found.end(), by_t);
     while (fed < found.size() && found[fed].t < final_to && !sweep.decided()) sweep.feed(found[fed++]);
-    if (sweep.have) sweep.look_for_exit(found);
     if (sweep.decided() || last) break;
     const size_t before = found.size();
     crossings_in_ball(ray, s.segs[k], start, s, stats);
     for (size_t i = before; i < found.size(); ++i) first_t = std::min(first_t, found[i].t);
   }
-  if (!sweep.decided() && sweep.have) sweep.finish();
-  if (!sweep.kept()) return false;
+  if (!sweep.have) return false;
   hit = sweep.first;
   return true;
 }
