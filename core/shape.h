@@ -49,7 +49,8 @@ class Shape {
   // append for the same arguments; false when there is none. For rays that need only the
   // nearest hit (SceneBvh::closest: camera, reflected and refracted rays; CSG keeps using
   // intersect). Shapes whose intersect() does real work past the first crossing (point sets)
-  // override this; their answer must stay exactly intersect()'s first crossing.
+  // override this; their answer must stay intersect()'s first crossing (a point set's
+  // keeps an entry whose exit intersect() missed and drops: core/pss/intersector.h).
   // has_first_hit() says whether a shape overrides it: Primitive::nearest takes the first
   // surface crossing of intersect() straight from its own list for the others (no scratch
   // lookup, no second virtual call: analytic shapes' nearest costs what intersect() did).
