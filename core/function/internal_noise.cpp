@@ -1,6 +1,7 @@
 // The internal functions made of noise: f_noise3d, f_noise_generator and the multifractals
-// f_ridged_mf and f_hetero_mf (functions.inc documents their parameters). Noise is ours
-// (core/texture/noise.h): statistically POV-Ray's, not bit for bit.
+// f_ridged_mf and f_hetero_mf (functions.inc documents their parameters). The noise is POV-Ray's,
+// measured (core/texture/noise.h); f_noise3d's values are tested against POV-Ray's
+// (tests/test_texture_noise_samples.cpp), the multifractals' formulas are from the docs only.
 #include <algorithm>
 #include <cmath>
 

@@ -1,11 +1,12 @@
 // Solid noise for the patterns: POV-Ray 3.7's noise_generator 1, 2 and 3, its vector form
 // (what turbulence displaces points by), and turbulence summed over octaves.
 //
-// noise_generator 1 and 2 and the vector noise are POV-Ray's, measured from its renders
-// (tools/measure_noise/measure.py wrote the lattice tables, core/texture/noise_tables.h):
-// value-plus-gradient lattice noise with a cubic s-curve. Images of bozo and turbulence agree
-// with POV-Ray to its 16-bit output step. Generator 3 (Perlin noise) is not measured yet: our
-// own improved noise with POV-Ray's statistics (quintic fade, edge gradients).
+// All are POV-Ray's, measured from its renders. noise_generator 1 and 2 and the vector noise
+// (tools/measure_noise/measure.py wrote the tables, core/texture/noise_tables.h): value-plus-
+// gradient lattice noise with a cubic s-curve. noise_generator 3 (tools/measure_noise/
+// measure_gen3.py, core/texture/noise_gen3_tables.h): gradient noise with the same s-curve on a
+// lattice of its own (not Perlin's 2002 improved noise, whose quintic fade does not fit).
+// Images of bozo and turbulence agree with POV-Ray to its 16-bit output step.
 // Tables are constant or built once (thread-safe static initialisation); nothing allocates.
 #pragma once
 

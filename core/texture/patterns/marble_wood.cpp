@@ -1,7 +1,8 @@
 // The banded patterns whose classic turbulence POV-Ray applies in a way of its own (r3_4
 // "Turbulence": agate, marble, spiral1, spiral2, wood): marble and the spirals add scalar
-// turbulence to the band position, wood bends its rings by the vector turbulence, agate
-// has its own turbulence (agate_turb). All but agate use the triangle wave by default.
+// turbulence to the band position, wood bends x and y by a sine of the vector turbulence
+// (measured, see Wood), agate has its own turbulence (agate_turb). All but agate use the
+// triangle wave by default.
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +11,15 @@
 
 namespace pss {
 namespace {
+
+// The band position of marble, wood and the spirals wrapped into [0,1) as POV-Ray wraps it
+// (measured with ramp_wave: 5.3 gives 0.29995, 2549.3 gives 0.27451, -5.3 gives 0.70005; spiral1
+// drifts the same 0.01 over 1000 bands): the remainder of a division by 1.00001, so far bands
+// drift by 1e-5 per band, then 1 added below 0.
+double band_position(double v) {
+  const double m = std::fmod(v, 1.00001);
+  return m < 0 ? m + 1 : m;
+}
 
 // The spirals' band offset (not measured yet): the scalar turbulence centred on its mean,
 // W / 2 (W the sum of the octave weights), and scaled by the amount's x component.
@@ -31,17 +41,26 @@ double marble_turbulence(const Vec3& p, const PatternModifiers& m) {
 class Marble final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    return fract(p.x() + marble_turbulence(p, m));
+    return band_position(p.x() + marble_turbulence(p, m));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
 };
 
+// Wood's classic turbulence, measured through wood ramp_wave at single points (slope of the
+// value in the amount, then whole grids up to turbulence 0.3, octaves 1 to 6; to 1e-7 at the
+// points of tests/data/noise/povray_samples.tsv): x and y each move by sin(2 pi a (coordinate + D)), a the amount's component
+// and D that component of the vector turbulence, so the rings wander by up to one unit
+// however small the amount.
 class Wood final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    const Vec3 q = noise::turbulate(p, m.turbulence, m.noise_generator);
-    return fract(std::hypot(q.x(), q.y()));
+    const Turbulence& t = m.turbulence;
+    if (!t.active()) return band_position(std::hypot(p.x(), p.y()));
+    const Vec3 d = noise::dturbulence(p, t, m.noise_generator);
+    const double x = p.x() + std::sin(2 * kPi * t.amount.x() * (p.x() + d.x()));
+    const double y = p.y() + std::sin(2 * kPi * t.amount.y() * (p.y() + d.y()));
+    return band_position(std::hypot(x, y));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
@@ -59,8 +78,8 @@ class Spiral final : public PatternFunction {
     const double phi = r == 0 ? 0 : p.x() < 0 ? 1.5 * kPi - std::asin(p.y() / r) : 0.5 * kPi + std::asin(p.y() / r);
     const double turn = arms_ * phi / (2 * kPi);
     const double t = band_turbulence(p, m);
-    if (!crossed_) return fract(p.z() + r + turn + t);
-    return fract(p.z() + r - turn + t);
+    if (!crossed_) return band_position(p.z() + r + turn + t);
+    return band_position(p.z() + r - turn + t);
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }
