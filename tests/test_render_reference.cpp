@@ -110,6 +110,10 @@ constexpr Gate kGates[] = {
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     {"16_splines", 0, 0},
+    // noise_generator 3, wood's turbulence, woods.inc (20-24)
+    {"20_noise_gen3", 73, 2706},  // open: crackle solid's cell points (README); the rest identical
+    {"21_noise_gen3_turbulence", 1, 11}, {"22_wood_turbulence", 0, 0}, {"23_woods_inc", 0, 0},
+    {"24_noise_gen3_normals", 103, 1388},  // open: the wrinkles normal (README); the rest identical
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
     // finishes and interiors (40-49)
@@ -348,6 +352,11 @@ TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"
 TEST_CASE("render reference: 77_mesh_camera") { check_scene("77_mesh_camera"); }
 TEST_CASE("render reference: 78_projected_through") { check_scene("78_projected_through"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
+TEST_CASE("render reference: 20_noise_gen3") { check_scene("20_noise_gen3"); }
+TEST_CASE("render reference: 21_noise_gen3_turbulence") { check_scene("21_noise_gen3_turbulence"); }
+TEST_CASE("render reference: 22_wood_turbulence") { check_scene("22_wood_turbulence"); }
+TEST_CASE("render reference: 23_woods_inc") { check_scene("23_woods_inc"); }
+TEST_CASE("render reference: 24_noise_gen3_normals") { check_scene("24_noise_gen3_normals"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }

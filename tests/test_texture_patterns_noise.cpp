@@ -1,7 +1,7 @@
 // The noise patterns against POV-Ray's 64x64 renders of the same plane (tests/reference/patterns).
 // Noise generators 1, 2 and 3 and the vector noise are POV-Ray's own (measured lattice tables,
-// tools/measure_noise): bozo, its turbulence, dents, granite, wrinkles and marble's and wood's
-// turbulence are gated pixel by pixel (largest level difference, differing pixels). The patterns
+// tools/measure_noise): bozo, its turbulence, dents, granite, wrinkles, agate and marble's and
+// wood's turbulence are gated pixel by pixel (largest level difference, differing pixels). The patterns
 // whose formula on top of the noise is not measured yet are gated on the statistics
 // of their values: mean and spread in levels, and the histogram distance (half the L1
 // distance of 16-bin histograms). Gates: measured plus about 4 levels and 0.05 (figures and
@@ -62,16 +62,16 @@ TEST_CASE("patterns: noise generators 1 and 2 and turbulence are POV-Ray's pixel
   check_against_povray("marble_turb", make_test_pattern("marble", kNone, marble), 1, 4);
 }
 
-TEST_CASE("patterns: noise generator 3 and wood's turbulence are POV-Ray's pixel for pixel") {
+TEST_CASE("patterns: noise generator 3, wood's and agate's turbulence are POV-Ray's pixel for pixel") {
   check_against_povray("bozo_3", make_test_pattern("bozo", kNone, generator(3)), 1, 4);
   PatternModifiers wood;
   wood.turbulence.amount = Vec3::Constant(0.1);
   wood.space = scaled(0.5);
   check_against_povray("wood_turb", make_test_pattern("wood", kNone, wood), 1, 4);
+  check_against_povray("agate", make_test_pattern("agate", kNone), 1, 4);
 }
 
 TEST_CASE("patterns: noise patterns against POV-Ray's statistics") {
-  check_stats_against_povray("agate", make_test_pattern("agate", kNone), 6, 4, 0.09);
   check_stats_against_povray("crackle", make_test_pattern("crackle", kNone), 8, 12, 0.12);
   check_stats_against_povray("crackle_form", make_test_pattern("crackle", TestPatternArgs().set("form", {1, 0, 0})),
                              24, 4, 0.22);

@@ -6,7 +6,8 @@ core/texture/noise.* and wood's turbulence (tests/test_texture_noise_samples.cpp
 Columns: case, x, y, z, value. Cases: bozo under noise_generator 1, 2 and 3 (the noise in
 [0,1]), and wood ramp_wave with turbulence <0.05, 0.13, 0.3> (default octaves 6, lambda 2,
 omega 0.5) and with turbulence 0.1 octaves 3 lambda 3; marble ramp_wave turbulence 0.5 under
-noise_generator 3; f_noise3d under the default generator and under global noise_generator 3. Run from the repository root.
+noise_generator 3; f_noise3d under the default generator and under global noise_generator 3;
+agate, and agate agate_turb 0.5 under noise_generator 3. Run from the repository root.
 """
 import os
 import sys
@@ -24,6 +25,8 @@ CASES = [
     ('f_noise3d_2', '#include "functions.inc"\n#declare F = function { f_noise3d(x, y, z) }\n'),
     ('f_noise3d_3', '#include "functions.inc"\nglobal_settings { noise_generator 3 }\n'
                     '#declare F = function { f_noise3d(x, y, z) }\n'),
+    ('agate', '#declare F = function { pattern { agate } }\n'),
+    ('agate_half3', '#declare F = function { pattern { agate agate_turb 0.5 noise_generator 3 } }\n'),
     ('marble_turb3', '#declare F = function { pattern { marble ramp_wave turbulence 0.5 noise_generator 3 } }\n'),
 ]
 # Two patches of 6 x 4 points each: near the origin and at large negative and positive

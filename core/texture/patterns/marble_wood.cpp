@@ -1,7 +1,7 @@
 // The banded patterns whose classic turbulence POV-Ray applies in a way of its own (r3_4
 // "Turbulence": agate, marble, spiral1, spiral2, wood): marble and the spirals add scalar
 // turbulence to the band position, wood bends x and y by a sine of the vector turbulence
-// (measured, see Wood), agate has its own turbulence (agate_turb). All but agate use the
+// (measured, see Wood), agate has its own turbulence (agate_turb, measured). All but agate use the
 // triangle wave by default.
 #include <algorithm>
 #include <cmath>
@@ -89,15 +89,17 @@ class Spiral final : public PatternFunction {
   bool crossed_;
 };
 
-// agate: bands along z bent by its own strong turbulence, shaped so that both ends of the
-// map are wide (measured: 10% of a plane below 1/16, 18% above 15/16).
+// agate: bands along z bent by its own turbulence, measured (through agate_turb 0, then the
+// slope in agate_turb at single points, then whole grids to 9e-7):
+// (1/2 + sin(2 pi (1.1 z + 1.3 agate_turb T(p))) / 2)^0.77, T the scalar turbulence of 6
+// octaves, omega 1/2, lambda 2 (noise::turbulence) under the pattern's noise generator.
 class Agate final : public PatternFunction {
  public:
   explicit Agate(double turb) : turb_(turb) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    static const Turbulence kAgateTurb{Vec3::Ones(), 8, 0.5, 2.0};
-    const double n = turb_ * noise::turbulence(p, kAgateTurb, m.noise_generator);
-    const double s = 0.5 + 0.5 * std::sin(2 * kPi * (p.z() + 2 * n));
+    static const Turbulence kAgateTurb{Vec3::Ones(), 6, 0.5, 2.0};
+    const double t = turb_ * noise::turbulence(p, kAgateTurb, m.noise_generator);
+    const double s = 0.5 + 0.5 * std::sin(2 * kPi * (1.1 * p.z() + 1.3 * t));
     return std::pow(std::clamp(s, 0.0, 1.0), 0.77);
   }
 
