@@ -12,7 +12,8 @@ What the measurements establish (docs/language.md, "Noise"):
   P a table of 2048 numbers (one value twice, one missing: not a permutation) and G 2048
   gradients, all of one length (0.795): along z the gradients repeat every 2048, along y and x
   the z sequence is the same one shifted, and one table P explains both shifts.
-- Values are not clipped to [0,1] by the noise (bozo's colour map clips them).
+- Over 90000 points (function { pattern { bozo } } written as 0.4 v + 0.1) its values stay inside
+  [0, 0.992], so whether POV-Ray clips them at 0 and 1 is not seen; pssray clips, as for 1 and 2.
 Each table is verified against POV-Ray at points far from the measured ones (negative and
 large coordinates) before it is written. Run from the repository root (about a minute).
 """
