@@ -98,23 +98,33 @@ TEST_CASE("noise: wood's turbulence gives POV-Ray's values at sample points") {
   CHECK(b < 1e-5);
 }
 
-TEST_CASE("noise: marble's scalar turbulence under noise_generator 3 gives POV-Ray's values") {
+// The largest difference of pattern `keyword` (ramp wave, turbulence `turb`, `generator`) from
+// the samples of `name`.
+double pattern_difference(const std::string& name, const std::string& keyword, double turb, int generator) {
   const auto samples = read_samples();
   PatternModifiers m;
-  m.turbulence.amount = Vec3::Constant(0.5);
+  m.turbulence.amount = Vec3::Constant(turb);
   m.wave = WaveType::Ramp;
-  m.noise_generator = 3;
-  const Pattern marble = make_test_pattern("marble", TestPatternArgs(), m);
+  m.noise_generator = generator;
+  const Pattern pattern = make_test_pattern(keyword, TestPatternArgs(), m);
   ThreadContext ctx;
-  const double worst = worst_difference(samples.at("marble_turb3"), [&](const Vec3& p) {
+  return worst_difference(samples.at(name), [&](const Vec3& p) {
     PatternPoint at;
     at.p = p;
     at.normal = Vec3(0, 0, 1);
     at.ray_dir = Vec3(0, 0, 1);
-    return marble.value(at, ctx);
+    return pattern.value(at, ctx);
   }, true);
-  MESSAGE("marble turbulence 0.5, noise_generator 3: largest difference " << worst);
-  CHECK(worst < 2e-6);
+}
+
+TEST_CASE("noise: marble's scalar turbulence and granite under noise_generator 1 and 3 give POV-Ray's values") {
+  const double m3 = pattern_difference("marble_turb3", "marble", 0.5, 3);
+  const double m1 = pattern_difference("marble_turb1", "marble", 0.5, 1);
+  const double g1 = pattern_difference("granite1", "granite", 0, 1);
+  MESSAGE("marble turbulence 0.5: largest difference " << m3 << " (generator 3), " << m1 << " (generator 1); granite, generator 1: " << g1);
+  CHECK(m3 < 2e-6);
+  CHECK(m1 < 2e-6);
+  CHECK(g1 < 2e-6);
 }
 
 TEST_CASE("noise: agate's own turbulence gives POV-Ray's values") {

@@ -118,11 +118,17 @@ Vec3 noise_gradient(const Vec3& p, int generator) {
   return g;
 }
 
+double octave_noise(const Vec3& p, int generator, bool first) {
+  const double n = noise(p, generator);
+  if (generator == 1) return n;
+  return first ? std::clamp(2 * n - 0.5, 0.0, 1.0) : 2 * n - 0.5;
+}
+
 double turbulence(const Vec3& p, const Turbulence& t, int generator) {
-  double sum = std::clamp(2 * noise(p, generator) - 0.5, 0.0, 1.0);
+  double sum = octave_noise(p, generator, true);
   double scale = t.lambda, weight = t.omega;
   for (int i = 1; i < t.octaves; ++i) {
-    sum += weight * (2 * noise(p * scale, generator) - 0.5);
+    sum += weight * octave_noise(p * scale, generator, false);
     scale *= t.lambda;
     weight *= t.omega;
   }

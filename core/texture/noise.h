@@ -21,9 +21,12 @@ double noise(const Vec3& p, int generator);
 Vec3 dnoise(const Vec3& p, int generator);
 // Gradient of noise() at p (central differences on the smooth noise).
 Vec3 noise_gradient(const Vec3& p, int generator);
-// POV-Ray's scalar turbulence, measured through marble (exact, see marble_wood.cpp):
-// clamp(2 noise(p) - 1/2, 0, 1) + sum_i omega^i (2 noise(p lambda^i) - 1/2), i = 1..octaves-1
-// (only the first octave is clipped).
+// One octave of the scalar turbulence (measured through marble: the slope in the amount with
+// octaves 1, then a fit of the octave weights): for generators 2 and 3 2 noise(p) - 1/2,
+// clipped to [0,1] in the first octave only; for generator 1 noise(p) itself.
+double octave_noise(const Vec3& p, int generator, bool first);
+// POV-Ray's scalar turbulence: sum_i omega^i octave_noise(p lambda^i), i = 0..octaves-1
+// (exact, see marble_wood.cpp).
 double turbulence(const Vec3& p, const Turbulence& t, int generator);
 // The same sum of dnoise(): the displacement direction of classic turbulence.
 Vec3 dturbulence(const Vec3& p, const Turbulence& t, int generator);

@@ -7,7 +7,8 @@ Columns: case, x, y, z, value. Cases: bozo under noise_generator 1, 2 and 3 (the
 [0,1]), and wood ramp_wave with turbulence <0.05, 0.13, 0.3> (default octaves 6, lambda 2,
 omega 0.5) and with turbulence 0.1 octaves 3 lambda 3; marble ramp_wave turbulence 0.5 under
 noise_generator 3; f_noise3d under the default generator and under global noise_generator 3;
-agate, and agate agate_turb 0.5 under noise_generator 3. Run from the repository root.
+agate, and agate agate_turb 0.5 under noise_generator 3; marble ramp_wave turbulence 0.5 and granite
+under noise_generator 1 (whose turbulence octaves are the noise itself). Run from the repository root.
 """
 import os
 import sys
@@ -25,6 +26,8 @@ CASES = [
     ('f_noise3d_2', '#include "functions.inc"\n#declare F = function { f_noise3d(x, y, z) }\n'),
     ('f_noise3d_3', '#include "functions.inc"\nglobal_settings { noise_generator 3 }\n'
                     '#declare F = function { f_noise3d(x, y, z) }\n'),
+    ('marble_turb1', '#declare F = function { pattern { marble ramp_wave turbulence 0.5 noise_generator 1 } }\n'),
+    ('granite1', '#declare F = function { pattern { granite noise_generator 1 } }\n'),
     ('agate', '#declare F = function { pattern { agate } }\n'),
     ('agate_half3', '#declare F = function { pattern { agate agate_turb 0.5 noise_generator 3 } }\n'),
     ('marble_turb3', '#declare F = function { pattern { marble ramp_wave turbulence 0.5 noise_generator 3 } }\n'),

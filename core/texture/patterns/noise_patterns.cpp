@@ -20,9 +20,9 @@ constexpr double kBumpsGain = 1.0;
 constexpr double kWrinklesGain = 0.83;
 constexpr double kWrinklesBias = 0.36;
 
-// The noise as granite and wrinkles use it: clamp(2 n - 1/2, 0, 1), as the first octave of
-// the scalar turbulence (noise::turbulence).
-double clipped_noise(const Vec3& p, int gen) { return std::clamp(2 * noise::noise(p, gen) - 0.5, 0.0, 1.0); }
+// The noise as granite and wrinkles use it: the first octave of the scalar turbulence,
+// clamp(2 n - 1/2, 0, 1) (generator 1: n itself; noise::octave_noise).
+double clipped_noise(const Vec3& p, int gen) { return noise::octave_noise(p, gen, true); }
 
 // Wrinkles: ten octaves, sum_i clipped(2^i p) / 2^(i+1) (measured exact: a fit of POV-Ray's
 // values on the octaves returns these weights with no residual).
