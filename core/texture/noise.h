@@ -1,11 +1,12 @@
 // Solid noise for the patterns: POV-Ray 3.7's noise_generator 1, 2 and 3, its vector form
 // (what turbulence displaces points by), and turbulence summed over octaves.
 //
-// noise_generator 1 and 2 and the vector noise are POV-Ray's, measured from its renders
-// (tools/measure_noise/measure.py wrote the lattice tables, core/texture/noise_tables.h):
-// value-plus-gradient lattice noise with a cubic s-curve. Images of bozo and turbulence agree
-// with POV-Ray to its 16-bit output step. Generator 3 (Perlin noise) is not measured yet: our
-// own improved noise with POV-Ray's statistics (quintic fade, edge gradients).
+// All are POV-Ray's, measured from its renders. noise_generator 1 and 2 and the vector noise
+// (tools/measure_noise/measure.py wrote the tables, core/texture/noise_tables.h): value-plus-
+// gradient lattice noise with a cubic s-curve. noise_generator 3 (tools/measure_noise/
+// measure_gen3.py, core/texture/noise_gen3_tables.h): gradient noise with the same s-curve on a
+// lattice of its own (not Perlin's 2002 improved noise, whose quintic fade does not fit).
+// Images of bozo and turbulence agree with POV-Ray to its 16-bit output step.
 // Tables are constant or built once (thread-safe static initialisation); nothing allocates.
 #pragma once
 
@@ -20,9 +21,12 @@ double noise(const Vec3& p, int generator);
 Vec3 dnoise(const Vec3& p, int generator);
 // Gradient of noise() at p (central differences on the smooth noise).
 Vec3 noise_gradient(const Vec3& p, int generator);
-// POV-Ray's scalar turbulence, measured through marble (exact, see marble_wood.cpp):
-// clamp(2 noise(p) - 1/2, 0, 1) + sum_i omega^i (2 noise(p lambda^i) - 1/2), i = 1..octaves-1
-// (only the first octave is clipped).
+// One octave of the scalar turbulence (measured through marble: the slope in the amount with
+// octaves 1, then a fit of the octave weights): for generators 2 and 3 2 noise(p) - 1/2,
+// clipped to [0,1] in the first octave only; for generator 1 noise(p) itself.
+double octave_noise(const Vec3& p, int generator, bool first);
+// POV-Ray's scalar turbulence: sum_i omega^i octave_noise(p lambda^i), i = 0..octaves-1
+// (exact, see marble_wood.cpp).
 double turbulence(const Vec3& p, const Turbulence& t, int generator);
 // The same sum of dnoise(): the displacement direction of classic turbulence.
 Vec3 dturbulence(const Vec3& p, const Turbulence& t, int generator);
