@@ -98,13 +98,14 @@ class Integrator {
   // An area light's samples (each computed once) for one shading point: thread scratch.
   struct AreaSamples {
     const Crossing* from = nullptr;
+    Light::AreaAxes axes;  // the light's axes as the lit point sees them
     std::vector<RGB> grid;
     std::vector<char> done;
   };
   RGB area_light_visibility(const Crossing& from, const Vec3& p, const Light& light,
                             RenderContext& ctx) const;
-  RGB area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2, AreaSamples& s,
-                  RenderContext& ctx) const;
+  RGB area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2, int depth,
+                  AreaSamples& s, RenderContext& ctx) const;
 
   const Scene& scene_;
   const SceneBvh& bvh_;

@@ -1,5 +1,8 @@
 #include "core/light.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace pss {
 
 namespace {
@@ -54,10 +57,31 @@ double Light::beam(const Vec3& p) const {
   return 1.0;
 }
 
-Vec3 Light::grid_point(int u, int v) const {
-  const double fu = size1 > 1 ? double(u) / (size1 - 1) - 0.5 : 0.0;
-  const double fv = size2 > 1 ? double(v) / (size2 - 1) - 0.5 : 0.0;
-  return position + fu * axis1 + fv * axis2;
+// orient, measured with a pinhole under the light (the image of each sample on the floor):
+// axis2 becomes the world z axis projected onto the plane facing the lit point, axis1 the
+// direction across both, both as long as axis1 (POV-Ray: "only the length of the first axis
+// will be used"). Looking along z, x takes z's part (not measured: the rule has no answer).
+Light::AreaAxes Light::area_axes(const Vec3& lit) const {
+  if (!orient) return {axis1, axis2};
+  const Vec3 n = (position - lit).normalized();
+  Vec3 along = Vec3::UnitZ() - n.z() * n;
+  if (along.squaredNorm() < 1e-12) along = Vec3::UnitX() - n.x() * n;
+  along.normalize();
+  const double length = axis1.norm();
+  return {n.cross(along) * length, along * length};
+}
+
+Vec3 Light::grid_point(int u, int v, const AreaAxes& axes) const {
+  double fu = size1 > 1 ? double(u) / (size1 - 1) - 0.5 : 0.0;
+  double fv = size2 > 1 ? double(v) / (size2 - 1) - 0.5 : 0.0;
+  if (circular && (fu != 0 || fv != 0)) {
+    // The square ring through the sample onto the circle of the same half-width (measured:
+    // the grid's corners land at 45 degrees, its edge middles stay).
+    const double scale = std::max(std::abs(fu), std::abs(fv)) / std::hypot(fu, fv);
+    fu *= scale;
+    fv *= scale;
+  }
+  return position + fu * axes.axis1 + fv * axes.axis2;
 }
 
 }  // namespace pss

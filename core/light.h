@@ -32,6 +32,15 @@ struct Light {
   // only shadow visibility is sampled (POV-Ray semantics). size1 = size2 = 1: point light.
   Vec3 axis1 = Vec3::Zero(), axis2 = Vec3::Zero();
   int size1 = 1, size2 = 1;
+  // adaptive N: after N splits of the grid, a part whose four corner samples agree (colours
+  // within 0.1 summed over r, g and b, measured on POV-Ray 3.7) takes their average instead
+  // of being split further. kFullGrid (no adaptive keyword): every sample is taken.
+  static constexpr int kFullGrid = 1 << 30;
+  int adaptive = kFullGrid;
+  // circular: each square ring of the grid pulled onto the circle (ellipse) of the axes;
+  // orient (the parser makes such a light circular, as POV-Ray does): the axes turned to face
+  // each lit point.
+  bool circular = false, orient = false;
   // projected_through { object }: light reaches a point only along rays that cross this
   // object (in world space, not in the scene); only what lies between the point and the
   // object's nearest crossing casts shadows (POV-Ray 3.7). Null: none.
@@ -49,7 +58,13 @@ struct Light {
   // The share of the light a spotlight's cone or a cylinder's beam gives point p (1 for a
   // point light).
   double beam(const Vec3& p) const;
-  Vec3 grid_point(int u, int v) const;
+  // The area light's axes as seen from point `lit` (turned towards it under orient).
+  struct AreaAxes {
+    Vec3 axis1, axis2;
+  };
+  AreaAxes area_axes(const Vec3& lit) const;
+  // Sample (u, v) of the grid, 0 <= u < size1, 0 <= v < size2.
+  Vec3 grid_point(int u, int v, const AreaAxes& axes) const;
 };
 
 }  // namespace pss

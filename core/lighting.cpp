@@ -156,29 +156,55 @@ RGB Integrator::area_light_visibility(const Crossing& from, const Vec3& p, const
                                       RenderContext& ctx) const {
   AreaSamples& s = ctx.scratch.get<AreaSamples>();
   s.from = &from;
+  s.axes = light.area_axes(p);
   s.grid.assign(size_t(light.size1) * size_t(light.size2), RGB::Zero());
   s.done.assign(s.grid.size(), 0);
-  return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, s, ctx);
+  return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, 0, s, ctx);
 }
+
+namespace {
+
+// adaptive's test of a part's four corner samples (measured on POV-Ray 3.7: one corner of
+// four apart by 0.0332 in each channel, or by 0.09 in one, is taken as agreeing; 0.0335 in
+// each or 0.11 in one is not).
+constexpr double kAdaptiveAgree = 0.1;
+bool corners_agree(const RGB& a, const RGB& b, const RGB& c, const RGB& d) {
+  const RGB* k[] = {&a, &b, &c, &d};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if ((*k[i] - *k[j]).abs().sum() > kAdaptiveAgree) return false;
+  return true;
+}
+
+}  // namespace
 
 // POV-Ray's recursive 4-corner average over the light's sample grid: a rectangle wider than
 // one step either way is split at floor/ceil of its middle into 4 (so an even grid's halves
 // share no edge, an odd one's do; a one-step span gives two equal halves), each averaged the
-// same way.
-RGB Integrator::area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2,
+// same way (measured with a pinhole under the light: each sample's weight, 2x2 to 9x9).
+// Under adaptive N a part at depth N or more whose corners agree is not split.
+RGB Integrator::area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2, int depth,
                             AreaSamples& s, RenderContext& ctx) const {
   auto sample = [&](int u, int v) -> const RGB& {
     const size_t i = size_t(v) * size_t(light.size1) + size_t(u);
     if (!s.done[i]) {
-      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v), light, ctx);
+      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v, s.axes), light, ctx);
       s.done[i] = 1;
     }
     return s.grid[i];
   };
-  if (u2 - u1 > 1 || v2 - v1 > 1) {
+  const bool splits = u2 - u1 > 1 || v2 - v1 > 1;
+  if (splits && depth >= light.adaptive) {
+    const RGB &a = sample(u1, v1), &b = sample(u2, v1), &c = sample(u1, v2), &d = sample(u2, v2);
+    if (corners_agree(a, b, c, d)) return 0.25 * (a + b + c + d);
+  }
+  if (splits) {
     const int ul = (u1 + u2) / 2, uh = (u1 + u2 + 1) / 2, vl = (v1 + v2) / 2, vh = (v1 + v2 + 1) / 2;
-    return 0.25 * (area_subset(p, light, u1, v1, ul, vl, s, ctx) + area_subset(p, light, uh, v1, u2, vl, s, ctx) +
-                   area_subset(p, light, u1, vh, ul, v2, s, ctx) + area_subset(p, light, uh, vh, u2, v2, s, ctx));
+    const int next = depth + 1;
+    return 0.25 * (area_subset(p, light, u1, v1, ul, vl, next, s, ctx) +
+                   area_subset(p, light, uh, v1, u2, vl, next, s, ctx) +
+                   area_subset(p, light, u1, vh, ul, v2, next, s, ctx) +
+                   area_subset(p, light, uh, vh, u2, v2, next, s, ctx));
   }
   return 0.25 * (sample(u1, v1) + sample(u2, v1) + sample(u1, v2) + sample(u2, v2));
 }

@@ -1,5 +1,6 @@
 // light_source { }: point lights, spotlight, cylinder, parallel, area lights, looks_like,
 // projected_through.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -21,7 +22,14 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_light(const Block& b) {
   d->keyword = b.word;
   d->light.position = require_finite(eval_vec3(*b.positional[0]), b.positional[0]->loc, "light_source position");
   walk(b.items, [&](const Item& it) { light_item(*d, it); });
-  const Light& l = d->light;
+  Light& l = d->light;
+  // POV-Ray's corrections of orient, with its warnings.
+  if (l.orient && !l.circular) {
+    warn(b.loc, "orient needs a circular area light: this one is made circular");
+    l.circular = true;
+  }
+  if (l.orient && l.axis1.norm() != l.axis2.norm())
+    warn(b.loc, "orient needs area light axes of equal length: only the first axis's length is used");
   if (l.kind == Light::Kind::Cylinder && !(l.falloff > 0))
     throw_error(b.loc, "a cylinder light needs a falloff greater than 0");
   return d;
@@ -79,9 +87,16 @@ void Evaluator::light_item(ObjectDesc& d, const Item& it) {
   } else if (w == "area_light") {
     area_light_item(l, it);
   } else if (w == "adaptive") {
-    eval_float(*it.args[0]);  // the full grid is always sampled, which adaptive 100 means
-  } else if (w == "jitter" || w == "circular" || w == "orient") {
-    warn(it.loc, "'" + w + "' is ignored (area lights sample a regular grid)");
+    // An integer, at least 0; POV-Ray takes a negative value as 0 without a word.
+    const double n = number("adaptive");
+    if (n < 0) warn(it.args[0]->loc, "adaptive below 0 is taken as 0");
+    l.adaptive = n >= Light::kFullGrid ? Light::kFullGrid : static_cast<int>(std::max(n, 0.0));
+  } else if (w == "circular") {
+    l.circular = true;
+  } else if (w == "orient") {
+    l.orient = true;
+  } else if (w == "jitter") {
+    warn(it.loc, "'jitter' is ignored (area lights sample a regular grid)");
   } else if (w == "media_attenuation") {
     l.media_attenuation = !it.has_arg || eval_float(*it.args[0]) != 0;
   } else if (w == "media_interaction" || w == "area_illumination") {

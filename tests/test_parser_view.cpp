@@ -82,10 +82,51 @@ light_source { <0, 5, 0>, rgb 1 area_light x, z, 2, 2 jitter }
   CHECK(s.lights[3].size2 == 4);
   CHECK(s.lights[3].axis1.isApprox(Vec3(2, 0, 0)));
   CHECK(s.lights[3].axis2.isApprox(Vec3(0, 0, 2)));
-  REQUIRE(s.warnings.size() == 3);
-  CHECK(s.warnings[0] == "t.pss:7:78: warning: 'circular' is ignored (area lights sample a regular grid)");
-  CHECK(s.warnings[1] == "t.pss:7:87: warning: 'orient' is ignored (area lights sample a regular grid)");
-  CHECK(s.warnings[2] == "t.pss:8:55: warning: 'jitter' is ignored (area lights sample a regular grid)");
+  CHECK(s.lights[3].adaptive == 1);
+  CHECK(s.lights[3].circular);
+  CHECK(s.lights[3].orient);
+  CHECK(s.lights[4].adaptive == Light::kFullGrid);  // no adaptive: every sample
+  CHECK(!s.lights[4].circular);
+  REQUIRE(s.warnings.size() == 1);
+  CHECK(s.warnings[0] == "t.pss:8:55: warning: 'jitter' is ignored (area lights sample a regular grid)");
+  Scene neg = load37("light_source { 0, rgb 1 area_light x, z, 3, 3 adaptive -2 }");
+  CHECK(neg.lights[0].adaptive == 0);
+  REQUIRE(neg.warnings.size() == 1);
+  CHECK(neg.warnings[0].find("warning: adaptive below 0 is taken as 0") != std::string::npos);
+  Scene ori = load37("light_source { 0, rgb 1 area_light x, 2*z, 3, 3 orient }");
+  CHECK(ori.lights[0].circular);  // POV-Ray's correction
+  REQUIRE(ori.warnings.size() == 2);
+  CHECK(ori.warnings[0].find("warning: orient needs a circular area light: this one is made circular") !=
+        std::string::npos);
+  CHECK(ori.warnings[1].find("warning: orient needs area light axes of equal length: only the first axis's "
+                             "length is used") != std::string::npos);
+}
+
+TEST_CASE("area light axes: circular rings onto the circle, orient faces the lit point") {
+  Light l;
+  l.position = Vec3(0, 4, 0);
+  l.axis1 = Vec3(2, 0, 0);
+  l.axis2 = Vec3(0, 0, 2);
+  l.size1 = l.size2 = 5;
+  const Light::AreaAxes flat = l.area_axes(Vec3(3, 0, 1));
+  CHECK(l.grid_point(4, 4, flat).isApprox(Vec3(1, 4, 1)));  // square grid: the corner
+  l.circular = true;
+  const double h = std::sqrt(0.5);
+  CHECK(l.grid_point(4, 4, flat).isApprox(Vec3(h, 4, h)));         // onto the circle at 45 degrees
+  CHECK(l.grid_point(4, 2, flat).isApprox(Vec3(1, 4, 0)));         // an edge's middle stays
+  CHECK(l.grid_point(3, 3, flat).isApprox(Vec3(0.5 * h, 4, 0.5 * h)));  // the inner ring
+  CHECK(l.grid_point(2, 4, flat).isApprox(Vec3(0, 4, 1)));
+  CHECK(l.grid_point(3, 4, flat).isApprox(Vec3(1 / std::sqrt(5.0), 4, 2 / std::sqrt(5.0))));  // along its ray
+  l.orient = true;
+  const Vec3 lit(-4, 0, 0);  // down and to the side: the light tilts to face it
+  const Light::AreaAxes turned = l.area_axes(lit);
+  const Vec3 n = (l.position - lit).normalized();
+  CHECK(std::abs(turned.axis1.dot(n)) < 1e-12);
+  CHECK(std::abs(turned.axis2.dot(n)) < 1e-12);
+  CHECK(turned.axis2.isApprox(Vec3(0, 0, 2)));  // z is square to n here, so axis2 keeps it
+  CHECK(turned.axis1.norm() == doctest::Approx(2));
+  l.axis2 = Vec3(0, 0, 5);  // unequal axes: both take axis1's length
+  CHECK(l.area_axes(lit).axis2.isApprox(Vec3(0, 0, 2)));
 }
 
 TEST_CASE("parser background and global_settings") {

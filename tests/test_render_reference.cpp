@@ -130,7 +130,7 @@ constexpr Gate kGates[] = {
     // atmosphere, lights, cameras (60-79)
     {"60_sky_sphere", 0, 0}, {"61_fog", 5, 531}, {"62_ground_fog", 2, 3220},  // 62: fog turbulence formula
     {"63_spot_cylinder_parallel", 1, 44}, {"64_camera_fisheye", 0, 0}, {"65_camera_ultra_wide_angle", 0, 0},
-    {"66_camera_omnimax", 254, 14797},  // open: README
+    {"66_camera_omnimax", 48, 20},  // checker edges at the horizon (README)
     {"67_camera_panoramic", 0, 0}, {"68_camera_spherical", 0, 0}, {"69_camera_cylinder1", 0, 0},
     {"70_camera_cylinder2", 0, 0}, {"71_camera_cylinder3", 0, 0}, {"72_camera_cylinder4", 0, 0},
     {"73_camera_focal_blur", 74, 7324},  // our own lens samples: 32.5 dB
@@ -138,6 +138,9 @@ constexpr Gate kGates[] = {
     // animation frames (76: +KFI1 +KFF3)
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
     {"77_mesh_camera", 0, 0}, {"78_projected_through", 0, 0},
+    {"79_area_light_even", 1, 3},
+    {"82_area_light_adaptive", 1, 7},
+    {"83_area_light_circular_orient", 4, 105},  // circular/orient sample positions: README
     // sweeps, revolutions, text (80-89)
     {"80_sweeps", 1, 3},
     {"81_ovus", 0, 0},
@@ -347,6 +350,9 @@ TEST_CASE("render reference: 73_camera_focal_blur") { check_scene("73_camera_foc
 TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"); }
 TEST_CASE("render reference: 77_mesh_camera") { check_scene("77_mesh_camera"); }
 TEST_CASE("render reference: 78_projected_through") { check_scene("78_projected_through"); }
+TEST_CASE("render reference: 79_area_light_even") { check_scene("79_area_light_even"); }
+TEST_CASE("render reference: 82_area_light_adaptive") { check_scene("82_area_light_adaptive"); }
+TEST_CASE("render reference: 83_area_light_circular_orient") { check_scene("83_area_light_circular_orient"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }

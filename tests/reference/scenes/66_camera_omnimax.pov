@@ -1,4 +1,4 @@
-// omnimax camera (open: POV-Ray places its view centre differently).
+// omnimax camera: 4:3 vectors, so the polar centre sits below the image centre.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { omnimax location <0, 1.5, -3> look_at <0, 1, 0> right x * 1.33 }
