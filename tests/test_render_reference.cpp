@@ -139,11 +139,12 @@ constexpr Gate kGates[] = {
     {"76_animation1", 0, 0}, {"76_animation2", 0, 0}, {"76_animation3", 0, 0},
     {"77_mesh_camera", 0, 0}, {"78_projected_through", 0, 0},
     {"79_area_light_even", 1, 3},
-    {"82_area_light_adaptive", 1, 7},
-    {"83_area_light_circular_orient", 4, 105},  // circular/orient sample positions: README
     // sweeps, revolutions, text (80-89)
     {"80_sweeps", 1, 3},
     {"81_ovus", 0, 0},
+    // area lights (82-83; 79 above)
+    {"82_area_light_adaptive", 1, 7},
+    {"83_area_light_circular_orient", 4, 105},  // circular/orient sample positions: README
     // implicit shapes (90-99)
     {"90_isosurface", 70, 19},    // the root at the far end of POV-Ray's last interval: rims
     {"91_blob", 45, 211},         // per-component textures: the strongest, not POV-Ray's blend
