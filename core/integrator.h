@@ -80,6 +80,9 @@ class Integrator {
   // One layer's ambient, diffuse and highlights (lighting.cpp).
   RGB direct_light(const Finish& f, const Color& pc, double alpha, const Vec3& n,
                    const SurfacePoint& s, RenderContext& ctx) const;
+  // Adds one light's diffuse and highlights there to `color` (index: the light's number, for crand).
+  void add_light(const Light& light, int index, const Finish& f, const Color& pc, double alpha, const Vec3& n,
+                 const Vec3& reflected, const SurfacePoint& s, RenderContext& ctx, RGB& color) const;
   // The mirror ray for a layer's normal n (corrected, as POV-Ray does, when the perturbed
   // normal would send it into the surface), its colour raised to the finish's exponent.
   RGB reflect(const SurfacePoint& s, const Vec3& n, double exponent, const Depth& depth,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/math.h"
 
@@ -50,6 +51,14 @@ struct Light {
   // point light).
   double beam(const Vec3& p) const;
   Vec3 grid_point(int u, int v) const;
+};
+
+// light_group { }: its lights light only its objects (which Primitive::light_group names), and
+// the scene's lights light them too only under global_lights on (POV-Ray 3.7; every object
+// still casts shadows from every light, measured).
+struct LightGroup {
+  std::vector<Light> lights;
+  bool global_lights = false;
 };
 
 }  // namespace pss

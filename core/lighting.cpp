@@ -35,77 +35,93 @@ double specular_scale(const Finish& f) {
   return (1.0 / f.roughness + 2.0) / (4.0 * (2.0 - std::pow(2.0, -0.5 / f.roughness)));
 }
 
+// Phong and specular from one light. Highlights are not scaled by alpha (full strength on glass).
+// Metallic tints them with the pigment colour, less so at grazing light (POV-Ray's Fresnel-like
+// factor).
+void add_highlights(const Finish& f, const RGB& pigment, const RGB& lc, double n_dot_l, const Vec3& to_light,
+                    const Vec3& reflected, const Vec3& n, const Vec3& d, RGB& color) {
+  RGB highlight_tint = RGB::Ones();
+  if (f.metallic > 0)
+    highlight_tint += f.metallic * (1.0 - metallic_fresnel(n_dot_l)) * (pigment - RGB::Ones());
+  if (f.phong > 0) {
+    const double c = reflected.dot(to_light);
+    if (c > 0) color += lc * highlight_tint * (f.phong * phong_scale(f) * std::pow(c, f.phong_size));
+  }
+  if (f.specular > 0) {
+    const Vec3 h = (to_light - d).normalized();
+    const double c = n.dot(h);
+    if (c > 0) color += lc * highlight_tint * (f.specular * specular_scale(f) * std::pow(c, 1.0 / f.roughness));
+  }
+}
+
 }  // namespace
 
 RGB Integrator::direct_light(const Finish& f, const Color& pc, double alpha, const Vec3& n,
                              const SurfacePoint& s, RenderContext& ctx) const {
   const GlobalSettings& g = scene_.globals;
   RGB color = pc.rgb * (f.ambient * g.ambient_light + f.emission) * alpha;
-  const Vec3& d = s.d;
-  const Vec3 reflected = d - 2.0 * d.dot(n) * n;
-  for (size_t li = 0; li < scene_.lights.size(); ++li) {
-    const Light& light = scene_.lights[li];
-    Vec3 to_light = light.position - s.p;
-    double dist = to_light.norm();
-    if (dist <= 0) continue;
-    to_light /= dist;
-    Vec3 shadow_target = light.position;
-    bool shadowed = !light.shadowless;
-    if (light.parallel) {
-      // From the nearest point of the plane through the light, across the light's axis;
-      // a point behind that plane is lit but takes no shadow.
-      const double depth = (s.p - light.position).dot(light.axis);
-      to_light = -light.axis;
-      shadow_target = s.p - depth * light.axis;
-      shadowed = shadowed && depth > 0;
-      dist = std::abs(depth);  // fading too is by the distance from the plane (measured)
-    }
-    const double n_dot_l = n.dot(to_light);
-    // A light behind the surface lights it only through a backside diffuse value, or with its
-    // diffuse under double_illuminate (no highlights either way: measured on POV-Ray 3.7).
-    const bool back = n_dot_l < kEpsilon;
-    const double back_diffuse = s.crossing->prim->visibility.double_illuminate ? f.diffuse : f.diffuse_back;
-    if (back && back_diffuse == 0) continue;
-    RGB lc = light.color * light.attenuation(dist);
-    if (light.kind != Light::Kind::Point) {
-      const double beam = light.beam(s.p);
-      if (beam <= 0) continue;  // outside the cone: no shadow ray either (POV-Ray)
-      lc *= beam;
-    }
-    if (shadowed || light.projected_through) {  // shadowless: only the projected_through test
-      ++ctx.stats.shadow_rays;
-      lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, ctx)
-                                               : light_visibility(*s.crossing, s.p, shadow_target, light, ctx);
-    }
-    if (light.media_attenuation && !scene_.fogs.empty())
-      lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
-    if ((lc == 0).all()) continue;  // negative lights darken, as in POV-Ray
-    if (f.irid > 0) lc *= iridescence(f, n_dot_l, d.dot(n), s.p);
-    const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
-    if (diffuse > 0) {
-      const double c = std::abs(n_dot_l);
-      const double intensity = f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c;
-      double amount = diffuse * intensity * alpha;
-      if (f.crand > 0) amount -= crand_noise(s.p, int(li)) * f.crand;
-      color += pc.rgb * lc * amount;
-    }
-    if (back) continue;
-    // Highlights are not scaled by alpha (full strength on glass). Metallic tints them with
-    // the pigment colour, less so at grazing light (POV-Ray's Fresnel-like factor).
-    RGB highlight_tint = RGB::Ones();
-    if (f.metallic > 0)
-      highlight_tint += f.metallic * (1.0 - metallic_fresnel(n_dot_l)) * (pc.rgb - RGB::Ones());
-    if (f.phong > 0) {
-      const double c = reflected.dot(to_light);
-      if (c > 0) color += lc * highlight_tint * (f.phong * phong_scale(f) * std::pow(c, f.phong_size));
-    }
-    if (f.specular > 0) {
-      const Vec3 h = (to_light - d).normalized();
-      const double c = n.dot(h);
-      if (c > 0) color += lc * highlight_tint * (f.specular * specular_scale(f) * std::pow(c, 1.0 / f.roughness));
-    }
-  }
+  const Vec3 reflected = s.d - 2.0 * s.d.dot(n) * n;
+  // A light_group's objects: its lights, and the scene's only under global_lights on.
+  const LightGroup* group = s.crossing->prim->light_group;
+  const size_t global_count = scene_.lights.size();
+  if (!group || group->global_lights)
+    for (size_t li = 0; li < global_count; ++li)
+      add_light(scene_.lights[li], int(li), f, pc, alpha, n, reflected, s, ctx, color);
+  if (group)
+    for (size_t gi = 0; gi < group->lights.size(); ++gi)
+      add_light(group->lights[gi], int(global_count + gi), f, pc, alpha, n, reflected, s, ctx, color);
   return color;
+}
+
+void Integrator::add_light(const Light& light, int index, const Finish& f, const Color& pc, double alpha,
+                           const Vec3& n, const Vec3& reflected, const SurfacePoint& s, RenderContext& ctx,
+                           RGB& color) const {
+  const Vec3& d = s.d;
+  Vec3 to_light = light.position - s.p;
+  double dist = to_light.norm();
+  if (dist <= 0) return;
+  to_light /= dist;
+  Vec3 shadow_target = light.position;
+  bool shadowed = !light.shadowless;
+  if (light.parallel) {
+    // From the nearest point of the plane through the light, across the light's axis;
+    // a point behind that plane is lit but takes no shadow.
+    const double depth = (s.p - light.position).dot(light.axis);
+    to_light = -light.axis;
+    shadow_target = s.p - depth * light.axis;
+    shadowed = shadowed && depth > 0;
+    dist = std::abs(depth);  // fading too is by the distance from the plane (measured)
+  }
+  const double n_dot_l = n.dot(to_light);
+  // A light behind the surface lights it only through a backside diffuse value, or with its
+  // diffuse under double_illuminate (no highlights either way: measured on POV-Ray 3.7).
+  const bool back = n_dot_l < kEpsilon;
+  const double back_diffuse = s.crossing->prim->visibility.double_illuminate ? f.diffuse : f.diffuse_back;
+  if (back && back_diffuse == 0) return;
+  RGB lc = light.color * light.attenuation(dist);
+  if (light.kind != Light::Kind::Point) {
+    const double beam = light.beam(s.p);
+    if (beam <= 0) return;  // outside the cone: no shadow ray either (POV-Ray)
+    lc *= beam;
+  }
+  if (shadowed || light.projected_through) {  // shadowless: only the projected_through test
+    ++ctx.stats.shadow_rays;
+    lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, ctx)
+                                             : light_visibility(*s.crossing, s.p, shadow_target, light, ctx);
+  }
+  if (light.media_attenuation && !scene_.fogs.empty())
+    lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
+  if ((lc == 0).all()) return;  // negative lights darken, as in POV-Ray
+  if (f.irid > 0) lc *= iridescence(f, n_dot_l, d.dot(n), s.p);
+  const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
+  if (diffuse > 0) {
+    const double c = std::abs(n_dot_l);
+    const double intensity = f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c;
+    double amount = diffuse * intensity * alpha;
+    if (f.crand > 0) amount -= crand_noise(s.p, index) * f.crand;
+    color += pc.rgb * lc * amount;
+  }
+  if (!back) add_highlights(f, pc.rgb, lc, n_dot_l, to_light, reflected, n, d, color);
 }
 
 RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3& light_pos, const Light& light,

@@ -13,6 +13,8 @@
 
 namespace pss {
 
+struct LightGroup;  // core/light.h
+
 // Per-thread pool of crossing lists, so CSG nodes need no allocation per ray.
 class CrossingListPool {
  public:
@@ -110,6 +112,7 @@ class Primitive final : public Object {
   bool no_shadow = false;
   bool hollow = false;
   Visibility visibility;
+  const LightGroup* light_group = nullptr;  // null: lit by the scene's lights (Scene owns groups)
 
   bool hidden_from(RaySight sight) const {
     return (sight == RaySight::Camera && visibility.no_image) ||

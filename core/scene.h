@@ -27,7 +27,8 @@ struct GlobalSettings {
 
 struct Scene {
   Camera camera;
-  std::vector<Light> lights;
+  std::vector<Light> lights;  // the global lights (not those of a light_group)
+  std::vector<std::unique_ptr<LightGroup>> light_groups;  // what Primitive::light_group points at
   Color background;  // black unless a background statement says otherwise
   std::shared_ptr<const SkySphere> sky;  // null: none (rays that miss see the background)
   std::vector<Fog> fogs;

@@ -15,6 +15,10 @@ struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 struct Block;
 
+// The word of the Block that a conditional value holds (an Expr of kind Block whose directives
+// yield the value: Parser::conditional_value).
+inline constexpr const char* kConditionalValue = "#if";
+
 enum class ExprKind {
   Number,    // number
   String,    // text

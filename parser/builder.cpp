@@ -96,6 +96,7 @@ struct Inherited {
   bool no_shadow = false;
   bool hollow = false;
   Visibility visibility;
+  LightGroup* group = nullptr;  // the innermost light_group: its objects' lights
 };
 
 class Builder {
@@ -126,7 +127,7 @@ class Builder {
         l.axis2 = world.vector(l.axis2);
         if (d.projected_through) l.projected_through = build_alone(*d.projected_through, world);
         l.prepare();
-        scene_.lights.push_back(l);
+        (in.group ? in.group->lights : scene_.lights).push_back(l);
         // looks_like: the shape is placed at the light's position, then moves with the light.
         for (const auto& c : d.children)
           build(*c, Transform::translate(d.light.position).then(world), mine, out);
@@ -162,11 +163,13 @@ class Builder {
         prim->no_shadow = mine.no_shadow;
         prim->hollow = mine.hollow;
         prim->visibility = mine.visibility;
+        prim->light_group = mine.group;
         if (d.inverse) prim->invert();
         out.push_back(clipped_and_bounded(d, world, std::move(prim)));
         return;
       }
       case ObjectDesc::Kind::Csg: {
+        if (d.light_group) mine.group = open_group(d, in.group);
         std::vector<std::unique_ptr<Object>> children;
         for (const auto& c : d.children) build(*c, world, mine, children);
         if (children.empty()) return;  // e.g. a union holding only lights
@@ -179,7 +182,24 @@ class Builder {
     }
   }
 
+  // A copied group's lights grow by its enclosing groups', once every group has its own
+  // (enclosing groups come first in the list, so theirs are complete by then).
+  void finish_groups() {
+    for (const auto& [group, enclosing] : inherits_)
+      group->lights.insert(group->lights.end(), enclosing->lights.begin(), enclosing->lights.end());
+  }
+
  private:
+  // A new light group for d's objects, filled as its lights are built. global_lights is the
+  // outermost group's (measured: an inner group's own setting changes nothing).
+  LightGroup* open_group(const ObjectDesc& d, LightGroup* enclosing) {
+    auto group = std::make_unique<LightGroup>();
+    group->global_lights = enclosing ? enclosing->global_lights : d.global_lights;
+    if (d.copied_group && enclosing) inherits_.emplace_back(group.get(), enclosing);
+    scene_.light_groups.push_back(std::move(group));
+    return scene_.light_groups.back().get();
+  }
+
   // An object built on its own, outside the scene (a light's projected_through).
   std::shared_ptr<const Object> build_alone(const ObjectDesc& d, const Transform& world) {
     std::vector<std::unique_ptr<Object>> built;
@@ -208,6 +228,7 @@ class Builder {
   const FileFinder& find_;
   std::shared_ptr<const Texture> default_texture_;
   std::map<const ShapeValues*, std::shared_ptr<const Shape>> shapes_;
+  std::vector<std::pair<LightGroup*, const LightGroup*>> inherits_;  // copied group, enclosing group
 };
 
 }  // namespace
@@ -224,6 +245,7 @@ Scene build_scene(SceneDesc desc, const FileFinder& find_file) {
   Builder b(scene, find_file);
   try {
     for (const auto& d : desc.objects) b.build(*d, Transform{}, Inherited{}, scene.objects);
+    b.finish_groups();
   } catch (const SceneError& e) {
     if (scene.warnings.empty()) throw;
     throw SceneError(std::move(scene.warnings), e);

@@ -175,6 +175,7 @@ Value Evaluator::eval(const Expr& e) {
     case ExprKind::Index:
       return eval_index(e);
     case ExprKind::Block:
+      if (e.block->word == kConditionalValue) return value_of_items(e.block->items, e.loc, e.text, e.text + " gets");
       return eval_declared_block(*e.block);
     case ExprKind::List:
       throw_error(e.loc, "an initializer list '{ ... }' belongs after 'array[...]'");

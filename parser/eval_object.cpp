@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include "parser/evaluator.h"
 #include "parser/grammar.h"
@@ -82,13 +83,21 @@ void Evaluator::object_modifier(ObjectDesc& d, const Item& it, const std::string
   if (is_transform_keyword(w)) {
     apply_transform(d, eval_transform(it));
   } else if (w == "texture") {
-    add_texture_layer(d, eval_texture(*it.block, nullptr));
+    std::shared_ptr<const Texture> t = eval_texture(*it.block, nullptr);
+    add_texture_layer(d, std::exchange(d.uv_mapping_next, false) ? t->uv_mapped() : t);
   } else if (w == "pigment" || w == "finish" || w == "normal") {
     // Edits the object's top texture layer, creating one from the #default if needed.
     std::shared_ptr<Texture> top = editable_top(d);
     if (w == "pigment") top->pigment = eval_pigment(*it.block, top->pigment);
     else if (w == "normal") top->normal = eval_normal(*it.block, top->normal);
     else top->finish = *eval_finish(*it.block, top->finish);
+    if (w != "finish" && std::exchange(d.uv_mapping_next, false)) {
+      if (w == "pigment") top->pigment = top->pigment->uv_mapped();
+      else if (top->normal) top->normal = top->normal->uv_mapped();
+    }
+  } else if (w == "uv_mapping") {
+    d.uv_mapping_next = true;
+    d.uv_mapping_loc = it.loc;
   } else if (w == "material") {
     const std::shared_ptr<const MaterialDesc> m = eval_material(*it.block);
     if (m->texture) add_texture_layer(d, m->texture);
@@ -181,6 +190,8 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
     eval_object_ref(b, *d);
   } else if (is_mesh_keyword(b.word)) {
     eval_mesh_object(*this, b, *d);
+  } else if (b.word == "light_group") {
+    eval_light_group(b, *d);
   } else {  // union | merge | intersection | difference
     d->kind = ObjectDesc::Kind::Csg;
     d->op = b.word == "merge" ? CsgOp::Merge : b.word == "union" ? CsgOp::Union : CsgOp::Intersection;
@@ -193,6 +204,8 @@ std::shared_ptr<ObjectDesc> Evaluator::eval_object(const Block& b) {
       object_modifier(*d, it, b.word);
     });
   }
+  // POV-Ray refuses a uv_mapping that nothing follows (measured).
+  if (d->uv_mapping_next) throw_error(d->uv_mapping_loc, "'uv_mapping' must be followed by a texture, pigment or normal");
   return d;
 }
 
@@ -265,6 +278,7 @@ void Evaluator::eval_object_ref(const Block& b, ObjectDesc& d) {
     if (v.kind != ValueKind::Object)
       throw_error(b.positional[0]->loc, std::string("expected an object identifier, found ") + kind_name(v.kind));
     d = *v.object;
+    d.copied_group = d.light_group;
     have = true;
   }
   walk(b.items, [&](const Item& it) {

@@ -2,6 +2,7 @@
 // #include, #version bookkeeping, and the top-level statements.
 #include "parser/evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -261,15 +262,12 @@ void Evaluator::switch_cases(const Item& it, const ItemFn& fn) {
 void Evaluator::call_macro(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args,
                            Ctx ctx, const std::string& shape, const ItemFn& fn) {
   constexpr int kMaxMacroDepth = 200;
-  if (args.size() != macro.params.size())
-    throw_error(loc, "macro '" + macro.word + "' takes " + std::to_string(macro.params.size()) +
-                         " argument" + (macro.params.size() == 1 ? "" : "s") + ", found " +
-                         std::to_string(args.size()));
   if (macro_depth_ >= kMaxMacroDepth)
     throw_error(loc, "too many nested macro calls (limit " + std::to_string(kMaxMacroDepth) + ")");
+  const std::vector<Slot> slots = argument_slots(macro, loc, args);
   count_work(loc);
   std::map<std::string, Slot> frame;
-  for (size_t i = 0; i < args.size(); ++i) frame[macro.params[i]] = argument_slot(*args[i], macro);
+  for (size_t i = 0; i < slots.size(); ++i) frame[macro.params[i]] = slots[i];
   auto key = std::make_tuple(&macro, static_cast<int>(ctx), shape);
   auto found = macro_trees_.find(key);
   if (found == macro_trees_.end())
@@ -298,6 +296,50 @@ SceneError Evaluator::with_context(const SceneError& e, const std::string& what,
                                                      : what + printable(at.file_name(), 1000) + ":" +
                                                            std::to_string(at.line) + ":" + std::to_string(at.col);
   return SceneError(text + "\n" + line);
+}
+
+// The arguments' slots, one per parameter. POV-Ray ends an argument where an object (or any
+// value that is not a number) ends, comma or not: in `Align_Object(Center_Object(T, x) -y, 0)`
+// (incdemo/shapes.pov) the object and -y are two arguments, where our expression parser read
+// one difference. So when there are fewer arguments than parameters, an argument `A - b` or
+// `A + b` whose A is not numeric passes A and then -b (or b).
+std::vector<Evaluator::Slot> Evaluator::argument_slots(const Item& macro, const FileLoc& loc,
+                                                       const std::vector<ExprPtr>& args) {
+  auto count_error = [&](size_t found) {
+    throw_error(loc, "macro '" + macro.word + "' takes " + std::to_string(macro.params.size()) + " argument" +
+                         (macro.params.size() == 1 ? "" : "s") + ", found " + std::to_string(found));
+  };
+  auto may_join = [](const Expr& a) {
+    return a.kind == ExprKind::Binary && (a.text == "-" || a.text == "+") && a.args[0]->kind == ExprKind::Call;
+  };
+  if (args.size() > macro.params.size() ||
+      (args.size() < macro.params.size() && std::none_of(args.begin(), args.end(), [&](const ExprPtr& a) { return may_join(*a); })))
+    count_error(args.size());
+  std::vector<Slot> slots;
+  size_t missing = macro.params.size() - args.size();
+  for (const ExprPtr& arg : args) {
+    if (missing == 0 || !may_join(*arg)) {
+      slots.push_back(argument_slot(*arg, macro));
+      continue;
+    }
+    auto numeric = [](const Value& v) {
+      return v.kind == ValueKind::Float || v.kind == ValueKind::Vector || v.kind == ValueKind::Color;
+    };
+    Value left = eval(*arg->args[0]);
+    Value right = eval(*arg->args[1]);
+    if (numeric(left)) {
+      slots.push_back(std::make_shared<Value>(binary_op(*arg, left, right)));
+      continue;
+    }
+    if (!numeric(right)) count_error(args.size());
+    if (arg->text == "-")
+      for (double& c : right.v) c = -c;
+    slots.push_back(std::make_shared<Value>(std::move(left)));
+    slots.push_back(std::make_shared<Value>(std::move(right)));
+    --missing;
+  }
+  if (missing > 0) count_error(macro.params.size() - missing);
+  return slots;
 }
 
 // POV-Ray passes an identifier (or an array element) by reference: the parameter is the
@@ -368,16 +410,8 @@ const std::vector<Item>& Evaluator::included_tree(const std::string& path, const
 
 // #declare's value: an expression, a block, or texture layers (texture { A } texture { B }).
 Value Evaluator::declared_value(const Item& it) {
-  if (it.value_from_items) {  // the last expression or block the conditional yields
-    std::optional<Value> result;
-    walk(it.body, [&](const Item& x) {
-      if (x.kind == ItemKind::Expr) result = eval(*x.args[0]);
-      else if (x.kind == ItemKind::Block) result = eval_declared_block(*x.block);
-      else not_allowed(x, "#declare " + it.word);
-    });
-    if (!result) throw_error(it.loc, "'#declare " + it.word + "' gets no value from its directive");
-    return *result;
-  }
+  if (it.value_from_items)
+    return value_of_items(it.body, it.loc, "#declare " + it.word, "'#declare " + it.word + "' gets");
   if (!it.block) return eval(*it.args[0]);
   if (it.body.empty()) return eval_declared_block(*it.block);
   std::vector<const Block*> layers{it.block.get()};
@@ -385,6 +419,21 @@ Value Evaluator::declared_value(const Item& it) {
   Value v = Value::of(ValueKind::Texture);
   v.texture = eval_layers(layers);
   return v;
+}
+
+// The value that directives yield (`#declare X = #if ...`, a shape's argument written in #if):
+// the last expression or block their branches that run give.
+// owner: for what is not allowed there; none: the message's start when nothing gives a value.
+Value Evaluator::value_of_items(const std::vector<Item>& items, const FileLoc& loc, const std::string& owner,
+                                const std::string& none) {
+  std::optional<Value> result;
+  walk(items, [&](const Item& x) {
+    if (x.kind == ItemKind::Expr) result = eval(*x.args[0]);
+    else if (x.kind == ItemKind::Block) result = eval_declared_block(*x.block);
+    else not_allowed(x, owner);
+  });
+  if (!result) throw_error(loc, none + " no value from its directive");
+  return *result;
 }
 
 Value Evaluator::eval_declared_block(const Block& b) {

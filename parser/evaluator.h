@@ -164,6 +164,7 @@ class Evaluator {
   void count_array_work(const FileLoc& loc, long long elements);
   // A macro argument: the caller's slot for an identifier or array element, else a new one.
   Slot argument_slot(const Expr& arg, const Item& macro);
+  std::vector<Slot> argument_slots(const Item& macro, const FileLoc& loc, const std::vector<ExprPtr>& args);
   // ---- arrays (language/eval_array.cpp)
   Value eval_array(const Expr& e);
   void fill_array(const Expr& list, ArrayValue& a, size_t dim, size_t& next);
@@ -210,6 +211,8 @@ class Evaluator {
   Value eval_builtin(const Expr& e, bool& found);
   Value eval_color_expr(const Expr& e);
   Value eval_declared_block(const Block& b);
+  Value value_of_items(const std::vector<Item>& items, const FileLoc& loc, const std::string& owner,
+                       const std::string& none);
   // spline { } and calls S(t [, type]) (language/eval_spline.cpp)
   std::shared_ptr<const Spline> eval_spline(const Block& b);
   Value spline_call(const Expr& e, const Spline& s);
@@ -241,6 +244,7 @@ class Evaluator {
   std::shared_ptr<ObjectDesc> eval_light(const Block& b);
   void light_item(ObjectDesc& d, const Item& it);
   void area_light_item(Light& l, const Item& it);
+  void eval_light_group(const Block& b, ObjectDesc& d);  // eval_light_group.cpp
 
   // ---- appearance (eval_texture.cpp, eval_pigment.cpp, eval_normal.cpp, eval_maps.cpp)
   // A null start means the #default one.
@@ -266,6 +270,7 @@ class Evaluator {
   ImageFileData function_image(const Block& b);  // function W, H { F } in an image block
   // texture { material_map { } } (eval_texture.cpp): the image pattern into pb, the textures.
   std::vector<std::shared_ptr<const Texture>> eval_material_map(const Block& b, PatternBuild& pb);
+  std::vector<std::shared_ptr<const Texture>> eval_tiles(const Block& b);  // tiles { A tile2 B }
   std::map<std::string, std::shared_ptr<const ImageFileData>> image_files_;  // by resolved path
   void eval_reflection(const Block& b, Finish& f);  // eval_finish.cpp
   void eval_irid(const Block& b, Finish& f);

@@ -22,7 +22,8 @@ const Entry kObjects[] = {{"union", Arg::Block, Ctx::Csg},          {"merge", Ar
                           {"intersection", Arg::Block, Ctx::Csg},   {"difference", Arg::Block, Ctx::Csg},
                           {"object", Arg::Block, Ctx::ObjectRef},   {"light_source", Arg::Block, Ctx::Light},
                           {"mesh", Arg::Block, Ctx::Mesh},          {"mesh2", Arg::Block, Ctx::Mesh2},
-                          {"polygon", Arg::Block, Ctx::Polygon}};
+                          {"polygon", Arg::Block, Ctx::Polygon},
+                          {"light_group", Arg::Block, Ctx::LightGroup}};
 const Entry kTopBlocks[] = {{"camera", Arg::Block, Ctx::Camera},
                             {"background", Arg::Block, Ctx::Background},
                             {"global_settings", Arg::Block, Ctx::Globals},
@@ -48,7 +49,8 @@ const Entry kModifiers[] = {
     {"inverse", Arg::None},                  {"clipped_by", Arg::Block, Ctx::Clip},
     {"bounded_by", Arg::Block, Ctx::Clip},   {"sturm", Arg::None},
     {"no_image", Arg::OptExpr},              {"no_reflection", Arg::OptExpr},
-    {"double_illuminate", Arg::OptExpr},     {"no_radiosity", Arg::OptExpr}};
+    {"double_illuminate", Arg::OptExpr},     {"no_radiosity", Arg::OptExpr},
+    {"uv_mapping", Arg::None}};
 
 // mesh and mesh2 (parser/shapes/eval_mesh.cpp): their own keywords, besides modifiers.
 const Entry kMesh[] = {{"inside_vector", Arg::Expr}, {"hierarchy", Arg::OptExpr}};
@@ -67,6 +69,9 @@ const Entry kBlob[] = {{"threshold", Arg::Expr},           {"hierarchy", Arg::Op
 // height_field { [type] "file" [gamma g] | function W, H { F }  smooth  water_level w
 //                hierarchy [b] } (parser/shapes/eval_height_field.cpp)
 const Entry kHeightField[] = {{"smooth", Arg::None}, {"water_level", Arg::Expr}, {"hierarchy", Arg::OptExpr}};
+
+// light_group { objects lights global_lights [b] transforms } (parser/eval_light_group.cpp)
+const Entry kLightGroup[] = {{"global_lights", Arg::OptExpr}};
 
 // Inside clipped_by / bounded_by, besides objects: the other one's objects.
 const Entry kClip[] = {{"clipped_by", Arg::None}, {"bounded_by", Arg::None}};
@@ -139,7 +144,10 @@ const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"finish", Arg::Block, Ctx::Finish},
                           {"texture_map", Arg::Block, Ctx::Map},
                           {"average", Arg::None},
-                          {"material_map", Arg::Block, Ctx::Image}};
+                          {"material_map", Arg::Block, Ctx::Image},
+                          {"tiles", Arg::Block, Ctx::Tiles}};
+// tiles { texture { } ... tile2 texture { } ... }: POV-Ray's old checker of two textures.
+const Entry kTiles[] = {{"texture", Arg::Block, Ctx::Texture}, {"tile2", Arg::None}};
 
 // What every pattern takes, in pigments, normals and textures (patterns themselves and
 // their own keywords come from the pattern registry).
@@ -323,6 +331,10 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kTransforms, word, out) || look(kTransformBody, word, out);
     case Ctx::Spline:
       return look(kSpline, word, out);
+    case Ctx::LightGroup:
+      return look(kLightGroup, word, out) || look(kTransforms, word, out);
+    case Ctx::Tiles:
+      return look(kTiles, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:

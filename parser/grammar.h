@@ -24,7 +24,9 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera,
                  Blob,           // blob { components threshold hierarchy sturm modifiers }
                  BlobComponent,  // blob's sphere { c, r, [strength] s mods } and cylinder { }
                  HeightField,  // height_field { [type] "file" | function W, H { } smooth ... }
-                 Spline };     // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
+                 Spline,       // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
+                 LightGroup,   // light_group { objects, lights, object identifiers, global_lights b }
+                 Tiles };      // tiles { texture { } tile2 texture { } } (a texture's old checker)
 
 // How a keyword's argument is written.
 enum class Arg {

@@ -21,7 +21,8 @@ bool ends_item_list(const Token& t) {
 bool allows_objects(Ctx c) {
   return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr || c == Ctx::Clip ||
          c == Ctx::Mesh ||      // mesh { triangle { } }: the evaluator refuses other objects there
-         c == Ctx::MeshCamera;  // mesh_camera { mesh { } }: likewise
+         c == Ctx::MeshCamera ||  // mesh_camera { mesh { } }: likewise
+         c == Ctx::LightGroup;
 }
 
 bool allows_expressions(Ctx c) {
@@ -47,6 +48,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::MeshList:
     case Ctx::Polygon:
     case Ctx::Spline:
+    case Ctx::LightGroup:  // light_group { Object_identifier }
       return true;
     default:
       return false;
@@ -341,6 +343,10 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
         if (!comma_then_value && !starts_expression(bc)) return;
       }
       if (i > 0) accept_punct(",");
+      if (starts_conditional()) {
+        b.positional.push_back(conditional_value(bc, "argument " + std::to_string(i + 1) + " of '" + bc.shape + "'"));
+        continue;
+      }
       if (!starts_expression(bc))
         fail_expected("argument " + std::to_string(i + 1) + " of '" + bc.shape + "' (" +
                       type_names[static_cast<int>(a.type)] + ")");
@@ -363,6 +369,45 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());
   }
+}
+
+bool Parser::starts_conditional() const {
+  const Token& t = cur();
+  return t.kind == TokenKind::Directive && (t.text == "if" || t.text == "ifdef" || t.text == "ifndef" || t.text == "switch");
+}
+
+// conditional value -> { #if | #ifdef | #ifndef | #switch ... #end }: the value the branches
+// that run yield (isosurface { #if (frame_number = 0) function { A } #end #if ... #end },
+// crackle_form.pov; POV-Ray runs directives on the tokens, so any of them may give the value).
+// An Expr of kind Block whose block, named "#if", holds the directives as items.
+// Whether the conditional at the cursor begins with one of the body's keywords (`#if (c)
+// max_gradient 2 #end` after the argument's own #if blocks): then it is not part of the value.
+bool Parser::conditional_holds_keyword(const BodyCtx& bc) const {
+  size_t k = 1;
+  if (next_tok(k).is_punct("(")) {
+    for (int depth = 0; next_tok(k).kind != TokenKind::End; ++k) {
+      if (next_tok(k).is_punct("(")) ++depth;
+      else if (next_tok(k).is_punct(")") && --depth == 0) break;
+    }
+    ++k;
+  }
+  const Token& first = next_tok(k);
+  Rule rule;
+  return first.kind == TokenKind::Word && find_rule(bc.ctx, bc.shape, first.text, rule);
+}
+
+ExprPtr Parser::conditional_value(const BodyCtx& bc, const std::string& what) {
+  auto e = std::make_unique<Expr>();
+  e->kind = ExprKind::Block;
+  e->loc = cur().loc;
+  auto body = std::make_shared<Block>();
+  body->word = kConditionalValue;
+  body->loc = e->loc;
+  e->text = what;
+  do directive({Ctx::MacroExpr, "", what, cur().loc}, body->items);
+  while (starts_conditional() && !conditional_holds_keyword(bc));
+  e->block = std::move(body);
+  return e;
 }
 
 // leading flags -> { flag | keyword value [','] the shape reads before its arguments }

@@ -118,6 +118,9 @@ class Parser {
   void map_entry(const BodyCtx& bc, std::vector<Item>& out);
   void default_directive(const FileLoc& loc, std::vector<Item>& out);
   void directive(const BodyCtx& bc, std::vector<Item>& out);
+  bool starts_conditional() const;  // #if, #ifdef, #ifndef or #switch
+  ExprPtr conditional_value(const BodyCtx& bc, const std::string& what);
+  bool conditional_holds_keyword(const BodyCtx& bc) const;
   void if_directive(const BodyCtx& bc, Item& it, const Token& open);
   std::vector<Item> directive_body(const BodyCtx& bc);
   std::vector<Item> conditional_body(const BodyCtx& bc);

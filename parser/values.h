@@ -132,6 +132,12 @@ struct ObjectDesc {
   CsgOp op = CsgOp::Union;  // Csg
   bool difference = false;
   std::vector<std::shared_ptr<const ObjectDesc>> children;
+  // light_group { } (a union whose lights light only its objects). A copy of a declared group
+  // (object { G }, or G inside another group) also takes the enclosing groups' lights, where a
+  // group written inside another does not (both measured on POV-Ray 3.7).
+  bool light_group = false;
+  bool global_lights = false;
+  bool copied_group = false;
 
   Light light;  // Light, before xf
   std::shared_ptr<const ObjectDesc> projected_through;  // Light: projected_through { object }
@@ -148,6 +154,10 @@ struct ObjectDesc {
   bool no_shadow = false;
   bool hollow = false;
   bool inverse = false;
+  // An object-level uv_mapping not yet used: the next texture, pigment or normal given is
+  // uv-mapped (POV-Ray 3.7, measured: `uv_mapping pigment { }` = `pigment { uv_mapping }`).
+  bool uv_mapping_next = false;
+  FileLoc uv_mapping_loc;  // where it was written
   Visibility visibility;  // no_image, no_reflection, double_illuminate
   // clipped_by / bounded_by objects, each already carrying the inverse of xf as it was when the
   // modifier was read, so only the transforms written after it move them with the object.

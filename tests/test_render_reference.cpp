@@ -110,6 +110,7 @@ constexpr Gate kGates[] = {
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     {"16_splines", 0, 0},
+    {"17_light_group", 0, 0}, {"18_tiles", 0, 0}, {"19_uv_mapping_object", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
     // finishes and interiors (40-49)
@@ -262,6 +263,9 @@ TEST_CASE("render reference: 13_language") { check_scene("13_language"); }
 TEST_CASE("render reference: 14_legacy_gamma") { check_scene("14_legacy_gamma"); }
 TEST_CASE("render reference: 15_negative_light") { check_scene("15_negative_light"); }
 TEST_CASE("render reference: 16_splines") { check_scene("16_splines"); }
+TEST_CASE("render reference: 17_light_group") { check_scene("17_light_group"); }
+TEST_CASE("render reference: 18_tiles") { check_scene("18_tiles"); }
+TEST_CASE("render reference: 19_uv_mapping_object") { check_scene("19_uv_mapping_object"); }
 TEST_CASE("render reference: 40_variable_reflection") { check_scene("40_variable_reflection"); }
 TEST_CASE("render reference: 41_interior_fade") { check_scene("41_interior_fade"); }
 TEST_CASE("render reference: 42_finish_albedo_back") { check_scene("42_finish_albedo_back"); }

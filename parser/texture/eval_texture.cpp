@@ -4,6 +4,7 @@
 #include "core/texture/patterns/patterns.h"
 #include "parser/evaluator.h"
 #include "parser/texture/pattern_build.h"
+#include "parser/texture/pattern_registry.h"
 
 namespace pss {
 
@@ -75,6 +76,10 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
     } else if (w == "material_map") {
       cur->list = eval_material_map(*it.block, pb);
       map = average = false;
+    } else if (w == "tiles") {
+      cur->list = eval_tiles(*it.block);
+      pb.set_pattern(*find_pattern("checker"), it);
+      map = average = false;
     } else if (w == "texture_map") {
       cur->textures = eval_map(*it.block).textures;
       map = true;
@@ -135,6 +140,27 @@ std::vector<std::shared_ptr<const Texture>> Evaluator::eval_material_map(const B
   pb.set_function(make_material_map_pattern(image, static_cast<int>(textures.size())));
   pb.transform(moved);
   return textures;
+}
+
+// tiles -> '{' texture { texture } tile2 texture { texture } '}': a checker whose first entry
+// is the textures after tile2 (measured: tiles { A tile2 B } = checker texture { B } texture { A }),
+// each side's textures layered.
+std::vector<std::shared_ptr<const Texture>> Evaluator::eval_tiles(const Block& b) {
+  std::vector<const Block*> sides[2];
+  bool second = false;
+  walk(b.items, [&](const Item& it) {
+    if (it.word == "tile2") {
+      if (second) throw_error(it.loc, "'tiles' takes one 'tile2'");
+      second = true;
+    } else if (it.word == "texture" && it.kind == ItemKind::Block) {
+      sides[second ? 1 : 0].push_back(it.block.get());
+    } else {
+      not_allowed(it, "tiles");
+    }
+  });
+  if (sides[0].empty() || sides[1].empty())
+    throw_error(b.loc, "'tiles' needs a texture, 'tile2' and another texture");
+  return {eval_layers(sides[1]), eval_layers(sides[0])};
 }
 
 std::shared_ptr<const Texture> Evaluator::eval_layers(const std::vector<const Block*>& blocks) {

@@ -135,6 +135,14 @@ void PatternBuild::set_param(const std::string& name, const Expr& e, bool append
   }
 }
 
+void PatternBuild::set_pattern(const PatternEntry& entry, const Item& at) {
+  set_function(nullptr);
+  functions_.clear();
+  start_ = Pattern();
+  entry_ = &entry;
+  item_ = &at;
+}
+
 bool PatternBuild::take(const Item& it) {
   if (it.kind == ItemKind::Block) return it.word == "warp" && take_modifier(it);
   if (it.kind != ItemKind::Keyword) return false;

@@ -29,6 +29,9 @@ class PatternBuild {
   // A pattern the registry does not make (image_map, bump_map, image_pattern): it replaces
   // the pattern so far, keeping the modifiers given.
   void set_function(std::shared_ptr<const PatternFunction> fn);
+  // A registry pattern without parameters, written as another construct at `at` (tiles { }:
+  // a checker): it replaces the pattern so far, keeping the modifiers given.
+  void set_pattern(const PatternEntry& entry, const Item& at);
   // A pattern keyword item, a pattern's own keyword or a shared modifier: recorded, true.
   // Anything else: false.
   bool take(const Item& it);
