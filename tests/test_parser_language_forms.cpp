@@ -16,9 +16,10 @@ isosurface { #if (0) function { x } #end #if (1) function { x * x + y * y + z * 
   #if (1) max_gradient 3 #end contained_by { box { -2, 2 } } }
 )");
   REQUIRE(s.objects.size() == 3);
-  CHECK(s.objects[0]->bounds().center().isApprox(Vec3(1, 2, 3)));
-  CHECK(s.objects[0]->bounds().sizes().isApprox(Vec3(4, 4, 4)));
-  CHECK(s.objects[1]->bounds().center().isApprox(Vec3(0, 4, 0)));
+  auto center = [&](size_t i) { return Vec3(0.5 * (s.objects[i]->bounds().lo + s.objects[i]->bounds().hi)); };
+  CHECK(center(0).isApprox(Vec3(1, 2, 3)));
+  CHECK((s.objects[0]->bounds().hi - s.objects[0]->bounds().lo).isApprox(Vec3(4, 4, 4)));
+  CHECK(center(1).isApprox(Vec3(0, 4, 0)));
   CHECK(error_line37("sphere { #if (0) <1, 2, 3> #end, 2 }") ==
         "scene.pss:3:10: error: argument 1 of 'sphere' gets no value from its directive");
 }
