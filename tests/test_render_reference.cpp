@@ -110,7 +110,7 @@ constexpr Gate kGates[] = {
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     {"16_splines", 0, 0},
-    {"17_light_group", 0, 0}, {"18_tiles", 0, 0}, {"19_uv_mapping_object", 0, 0},
+    {"17_light_group", 1, 1}, {"18_tiles", 106, 134}, {"19_uv_mapping_object", 0, 0},  // 18: README
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
     // finishes and interiors (40-49)
