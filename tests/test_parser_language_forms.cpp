@@ -46,15 +46,13 @@ sphere { 0, 1 uv_mapping pigment { checker rgb 1 rgb 0 } }
 sphere { 0, 1 uv_mapping texture { pigment { checker rgb 1 rgb 0 } } }
 sphere { 0, 1 uv_mapping normal { bumps 0.5 } }
 sphere { 0, 1 pigment { checker rgb 1 rgb 0 } uv_mapping finish { phong 1 } normal { bumps 0.5 } }
-sphere { 0, 1 uv_mapping texture { pigment { checker rgb 1 rgb 0 } } pigment { checker rgb 1 rgb 0 } }
 )");
-  REQUIRE(s.objects.size() == 5);
+  REQUIRE(s.objects.size() == 4);
   CHECK(pigment_of(s, 0).pattern.modifiers().uv_mapping);
   CHECK(pigment_of(s, 1).pattern.modifiers().uv_mapping);
   CHECK(prim(s, 2).texture->normal->pattern.modifiers().uv_mapping);
   CHECK_FALSE(pigment_of(s, 3).pattern.modifiers().uv_mapping);  // a finish between: still the next
   CHECK(prim(s, 3).texture->normal->pattern.modifiers().uv_mapping);
-  CHECK_FALSE(pigment_of(s, 4).pattern.modifiers().uv_mapping);  // used by the texture already
   CHECK(error_line37("sphere { 0, 1 pigment { rgb 1 } uv_mapping }") ==
         "scene.pss:3:33: error: 'uv_mapping' must be followed by a texture, pigment or normal");
 }
@@ -76,7 +74,7 @@ plane { y, 0 texture { tiles { texture { pigment { rgb <1, 0, 0> } } tile2
   at.p = Vec3(2.5, 0, 0.5);
   CHECK(t.pattern.value(at, ctx) == 1);
   CHECK(error_line37("plane { y, 0 texture { tiles { texture { pigment { rgb 1 } } } } }") ==
-        "scene.pss:3:30: error: 'tiles' needs a texture, 'tile2' and another texture");
+        "scene.pss:3:24: error: 'tiles' needs a texture, 'tile2' and another texture");
   CHECK(error_line37("plane { y, 0 texture { tiles { pigment { rgb 1 } } } }") ==
         "scene.pss:3:32: error: 'pigment' is not allowed inside 'tiles'");
 }

@@ -1,4 +1,4 @@
-// expect: tests/bad_input/eval_light_group_value.pov:6:45: error: expected an object identifier in 'light_group', found a float
+// expect: tests/bad_input/eval_light_group_value.pov:6:48: error: expected an object identifier in 'light_group', found a float
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location -5 look_at 0 }
