@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "core/math.h"
 
@@ -65,6 +66,14 @@ struct Light {
   AreaAxes area_axes(const Vec3& lit) const;
   // Sample (u, v) of the grid, 0 <= u < size1, 0 <= v < size2.
   Vec3 grid_point(int u, int v, const AreaAxes& axes) const;
+};
+
+// light_group { }: its lights light only its objects (which Primitive::light_group names), and
+// the scene's lights light them too only under global_lights on (POV-Ray 3.7; every object
+// still casts shadows from every light, measured).
+struct LightGroup {
+  std::vector<Light> lights;
+  bool global_lights = false;
 };
 
 }  // namespace pss
