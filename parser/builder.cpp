@@ -212,6 +212,15 @@ class Builder {
 
 }  // namespace
 
+std::shared_ptr<const Object> build_pattern_object(const ObjectDesc& d, const FileFinder& find_file) {
+  Scene scratch;  // holds nothing we keep: a light in the object lights nothing
+  Builder b(scratch, find_file);
+  std::vector<std::unique_ptr<Object>> built;
+  b.build(d, Transform{}, Inherited{}, built);
+  if (built.size() != 1) throw_error(d.loc, "the object pattern needs an object with surfaces");
+  return std::shared_ptr<const Object>(std::move(built[0]));
+}
+
 Scene build_scene(SceneDesc desc, const FileFinder& find_file) {
   Scene scene;
   scene.camera = desc.camera;

@@ -16,4 +16,8 @@ using FileFinder = std::function<FileLookup(const std::string&, const std::strin
 // Calls the shape factories; a ShapeError becomes a SceneError at the object's location.
 Scene build_scene(SceneDesc desc, const FileFinder& find_file);
 
+// The object of an object pattern (pigment { object { } }), built on its own: its inside is
+// the pattern, it is not part of the scene.
+std::shared_ptr<const Object> build_pattern_object(const ObjectDesc& d, const FileFinder& find_file);
+
 }  // namespace pss

@@ -265,6 +265,11 @@ class Evaluator {
   // scene), its gamma decided, the body's modifiers; bump_size goes to *bump_size.
   std::shared_ptr<const ImageMap> eval_image(const Block& b, ImageUse use, double* bump_size = nullptr);
   ImageFileData function_image(const Block& b);  // function W, H { F } in an image block
+  // object { Name | object  entry [,] entry } in a pigment, normal or texture
+  // (eval_object_pattern.cpp): the pattern; its entry items (at most two, outside first) into
+  // `entries` for the caller, which reads them as its own kind.
+  std::shared_ptr<const PatternFunction> eval_object_pattern(const Item& it, const std::string& entry_word,
+                                                             std::vector<const Item*>& entries);
   // texture { material_map { } } (eval_texture.cpp): the image pattern into pb, the textures.
   std::vector<std::shared_ptr<const Texture>> eval_material_map(const Block& b, PatternBuild& pb);
   std::map<std::string, std::shared_ptr<const ImageFileData>> image_files_;  // by resolved path

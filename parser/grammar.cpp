@@ -150,7 +150,13 @@ const Entry kPatternModifiers[] = {
     {"scallop_wave", Arg::None}, {"cubic_wave", Arg::None},    {"poly_wave", Arg::OptExpr},
     {"noise_generator", Arg::Expr}, {"warp", Arg::Block, Ctx::Warp},
     {"uv_mapping", Arg::None},   {"image_pattern", Arg::Block, Ctx::Image},
-    {"pigment_pattern", Arg::Block, Ctx::Pigment}};
+    {"pigment_pattern", Arg::Block, Ctx::Pigment},
+    {"object", Arg::Block, Ctx::ObjectPattern}};
+
+// The object pattern's entries after its object (colours are expressions).
+const Entry kObjectPattern[] = {{"pigment", Arg::Block, Ctx::Pigment},
+                                {"normal", Arg::Block, Ctx::Normal},
+                                {"texture", Arg::Block, Ctx::Texture}};
 
 const Entry kPigment[] = {{"color_map", Arg::Block, Ctx::Map},  {"colour_map", Arg::Block, Ctx::Map},
                           {"pigment_map", Arg::Block, Ctx::Map}, {"quick_color", Arg::Expr},
@@ -326,6 +332,8 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
       return look(kTransforms, word, out) || look(kTransformBody, word, out);
     case Ctx::Spline:
       return look(kSpline, word, out);
+    case Ctx::ObjectPattern:
+      return look(kObjectPattern, word, out);
     case Ctx::Top:
     case Ctx::Background:
     case Ctx::MacroExpr:

@@ -24,7 +24,8 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera,
                  Blob,           // blob { components threshold hierarchy sturm modifiers }
                  BlobComponent,  // blob's sphere { c, r, [strength] s mods } and cylinder { }
                  HeightField,  // height_field { [type] "file" | function W, H { } smooth ... }
-                 Spline };     // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
+                 Spline,       // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
+                 ObjectPattern };  // pigment { object { Name | object  entry [,] entry } }
 
 // How a keyword's argument is written.
 enum class Arg {

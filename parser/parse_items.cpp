@@ -21,7 +21,8 @@ bool ends_item_list(const Token& t) {
 bool allows_objects(Ctx c) {
   return c == Ctx::Top || c == Ctx::Csg || c == Ctx::ObjectRef || c == Ctx::MacroExpr || c == Ctx::Clip ||
          c == Ctx::Mesh ||      // mesh { triangle { } }: the evaluator refuses other objects there
-         c == Ctx::MeshCamera;  // mesh_camera { mesh { } }: likewise
+         c == Ctx::MeshCamera ||  // mesh_camera { mesh { } }: likewise
+         c == Ctx::ObjectPattern;
 }
 
 bool allows_expressions(Ctx c) {
@@ -47,6 +48,7 @@ bool allows_expressions(Ctx c) {
     case Ctx::MeshList:
     case Ctx::Polygon:
     case Ctx::Spline:
+    case Ctx::ObjectPattern:
       return true;
     default:
       return false;
@@ -125,7 +127,7 @@ void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
   while (!ends_item_list(cur())) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
     else item(bc, out);
-    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline)
+    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline || bc.ctx == Ctx::ObjectPattern)
       accept_punct(",");  // vertex_vectors { 3, <..>, <..> }, spline { 0, <..>, 1, <..> }
   }
 }
@@ -379,7 +381,7 @@ void Parser::positional_args(const BodyCtx& bc, Block& b) {
     blob_component_args(b);
   } else if (bc.ctx == Ctx::HeightField) {
     height_field_args(b);
-  } else if (bc.ctx == Ctx::ObjectRef) {
+  } else if (bc.ctx == Ctx::ObjectRef || bc.ctx == Ctx::ObjectPattern) {
     if (cur().kind == TokenKind::Word && !is_object_keyword(cur().text) && starts_expression(bc))
       b.positional.push_back(expr());
   }

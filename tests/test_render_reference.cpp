@@ -110,6 +110,8 @@ constexpr Gate kGates[] = {
     {"10_area_light", 1, 8},   {"11_orthographic", 0, 0},      {"12_camera_sky_angle", 0, 0},
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     {"16_splines", 0, 0},
+    // patterns: spiral2, the object pattern, tiling (25-29)
+    {"25_spiral2", 0, 0}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
     {"37_interior_texture", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
@@ -351,6 +353,9 @@ TEST_CASE("render reference: 74_camera_normal") { check_scene("74_camera_normal"
 TEST_CASE("render reference: 77_mesh_camera") { check_scene("77_mesh_camera"); }
 TEST_CASE("render reference: 78_projected_through") { check_scene("78_projected_through"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
+TEST_CASE("render reference: 25_spiral2") { check_scene("25_spiral2"); }
+TEST_CASE("render reference: 26_object_pattern") { check_scene("26_object_pattern"); }
+TEST_CASE("render reference: 27_tiling") { check_scene("27_tiling"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }

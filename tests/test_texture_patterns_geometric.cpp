@@ -94,6 +94,12 @@ TEST_CASE("patterns: formulas against POV-Ray") {
                        1, 0);
   // A fractional number of arms is truncated, as POV-Ray does (no seam).
   check_against_povray("spiral1_frac", make_test_pattern("spiral1", TestPatternArgs().set("arms", {2.5})), 1, 0);
+  // spiral2: the rings' triangle plus the spiral's (a fit of POV-Ray's readback, arms 1-7, any z).
+  check_against_povray("spiral2", make_test_pattern("spiral2", TestPatternArgs().set("arms", {3})), 1, 0);
+  check_against_povray("spiral2_z",
+                       make_test_pattern("spiral2", TestPatternArgs().set("arms", {2}),
+                                         with_space(translated(Vec3(0, 0, 0.3)).then(scaled(0.7)))),
+                       1, 0);
   check_against_povray("quilted", make_test_pattern("quilted", kNone), 1, 0);
   check_against_povray("quilted_controls",
                        make_test_pattern("quilted", TestPatternArgs().set("control0", {0.3}).set("control1", {0.8}),

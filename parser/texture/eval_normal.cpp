@@ -53,6 +53,15 @@ std::shared_ptr<const Normal> Evaluator::eval_normal(const Block& b, std::shared
       given = true;
       map = average = false;
       cur->list.clear();
+    } else if (w == "object") {
+      std::vector<const Item*> entries;
+      pb.set_function(eval_object_pattern(it, "normal", entries));
+      if (entries.size() != 2) throw_error(it.loc, "the object pattern of a normal needs two 'normal { }' entries");
+      cur->image = nullptr;
+      given = true;
+      map = average = bump_map = false;
+      cur->list.clear();
+      for (const Item* e : entries) cur->list.push_back(eval_normal(*e->block, nullptr));
     } else if (w == "bump_size") {
       cur->amount = number();
     } else if (w == "accuracy") {

@@ -95,6 +95,23 @@ std::shared_ptr<const Pigment> Evaluator::eval_pigment(const Block& b, std::shar
       map = Pigment::Kind::Solid;
       average = false;
       cur->list.clear();
+    } else if (it.word == "object") {
+      std::vector<const Item*> entries;
+      pb.set_function(eval_object_pattern(it, "pigment", entries));
+      cur->image = nullptr;
+      map = Pigment::Kind::Solid;
+      average = false;
+      // POV-Ray's entries when none are written (measured): blue outside, green inside.
+      cur->list = {Pigment::solid(Color{RGB(0, 0, 1), 0, 0}), Pigment::solid(Color{RGB(0, 1, 0), 0, 0})};
+      for (size_t i = 0; i < entries.size(); ++i) {
+        const Item& e = *entries[i];
+        if (e.kind == ItemKind::Block) {
+          cur->list[i] = eval_pigment(*e.block, nullptr);
+        } else {
+          const Value v = eval(*e.args[0]);
+          cur->list[i] = v.kind == ValueKind::Pigment ? v.pigment : Pigment::solid(to_color(v, e.loc));
+        }
+      }
     } else if (it.word == "quick_color" || it.word == "quick_colour") {
       eval_color(*it.args[0]);  // for POV-Ray's quick previews; nothing to do here
     } else if (it.word == "average") {

@@ -72,6 +72,13 @@ std::shared_ptr<const Texture> Evaluator::eval_texture(const Block& b, std::shar
                                            : make_pigment_pattern(eval_pigment(*it.block, nullptr)));
       map = average = false;
       cur->list.clear();
+    } else if (w == "object") {
+      std::vector<const Item*> entries;
+      pb.set_function(eval_object_pattern(it, "texture", entries));
+      if (entries.size() != 2) throw_error(it.loc, "the object pattern of a texture needs two 'texture { }' entries");
+      map = average = false;
+      cur->list.clear();
+      for (const Item* e : entries) cur->list.push_back(eval_texture(*e->block, nullptr));
     } else if (w == "material_map") {
       cur->list = eval_material_map(*it.block, pb);
       map = average = false;

@@ -52,6 +52,8 @@ const std::vector<PatternEntry>& all_patterns() {
       {"crackle", {}, {{"form", P::Expr}, {"metric", P::Expr}, {"offset", P::Expr}, {"solid", P::Flag}},
        &make_crackle},
       {"cells", {}, {}, &make_cells},
+      // Tiles in the x-z plane: tiling N, N from 1 to 27.
+      {"tiling", {{"number", P::Expr}}, {}, &make_tiling},
       {"facets", {}, {{"coords", P::Expr}, {"size", P::Expr}}, &make_facets},
       // Fractals: interior/exterior TYPE, FACTOR.
       {"mandel", {{"iterations", P::Expr}},

@@ -49,18 +49,25 @@ class Wood final : public PatternFunction {
 
 // spiral1: arms winding around z like a screw thread, the band at z + r + arms * phi / 2 pi,
 // phi the angle from -y in [0, 2 pi) (r3_4; measured pixel-exact for 1, 2, 3, 5 arms: the angle
-// starts a quarter turn before atan2's, so the offset is arms / 4). spiral2 (two sets of arms
-// winding in opposite directions) is not matched yet: it keeps the opposite winding.
+// starts a quarter turn before atan2's, so the offset is arms / 4).
+// spiral2: fract(T(r) + T(z + r + arms * phi / 2 pi)), T the triangle wave of period 1 (0 at
+// whole numbers, 1 at halves): the rings T(r) and the spiral's own triangle added, so the arms
+// read as two sets winding in opposite directions. Found by reading back `spiral2 N ramp_wave`
+// on planes z = 0 and z = 0.3 for 1 to 7 arms, where it matches to POV-Ray's 16-bit step.
+double triangle_of(double v) {
+  const double f = fract(v);
+  return f < 0.5 ? 2 * f : 2 - 2 * f;
+}
+
 class Spiral final : public PatternFunction {
  public:
   Spiral(double arms, bool crossed) : arms_(arms), crossed_(crossed) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
     const double r = std::hypot(p.x(), p.y());
     const double phi = r == 0 ? 0 : p.x() < 0 ? 1.5 * kPi - std::asin(p.y() / r) : 0.5 * kPi + std::asin(p.y() / r);
-    const double turn = arms_ * phi / (2 * kPi);
-    const double t = band_turbulence(p, m);
-    if (!crossed_) return fract(p.z() + r + turn + t);
-    return fract(p.z() + r - turn + t);
+    const double band = p.z() + r + arms_ * phi / (2 * kPi) + band_turbulence(p, m);
+    if (!crossed_) return fract(band);
+    return fract(triangle_of(r) + triangle_of(band));
   }
   bool handles_turbulence() const override { return true; }
   WaveType default_wave() const override { return WaveType::Triangle; }

@@ -25,6 +25,7 @@ PatternMaker make_ripples, make_waves, make_quilted;                           /
 PatternMaker make_slope, make_aoi;                                             // surface.cpp
 PatternMaker make_density_file;                                                // density_file.cpp
 PatternMaker make_function_pattern;                                            // function.cpp
+PatternMaker make_tiling;                                                      // tiling.cpp
 
 // image_pattern { } (and the pattern of image_map and bump_map): made by the parser from the
 // image block, which the registry's parameters cannot express (image_pattern.cpp).
@@ -33,5 +34,7 @@ std::shared_ptr<const PatternFunction> make_image_pattern(std::shared_ptr<const 
 std::shared_ptr<const PatternFunction> make_material_map_pattern(std::shared_ptr<const ImageMap> image, int count);
 class Pigment;
 std::shared_ptr<const PatternFunction> make_pigment_pattern(std::shared_ptr<const Pigment> pigment);  // pigment_pattern.cpp
+class Object;
+std::shared_ptr<const PatternFunction> make_object_pattern(std::shared_ptr<const Object> object);  // object_pattern.cpp
 
 }  // namespace pss
