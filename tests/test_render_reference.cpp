@@ -111,7 +111,7 @@ constexpr Gate kGates[] = {
     {"13_language", 0, 0},     {"14_legacy_gamma", 0, 0},      {"15_negative_light", 0, 0},
     {"16_splines", 0, 0},
     // patterns: spiral2, the object pattern, tiling (25-29)
-    {"25_spiral2", 0, 0}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
+    {"25_spiral2", 1, 74}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
     {"37_interior_texture", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README

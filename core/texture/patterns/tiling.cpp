@@ -2,9 +2,9 @@
 // is t/T at its centre, rising linearly to (t+1)/T at its edges (the bevel covers the whole tile:
 // 1 - distance to the nearest edge / the tile's inradius). Each tiling's geometry, origin and
 // type order were read back from POV-Ray renders of `tiling N` (tests/reference/patterns).
-// Tilings 1 (squares), 2 (hexagons), 3 (triangles), 5 (rhombi, three types) and 6 (herringbone
-// bricks, two types) are built; the others are refused with a clear message until they are
-// measured.
+// Tilings 1 (squares), 2 (hexagons), 3 (triangles), 4 (rhombi, one type), 5 (rhombi, three
+// types) and 6 (herringbone bricks, two types) are built; the others are refused with a clear
+// message until they are measured.
 #include <array>
 #include <cmath>
 #include <string>
@@ -80,6 +80,14 @@ double triangles(P2 p) {
   return ((k % 2) + 1 - d / (kSqrt3 / 6)) / 2;
 }
 
+// 4: rhombi of side 1 all alike, edges along x and at 60 degrees, one type: in the lattice
+// coordinates p = a <1, 0> + b <1/2, sqrt3/2>, max(|2 fract(a) - 1|, |2 fract(b) - 1|).
+double parallel_rhombi(P2 p) {
+  const double b = p.z / (kSqrt3 / 2), a = p.x - 0.5 * b;
+  const double fa = a - std::floor(a), fb = b - std::floor(b);
+  return std::max(std::fabs(2 * fa - 1), std::fabs(2 * fb - 1));
+}
+
 // 5: rhombi of side 1 (each hexagon of the lattice through <1, 0> cut in three, the rhombus
 // centres at angles 0, 120 and 240), three types in the order 1, 0, 2.
 double rhombi(P2 p) {
@@ -117,6 +125,7 @@ class Tiling final : public PatternFunction {
       case 1: return squares(p);
       case 2: return hexagons(p);
       case 3: return triangles(p);
+      case 4: return parallel_rhombi(p);
       case 6: return herringbone(p);
       default: return rhombi(p);  // 5
     }
@@ -132,8 +141,8 @@ std::shared_ptr<const PatternFunction> make_tiling(const PatternArgs& a) {
   const double n = std::trunc(a.number("number", 0));  // POV-Ray takes tiling 2.5 as 2
   if (!(n >= 1 && n <= 27)) throw PatternError("tiling number must be between 1 and 27");
   const int number = static_cast<int>(n);
-  if (number == 4 || number > 6)
-    throw PatternError("tiling " + std::to_string(number) + " is not supported yet (tilings 1, 2, 3, 5 and 6 are)");
+  if (number > 6)
+    throw PatternError("tiling " + std::to_string(number) + " is not supported yet (tilings 1 to 6 are)");
   return std::make_shared<Tiling>(number);
 }
 
