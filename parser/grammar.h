@@ -26,7 +26,8 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera,
                  HeightField,  // height_field { [type] "file" | function W, H { } smooth ... }
                  Spline,       // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
                  LightGroup,   // light_group { objects, lights, object identifiers, global_lights b }
-                 Tiles };      // tiles { texture { } tile2 texture { } } (a texture's old checker)
+                 Tiles,        // tiles { texture { } tile2 texture { } } (a texture's old checker)
+                 ObjectPattern };  // pigment { object { Name | object  entry [,] entry } }
 
 // How a keyword's argument is written.
 enum class Arg {

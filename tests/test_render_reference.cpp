@@ -115,6 +115,8 @@ constexpr Gate kGates[] = {
     {"20_noise_gen3", 73, 2706},  // open: crackle solid's cell points (README); the rest identical
     {"21_noise_gen3_turbulence", 1, 11}, {"22_wood_turbulence", 0, 0}, {"23_woods_inc", 0, 0},
     {"24_noise_gen3_normals", 103, 1388},  // open: the wrinkles normal (README); the rest identical
+    // patterns: spiral2, the object pattern, tiling (25-29)
+    {"25_spiral2", 1, 74}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
     {"37_interior_texture", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
@@ -371,6 +373,10 @@ TEST_CASE("render reference: 21_noise_gen3_turbulence") { check_scene("21_noise_
 TEST_CASE("render reference: 22_wood_turbulence") { check_scene("22_wood_turbulence"); }
 TEST_CASE("render reference: 23_woods_inc") { check_scene("23_woods_inc"); }
 TEST_CASE("render reference: 24_noise_gen3_normals") { check_scene("24_noise_gen3_normals"); }
+TEST_CASE("render reference: 25_spiral2") { check_scene("25_spiral2"); }
+TEST_CASE("render reference: 26_object_pattern") { check_scene("26_object_pattern"); }
+TEST_CASE("render reference: 27_tiling") { check_scene("27_tiling"); }
+TEST_CASE("render reference: 37_interior_texture") { check_scene("37_interior_texture"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }
 TEST_CASE("render reference: 90_isosurface") { check_scene("90_isosurface"); }
