@@ -135,6 +135,15 @@ ExprPtr Parser::postfix() {
   return e;
 }
 
+ExprPtr Parser::word_text() {
+  auto e = std::make_unique<Expr>();
+  e->kind = ExprKind::String;
+  e->loc = cur().loc;
+  e->text = cur().text;
+  advance();
+  return e;
+}
+
 // primary -> number | string | '(' expr ')' | vector | colour | word ['(' args ')']
 ExprPtr Parser::primary() {
   const DepthGuard guard(*this);  // ( < and calls nest through here

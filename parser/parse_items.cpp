@@ -254,12 +254,7 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
       it.args.push_back(expr());
       accept_punct(",");
       while (cur().is_word("x") || cur().is_word("y") || cur().is_word("z")) {
-        auto e = std::make_unique<Expr>();
-        e->kind = ExprKind::String;
-        e->loc = cur().loc;
-        e->text = cur().text;
-        advance();
-        it.args.push_back(std::move(e));
+        it.args.push_back(word_text());
         if (!accept_punct(",")) break;
       }
       break;
@@ -278,12 +273,7 @@ void Parser::keyword_item(const BodyCtx& bc, const Rule& rule, std::vector<Item>
     case Arg::Word: {
       if (cur().kind != TokenKind::Word && cur().kind != TokenKind::String)
         fail_expected("a word after '" + it.word + "'");
-      auto e = std::make_unique<Expr>();
-      e->kind = ExprKind::String;
-      e->loc = cur().loc;
-      e->text = cur().text;
-      advance();
-      it.args.push_back(std::move(e));
+      it.args.push_back(word_text());
       break;
     }
     case Arg::Block:

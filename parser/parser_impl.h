@@ -78,6 +78,7 @@ class Parser {
   ExprPtr unary();
   ExprPtr postfix();
   ExprPtr primary();
+  ExprPtr word_text();  // the current word or string token as a String expression; consumes it
   ExprPtr color_expr();
   void color_modifiers(Expr& e);
   ExprPtr vector_literal();

@@ -78,12 +78,7 @@ void Parser::pattern_positional(const BodyCtx& bc, const PatternEntry& entry, It
       } else if (p.kind == PatternParamKind::Word) {
         if (cur().kind != TokenKind::Word && cur().kind != TokenKind::String)
           fail_expected("a word for '" + std::string(p.name) + "' of '" + it.word + "'");
-        auto e = std::make_unique<Expr>();
-        e->kind = ExprKind::String;
-        e->loc = cur().loc;
-        e->text = cur().text;
-        advance();
-        it.args.push_back(std::move(e));
+        it.args.push_back(word_text());
       } else {
         if (!starts_expression(bc)) {
           // Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + std::string(...).
