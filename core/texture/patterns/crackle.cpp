@@ -1,10 +1,13 @@
-// crackle (Voronoi distances over one random point per unit cube: form, metric, offset,
-// solid), cells (a random value per unit cube) and facets (normal only: the normal tilted
+// crackle (Voronoi distances over POV-Ray's feature points, one per unit cube: form, metric,
+// offset, solid), cells (POV-Ray's value per unit cube; both crackle_points.h) and facets (normal only: the normal tilted
 // per crackle cell).
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/texture/noise.h"
 #include "core/texture/patterns/cell_hash.h"
+#include "core/texture/patterns/crackle_points.h"
 #include "core/texture/patterns/patterns.h"
 
 namespace pss {
@@ -14,62 +17,95 @@ namespace {
 // (tests/test_texture_patterns_normals.cpp).
 constexpr double kFacetsGain = 1.54;
 
+// The metric of crackle: |v|_m with the offset as a fourth coordinate (measured:
+// (sum |v_i|^m + offset^m)^(1/m), offset^m keeping its sign for odd m; metric 1 and 2 exact).
+// Points are ranked by the sum before the root, which orders them the same way.
+class Metric {
+ public:
+  Metric(double metric, double offset)
+      : m_(metric), offset_term_(metric == 1 ? offset : metric == 2 ? offset * offset : std::pow(offset, metric)) {}
+  double sum(const Vec3& v) const {
+    if (m_ == 2) return v.squaredNorm() + offset_term_;
+    const Vec3 a = v.cwiseAbs();
+    if (m_ == 1) return a.sum() + offset_term_;
+    return std::pow(a.x(), m_) + std::pow(a.y(), m_) + std::pow(a.z(), m_) + offset_term_;
+  }
+  double distance(double sum) const {
+    if (m_ == 2) return std::sqrt(sum);
+    if (m_ == 1) return sum;
+    return std::pow(sum, 1 / m_);
+  }
+
+ private:
+  double m_, offset_term_;
+};
+
+// The closest `count` (1 to 3) feature points, by their metric sums.
 struct Nearest {
-  double d[3] = {kInfinity, kInfinity, kInfinity};
+  int count;
+  double sum[3] = {kInfinity, kInfinity, kInfinity};
   Vec3 point = Vec3::Zero();  // the closest feature point
-  void add(double dist, const Vec3& pt) {
-    if (dist < d[0]) {
-      d[2] = d[1], d[1] = d[0], d[0] = dist, point = pt;
-    } else if (dist < d[1]) {
-      d[2] = d[1], d[1] = dist;
-    } else if (dist < d[2]) {
-      d[2] = dist;
-    }
+  explicit Nearest(int n) : count(n) {}
+  double worst() const { return sum[count - 1]; }
+  void add(double s, const Vec3& pt) {
+    if (s >= worst()) return;
+    int at = count - 1;
+    while (at > 0 && s < sum[at - 1]) sum[at] = sum[at - 1], --at;
+    sum[at] = s;
+    if (at == 0) point = pt;
   }
 };
 
-double metric_distance(const Vec3& v, double metric) {
-  if (metric == 2) return v.norm();
-  if (metric == 1) return v.cwiseAbs().sum();
-  const Vec3 a = v.cwiseAbs();
-  return std::pow(std::pow(a.x(), metric) + std::pow(a.y(), metric) + std::pow(a.z(), metric), 1 / metric);
+// Gap from coordinate c to the unit interval [i, i + 1] (0 inside).
+double gap(double c, int64_t i) { return std::max({0.0, double(i) - c, c - double(i + 1)}); }
+
+// The nearest feature points among the 5 x 5 x 5 cubes around p, as POV-Ray searches
+// (measured: the second and third distances need the cubes two away; none farther was
+// seen). The 27 nearest cubes come first, so most of the outer 98 are pruned by their gap.
+Nearest nearest_points(const Vec3& p, const Metric& metric, int count) {
+  Nearest n(count);
+  const int64_t c[3] = {cell_of(p.x()), cell_of(p.y()), cell_of(p.z())};
+  for (int ring = 1; ring <= 2; ++ring)
+    for (int64_t i = c[0] - ring; i <= c[0] + ring; ++i)
+      for (int64_t j = c[1] - ring; j <= c[1] + ring; ++j)
+        for (int64_t k = c[2] - ring; k <= c[2] + ring; ++k) {
+          const int64_t reach = std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2])});
+          if (ring == 2 && reach < 2) continue;  // seen in the first ring
+          if (reach == 2 && metric.sum(Vec3(gap(p.x(), i), gap(p.y(), j), gap(p.z(), k))) >= n.worst()) continue;
+          const Vec3 pt = crackle::feature_point(i, j, k);
+          n.add(metric.sum(pt - p), pt);
+        }
+  return n;
 }
 
-// The three closest feature points among the 27 cubes around p (no cache needed: a point is
-// a hash of its cube).
-Nearest nearest_points(const Vec3& p, double metric) {
-  Nearest n;
-  const int64_t ci = cell_of(p.x()), cj = cell_of(p.y()), ck = cell_of(p.z());
-  for (int64_t i = ci - 1; i <= ci + 1; ++i)
-    for (int64_t j = cj - 1; j <= cj + 1; ++j)
-      for (int64_t k = ck - 1; k <= ck + 1; ++k) {
-        const Vec3 pt = cell_point(i, j, k);
-        n.add(metric_distance(pt - p, metric), pt);
-      }
-  return n;
+int distances_needed(const Vec3& form) {
+  if (form.z() != 0) return 3;
+  return form.y() != 0 ? 2 : 1;
 }
 
 class Crackle final : public PatternFunction {
  public:
   Crackle(const Vec3& form, double metric, double offset, bool solid)
-      : form_(form), metric_(metric), offset_(offset), solid_(solid) {}
+      : form_(form), metric_(metric, offset), solid_(solid), count_(solid ? 1 : distances_needed(form)) {}
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers& m, ThreadContext&) const override {
-    const Nearest n = nearest_points(p, metric_);
+    const Nearest n = nearest_points(p, metric_, count_);
     if (solid_) return noise::noise(n.point, m.noise_generator);
-    const double v = form_.x() * n.d[0] + form_.y() * n.d[1] + form_.z() * n.d[2] + offset_;
-    return std::clamp(v, 0.0, 1.0);
+    double v = 0;
+    for (int i = 0; i < count_; ++i) v += form_[i] * metric_.distance(n.sum[i]);
+    return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;  // a negative root's NaN reads 0
   }
 
  private:
   Vec3 form_;
-  double metric_, offset_;
+  Metric metric_;
   bool solid_;
+  int count_;
 };
 
 class Cells final : public PatternFunction {
  public:
   double value(const Vec3& p, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
-    return cell_random(cell_of(p.x()), cell_of(p.y()), cell_of(p.z()), 3);
+    return crackle::cell_value(cell_of(p.x()), cell_of(p.y()), cell_of(p.z()));
   }
 };
 
@@ -84,7 +120,7 @@ class Facets final : public PatternFunction {
   }
   bool perturb_normal(const Vec3& p, const PatternModifiers&, double amount, Vec3& n,
                       ThreadContext&) const override {
-    const Nearest near = nearest_points(p / coords_, 2);
+    const Nearest near = nearest_points(p / coords_, Metric(2, 0), 1);
     const Vec3 c = near.point;
     const int64_t i = cell_of(c.x()), j = cell_of(c.y()), k = cell_of(c.z());
     const Vec3 tilt(cell_random(i, j, k, 4) - 0.5, cell_random(i, j, k, 5) - 0.5, cell_random(i, j, k, 6) - 0.5);
