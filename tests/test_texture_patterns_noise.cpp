@@ -9,6 +9,7 @@
 #include <doctest/doctest.h>
 
 #include "core/texture/noise.h"
+#include "core/texture/patterns/crackle_points.h"
 #include "core/thread_context.h"
 #include "tests/texture_pattern_support.h"
 
@@ -71,17 +72,43 @@ TEST_CASE("patterns: noise generator 3, wood's and agate's turbulence are POV-Ra
   check_against_povray("agate", make_test_pattern("agate", kNone), 1, 4);
 }
 
-TEST_CASE("patterns: noise patterns against POV-Ray's statistics") {
-  check_stats_against_povray("crackle", make_test_pattern("crackle", kNone), 8, 12, 0.12);
-  check_stats_against_povray("crackle_form", make_test_pattern("crackle", TestPatternArgs().set("form", {1, 0, 0})),
-                             24, 4, 0.22);
-  // crackle solid: POV-Ray's noise at our own cell points (not POV-Ray's): spread 34.0 against
-  // POV-Ray's 23.0 levels since the noise is POV-Ray's (it was within 8 with our own noise).
-  check_stats_against_povray("crackle_solid", make_test_pattern("crackle", TestPatternArgs().set("solid", {1})), 12,
-                             14, 0.54);
+// Feature points read back exactly from POV-Ray 3.7 (tools/measure_crackle/rule.py points):
+// the fractions are whole numbers / 2^32, so they must agree to the last bit.
+TEST_CASE("patterns: crackle's feature points are POV-Ray's to the bit") {
+  struct Measured {
+    int64_t x, y, z;
+    uint32_t fraction[3];
+  };
+  const Measured measured[] = {
+      {0, 0, 0, {3057238962u, 1875425985u, 1530721995u}},
+      {1, 0, 0, {2926038256u, 2624047458u, 338625410u}},
+      {-4097, -3, 100000, {936276241u, 1659295594u, 2455070843u}},
+      {-4096, -3, 100000, {2563321948u, 4072096018u, 1553950434u}},
+      {4095, 4096, -1, {3317287620u, 1611064790u, 979374201u}},
+      {4096, 4096, -1, {3540091169u, 4013553601u, 2934740932u}},
+  };
+  for (const Measured& m : measured) {
+    const Vec3 p = crackle::feature_point(m.x, m.y, m.z);
+    const Vec3 cube(double(m.x), double(m.y), double(m.z));
+    for (int k = 0; k < 3; ++k) CHECK((p[k] - cube[k]) * 4294967296.0 == double(m.fraction[k]));
+    CHECK(crackle::cell_value(m.x, m.y, m.z) * 4294967296.0 == double(m.fraction[0]));  // cells: the x fraction
+  }
+  // The period is 4096 along each axis, negative cubes included.
+  CHECK(crackle::feature_point(-5, 7, 9) + Vec3(4096, -8192, 4096) == crackle::feature_point(4091, -8185, 4105));
+}
+
+TEST_CASE("patterns: crackle and cells are POV-Ray's pixel for pixel") {
+  // POV-Ray's feature points (core/texture/patterns/crackle_points.h, measured); crackle solid
+  // is the noise at the closest point.
+  check_against_povray("crackle", make_test_pattern("crackle", kNone), 1, 4);
+  check_against_povray("crackle_form", make_test_pattern("crackle", TestPatternArgs().set("form", {1, 0, 0})), 1, 4);
+  check_against_povray("crackle_solid", make_test_pattern("crackle", TestPatternArgs().set("solid", {1})), 1, 4);
   PatternModifiers cells;
   cells.space = scaled(0.25);
-  check_stats_against_povray("cells", make_test_pattern("cells", kNone, cells), 8, 6, 0.18);
+  check_against_povray("cells", make_test_pattern("cells", kNone, cells), 1, 4);
+}
+
+TEST_CASE("patterns: noise patterns against POV-Ray's statistics") {
   PatternModifiers half;
   half.space = scaled(0.5);
   check_stats_against_povray("ripples", make_test_pattern("ripples", kNone, half), 4, 8, 0.15);
