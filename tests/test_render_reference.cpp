@@ -112,11 +112,12 @@ constexpr Gate kGates[] = {
     {"16_splines", 0, 0},
     {"17_light_group", 1, 1}, {"18_tiles", 106, 134}, {"19_uv_mapping_object", 0, 0},  // 18: README
     // noise_generator 3, wood's turbulence, woods.inc (20-24)
-    {"20_noise_gen3", 73, 2706},  // open: crackle solid's cell points (README); the rest identical
+    {"20_noise_gen3", 1, 2},
     {"21_noise_gen3_turbulence", 1, 11}, {"22_wood_turbulence", 0, 0}, {"23_woods_inc", 0, 0},
     {"24_noise_gen3_normals", 103, 1388},  // open: the wrinkles normal (README); the rest identical
     // patterns: spiral2, the object pattern, tiling (25-29)
     {"25_spiral2", 1, 74}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
+    {"32_crackle", 0, 0},  // crackle metrics, form, offset, solid, cells, a crackle normal
     {"37_interior_texture", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
@@ -376,6 +377,7 @@ TEST_CASE("render reference: 24_noise_gen3_normals") { check_scene("24_noise_gen
 TEST_CASE("render reference: 25_spiral2") { check_scene("25_spiral2"); }
 TEST_CASE("render reference: 26_object_pattern") { check_scene("26_object_pattern"); }
 TEST_CASE("render reference: 27_tiling") { check_scene("27_tiling"); }
+TEST_CASE("render reference: 32_crackle") { check_scene("32_crackle"); }
 TEST_CASE("render reference: 37_interior_texture") { check_scene("37_interior_texture"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }
 TEST_CASE("render reference: 81_ovus") { check_scene("81_ovus"); }
