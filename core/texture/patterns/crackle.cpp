@@ -24,12 +24,13 @@ class Metric {
  public:
   Metric(double metric, double offset)
       : m_(metric), offset_term_(metric == 1 ? offset : metric == 2 ? offset * offset : std::pow(offset, metric)) {}
-  double sum(const Vec3& v) const {
-    if (m_ == 2) return v.squaredNorm() + offset_term_;
-    const Vec3 a = v.cwiseAbs();
-    if (m_ == 1) return a.sum() + offset_term_;
-    return std::pow(a.x(), m_) + std::pow(a.y(), m_) + std::pow(a.z(), m_) + offset_term_;
+  // One coordinate's share of the sum.
+  double term(double d) const {
+    if (m_ == 2) return d * d;
+    return m_ == 1 ? std::fabs(d) : std::pow(std::fabs(d), m_);
   }
+  double sum(const Vec3& v) const { return term(v.x()) + term(v.y()) + term(v.z()) + offset_term_; }
+  double offset_term() const { return offset_term_; }
   double distance(double sum) const {
     if (m_ == 2) return std::sqrt(sum);
     if (m_ == 1) return sum;
@@ -56,25 +57,36 @@ struct Nearest {
   }
 };
 
-// Gap from coordinate c to the unit interval [i, i + 1] (0 inside).
-double gap(double c, int64_t i) { return std::max({0.0, double(i) - c, c - double(i + 1)}); }
-
 // The nearest feature points among the 5 x 5 x 5 cubes around p, as POV-Ray searches
 // (measured: the second and third distances need the cubes two away; none farther was
-// seen). The 27 nearest cubes come first, so most of the outer 98 are pruned by their gap.
+// seen). The 27 nearest cubes come first; a cube of the outer ring is skipped when its
+// nearest corner is no closer than the worst point kept (per axis: the gap to cube c - 2 is
+// f + 1, to c + 2 it is 2 - f, f the fraction of p in its cube).
 Nearest nearest_points(const Vec3& p, const Metric& metric, int count) {
   Nearest n(count);
-  const int64_t c[3] = {cell_of(p.x()), cell_of(p.y()), cell_of(p.z())};
-  for (int ring = 1; ring <= 2; ++ring)
-    for (int64_t i = c[0] - ring; i <= c[0] + ring; ++i)
-      for (int64_t j = c[1] - ring; j <= c[1] + ring; ++j)
-        for (int64_t k = c[2] - ring; k <= c[2] + ring; ++k) {
-          const int64_t reach = std::max({std::abs(i - c[0]), std::abs(j - c[1]), std::abs(k - c[2])});
-          if (ring == 2 && reach < 2) continue;  // seen in the first ring
-          if (reach == 2 && metric.sum(Vec3(gap(p.x(), i), gap(p.y(), j), gap(p.z(), k))) >= n.worst()) continue;
-          const Vec3 pt = crackle::feature_point(i, j, k);
-          n.add(metric.sum(pt - p), pt);
-        }
+  int64_t c[3];
+  double bound[3][5];  // per axis and offset -2..2: the gap's term, 0 within the inner ring
+  for (int a = 0; a < 3; ++a) {
+    c[a] = cell_of(p[a]);
+    const double f = p[a] - double(c[a]);
+    bound[a][0] = metric.term(f + 1);
+    bound[a][1] = bound[a][2] = bound[a][3] = 0;
+    bound[a][4] = metric.term(2 - f);
+  }
+  const auto visit = [&](int di, int dj, int dk) {
+    const Vec3 pt = crackle::feature_point(c[0] + di, c[1] + dj, c[2] + dk);
+    n.add(metric.sum(pt - p), pt);
+  };
+  for (int di = -1; di <= 1; ++di)
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int dk = -1; dk <= 1; ++dk) visit(di, dj, dk);
+  for (int di = -2; di <= 2; ++di)
+    for (int dj = -2; dj <= 2; ++dj)
+      for (int dk = -2; dk <= 2; ++dk) {
+        if (std::abs(di) < 2 && std::abs(dj) < 2 && std::abs(dk) < 2) continue;  // inner ring: done
+        const double nearest = bound[0][di + 2] + bound[1][dj + 2] + bound[2][dk + 2] + metric.offset_term();
+        if (nearest < n.worst()) visit(di, dj, dk);
+      }
   return n;
 }
 
