@@ -1,5 +1,6 @@
-// Fixed pseudo-random numbers per integer lattice cell, shared by the cellular patterns
-// (crackle, cells, facets, ripples' centres): the same cell always gets the same numbers.
+// Fixed pseudo-random numbers per integer lattice cell, our own (facets' tilts, ripples' and
+// waves' centres): the same cell always gets the same numbers. crackle's and cells' data are
+// POV-Ray's own (crackle_points.h).
 #pragma once
 
 #include <cmath>
@@ -21,12 +22,6 @@ inline double cell_random(int64_t i, int64_t j, int64_t k, unsigned s) {
   h = mix64(h ^ (uint64_t(j) * 0xc2b2ae3d27d4eb4full));
   h = mix64(h ^ (uint64_t(k) * 0x165667b19e3779f9ull) ^ (uint64_t(s) << 56));
   return double(h >> 11) / double(1ull << 53);
-}
-
-// The cell's feature point: one per unit cube, uniform inside it.
-inline Vec3 cell_point(int64_t i, int64_t j, int64_t k) {
-  return Vec3(double(i) + cell_random(i, j, k, 0), double(j) + cell_random(i, j, k, 1),
-              double(k) + cell_random(i, j, k, 2));
 }
 
 // Cell index of a coordinate, saturated so that huge coordinates cannot overflow.

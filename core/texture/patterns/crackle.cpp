@@ -1,6 +1,6 @@
 // crackle (Voronoi distances over POV-Ray's feature points, one per unit cube: form, metric,
-// offset, solid), cells (POV-Ray's value per unit cube; both crackle_points.h) and facets (normal only: the normal tilted
-// per crackle cell).
+// offset, solid), cells (POV-Ray's value per unit cube; both from crackle_points.h) and
+// facets (normal only: the normal tilted per crackle cell, by a tilt of our own).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
