@@ -14,7 +14,10 @@ if(PSSRAY_SANITIZE)
   # -O1: half the compile time of -O3 under ASan (measured: 91 s -> 45 s for the MLS
   # projection), and ASan's checks are the same.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
-  add_link_options(-fsanitize=address,undefined)
+  # -no-pie: a position-independent ASan+UBSan executable carries 1.36 million relative
+  # relocations (the sanitizers' descriptors), which the loader applies at every start: 35% of
+  # a start's CPU (0.45 -> 0.29 s measured), and ctest starts a process per case.
+  add_link_options(-fsanitize=address,undefined -no-pie)
 endif()
 # ThreadSanitizer (not combinable with ASan). Debian's libtbb is not built with TSan, which
 # then cannot see parallel_for hand work to its threads (about 1,500 false reports), so TSan
@@ -145,6 +148,9 @@ function(pssray_test_binary name glob)
   # Tests read back PNG and EXR files.
   target_link_libraries(${name} PRIVATE pssray_doctest_main ${ARGN} OpenEXR::OpenEXR PkgConfig::STB)
   pssray_precompile(${name} <doctest/doctest.h>)
+  if(PSSRAY_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
 pssray_test_binary(pssray_tests "tests/test_*_*.cpp" pssray_parser)
 target_compile_definitions(pssray_tests PRIVATE PSSRAY_BINARY="$<TARGET_FILE:pssray>")

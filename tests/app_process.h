@@ -143,6 +143,12 @@ class PssrayProcess {
 };
 
 // A fresh empty folder under the system temporary folder, removed at the end of the scope.
+// A finished pssray run: its exit code and everything it printed.
+struct PssrayRun {
+  int code;
+  std::string output;
+};
+
 class TempFolder {
  public:
   explicit TempFolder(const std::string& name) {

@@ -57,6 +57,9 @@ inline CsgNode& csg(const Scene& s, size_t i = 0) {
   return *c;
 }
 
+// The shape of the scene's first object.
+inline const Shape& shape_of(const Scene& s) { return prim(s, 0).shape(); }
+
 inline Primitive& child_prim(const CsgNode& n, size_t i) {
   REQUIRE(i < n.children().size());
   auto* p = dynamic_cast<Primitive*>(n.children()[i].get());

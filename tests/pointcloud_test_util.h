@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/pointcloud/load.h"
+#include "tests/test_support.h"
 
 namespace pss::test {
 
@@ -16,6 +17,11 @@ inline std::string cloud_load_error(const std::string& path) {
     return e.what();
   }
   return "(no error)";
+}
+
+// A file of tests/data/pointcloud/.
+inline std::string cloud_data(const std::string& name) {
+  return source_path("tests/data/pointcloud/" + name);
 }
 
 }  // namespace pss::test

@@ -30,12 +30,7 @@ struct AnimFolder {
   ~AnimFolder() { fs::remove_all(dir); }
 };
 
-struct Run {
-  int code;
-  std::string out;
-};
-
-Run pssray_in(const fs::path& dir, const std::vector<std::string>& args) {
+PssrayRun pssray_in(const fs::path& dir, const std::vector<std::string>& args) {
   std::vector<std::string> all = args;
   all.insert(all.end(), {"-W", "4", "-H", "4", "-q"});
   PssrayProcess p(all, in_folder(dir.string()));
@@ -47,23 +42,23 @@ Run pssray_in(const fs::path& dir, const std::vector<std::string>& args) {
 
 TEST_CASE("animation: clock values and frame names as POV-Ray 3.7 gives them") {
   AnimFolder f("anim_clock");
-  Run r = pssray_in(f.dir, {"a.pov", "+KFI1", "+KFF4", "+KC"});
+  PssrayRun r = pssray_in(f.dir, {"a.pov", "+KFI1", "+KFF4", "+KC"});
   CHECK(r.code == 0);
-  CHECK(r.out == "[1 0.000 0.250 1 1 5 0.0 1.0]\n[2 0.250 0.250 1 1 5 0.0 1.0]\n[3 0.500 0.250 1 1 5 0.0 1.0]\n"
+  CHECK(r.output == "[1 0.000 0.250 1 1 5 0.0 1.0]\n[2 0.250 0.250 1 1 5 0.0 1.0]\n[3 0.500 0.250 1 1 5 0.0 1.0]\n"
                  "[4 0.750 0.250 1 1 5 0.0 1.0]\n");
   for (const char* name : {"a1.png", "a2.png", "a3.png", "a4.png"}) CHECK(fs::exists(f.dir / name));
   r = pssray_in(f.dir, {"a.pov", "+KFI1", "+KFF10", "+KI2", "+KF20", "+SF9", "+EF10", "+Oout"});
   CHECK(r.code == 0);
-  CHECK(r.out == "[9 18.000 2.000 1 1 10 2.0 20.0]\n[10 20.000 2.000 1 1 10 2.0 20.0]\n");
+  CHECK(r.output == "[9 18.000 2.000 1 1 10 2.0 20.0]\n[10 20.000 2.000 1 1 10 2.0 20.0]\n");
   CHECK(fs::exists(f.dir / "out09.png"));  // as many digits as the final frame has
   CHECK(fs::exists(f.dir / "out10.png"));
   CHECK_FALSE(fs::exists(f.dir / "out08.png"));
   // A still: all 0, and +K gives it a clock and clock_on.
-  CHECK(pssray_in(f.dir, {"a.pov", "+KFI1", "+KFF1"}).out == "[0 0.000 0.000 0 0 0 0.0 0.0]\n");
-  CHECK(pssray_in(f.dir, {"a.pov", "+K0.5"}).out == "[0 0.500 0.000 1 0 0 0.0 0.0]\n");
+  CHECK(pssray_in(f.dir, {"a.pov", "+KFI1", "+KFF1"}).output == "[0 0.000 0.000 0 0 0 0.0 0.0]\n");
+  CHECK(pssray_in(f.dir, {"a.pov", "+K0.5"}).output == "[0 0.500 0.000 1 0 0 0.0 0.0]\n");
   r = pssray_in(f.dir, {"a.pov", "+KFI3", "+KFF1"});
   CHECK(r.code == 2);
-  CHECK(r.out == "pssray: final frame 1 is before initial frame 3\n");
+  CHECK(r.output == "pssray: final frame 1 is before initial frame 3\n");
 }
 
 TEST_CASE("animation: POV-Ray ini files, sections and Declare=") {
@@ -74,26 +69,26 @@ TEST_CASE("animation: POV-Ray ini files, sections and Declare=") {
                                             "Cyclic_Animation=off\nPause_when_Done=off\nDeclare=Q=2.5\n+w4 +h4\n"
                                             "[Two]\nSubset_Start_Frame=2\nSubset_End_Frame=2\nInitial_Frame=1\n"
                                             "Final_Frame=3\nInput_File_Name=../a.pov\n";
-  Run r = pssray_in(f.dir, {"sub/a.ini"});
+  PssrayRun r = pssray_in(f.dir, {"sub/a.ini"});
   CHECK(r.code == 0);
-  CHECK(r.out == "[1 0.000 0.500 1 1 3 0.0 1.0]Q=2.5\n[2 0.500 0.500 1 1 3 0.0 1.0]Q=2.5\n[3 1.000 0.500 1 1 3 0.0 1.0]Q=2.5\n");
+  CHECK(r.output == "[1 0.000 0.500 1 1 3 0.0 1.0]Q=2.5\n[2 0.500 0.500 1 1 3 0.0 1.0]Q=2.5\n[3 1.000 0.500 1 1 3 0.0 1.0]Q=2.5\n");
   for (const char* name : {"frame1.png", "frame2.png", "frame3.png"}) CHECK(fs::exists(f.dir / name));
   r = pssray_in(f.dir, {"+Isub/a.ini[two]", "-o", "two.png"});
   CHECK(r.code == 0);
-  CHECK(r.out == "[2 0.500 0.500 1 1 3 0.0 1.0]\n");
+  CHECK(r.output == "[2 0.500 0.500 1 1 3 0.0 1.0]\n");
   CHECK(fs::exists(f.dir / "two2.png"));
   // +I after the ini overrides its Input_File_Name, as in POV-Ray (reflection.ini names a file
   // that is not there); the last scene given counts.
   std::ofstream(f.dir / "gone.ini") << "Input_File_Name=gone.pov\nInitial_Frame=1\nFinal_Frame=2\n";
   r = pssray_in(f.dir, {"gone.ini", "+Ia.pov", "-o", "g.png"});
   CHECK(r.code == 0);
-  CHECK(r.out == "[1 0.000 1.000 1 1 2 0.0 1.0]\n[2 1.000 1.000 1 1 2 0.0 1.0]\n");
+  CHECK(r.output == "[1 0.000 1.000 1 1 2 0.0 1.0]\n[2 1.000 1.000 1 1 2 0.0 1.0]\n");
   CHECK(fs::exists(f.dir / "g1.png"));
   std::ofstream(f.dir / "bad.ini") << "Width=4\nRadiosity_Vain_Pretrace=on\n";
   r = pssray_in(f.dir, {"bad.ini", "a.pov"});
   CHECK(r.code == 2);
-  CHECK(r.out == "pssray: bad.ini:2: unsupported ini option 'Radiosity_Vain_Pretrace'\n");
+  CHECK(r.output == "pssray: bad.ini:2: unsupported ini option 'Radiosity_Vain_Pretrace'\n");
   r = pssray_in(f.dir, {"a.pov", "Declare=1Q=2"});
   CHECK(r.code == 2);
-  CHECK(r.out == "pssray: Declare=1Q=2: expected Declare=NAME=VALUE with a number as the value\n");
+  CHECK(r.output == "pssray: Declare=1Q=2: expected Declare=NAME=VALUE with a number as the value\n");
 }

@@ -18,12 +18,7 @@ namespace {
 const std::string kSmall = source_path("tests/data/cli/small.pss");
 const std::string kOld = "the previous file, which must survive\n";
 
-struct Run {
-  int code;
-  std::string output;
-};
-
-Run run(const std::vector<std::string>& args, long file_size_limit = 0) {
+PssrayRun run(const std::vector<std::string>& args, long file_size_limit = 0) {
   PssrayProcess p(args, with_file_size_limit(file_size_limit));
   const int code = p.finish();
   return {code, p.output()};
@@ -35,7 +30,7 @@ TEST_CASE("app output: a missing folder is reported before the scene is read") {
   TempFolder dir("out_missing");
   const std::string out = dir / "no/such/folder/out.png";
   // The scene has a syntax error: the output error comes first, so it was checked first.
-  const Run r = run({source_path("tests/data/cli/syntax_error.pss"), "-q", "-o", out});
+  const PssrayRun r = run({source_path("tests/data/cli/syntax_error.pss"), "-q", "-o", out});
   CHECK(r.code == 1);
   CHECK(r.output == "pssray: error: " + out + ": cannot write: No such file or directory\n");
   CHECK(dir.files().empty());
@@ -44,7 +39,7 @@ TEST_CASE("app output: a missing folder is reported before the scene is read") {
 TEST_CASE("app output: a path under a regular file, a folder as the output, a bad --stats path") {
   TempFolder dir("out_paths");
   write_bytes(dir / "plain", kOld);
-  Run r = run({kSmall, "-q", "-W", "8", "-H", "6", "-o", dir / "plain/out.png"});
+  PssrayRun r = run({kSmall, "-q", "-W", "8", "-H", "6", "-o", dir / "plain/out.png"});
   CHECK(r.code == 1);
   CHECK(r.output == "pssray: error: " + (dir / "plain/out.png") + ": cannot write: Not a directory\n");
   std::filesystem::create_directory(dir / "folder.png");
@@ -71,7 +66,7 @@ TEST_CASE("app output: a read-only folder (immutable, since root ignores permiss
     MESSAGE("cannot make a read-only folder here (no chattr +i support): case skipped");
     return;
   }
-  const Run r = run({kSmall, "-q", "-W", "8", "-H", "6", "-o", ro + "/out.png"});
+  const PssrayRun r = run({kSmall, "-q", "-W", "8", "-H", "6", "-o", ro + "/out.png"});
   if (root) std::system(("chattr -i " + ro).c_str());
   else chmod(ro.c_str(), 0755);
   CHECK(r.code == 1);
@@ -87,14 +82,14 @@ TEST_CASE("app output: a full disk leaves the old PNG, EXR and statistics files 
     CAPTURE(name);
     write_bytes(dir / name, kOld);
     // 64 x 48 encodes to more than 2 kB in either format; the limit allows 1000 bytes.
-    const Run r = run({kSmall, "-q", "-W", "64", "-H", "48", "-o", dir / name}, 1000);
+    const PssrayRun r = run({kSmall, "-q", "-W", "64", "-H", "48", "-o", dir / name}, 1000);
     CHECK(r.code == 1);
     CHECK(r.output == "pssray: error: " + (dir / name) + ": cannot write: File too large\n");
     CHECK(read_bytes(dir / name) == kOld);
   }
   // An 8 x 6 PNG (180 bytes) fits in 400 bytes, its statistics (about 850) do not.
   write_bytes(dir / "stats.json", kOld);
-  const Run r = run({kSmall, "-q", "-W", "8", "-H", "6", "-o", dir / "small.png", "--stats", dir / "stats.json"}, 400);
+  const PssrayRun r = run({kSmall, "-q", "-W", "8", "-H", "6", "-o", dir / "small.png", "--stats", dir / "stats.json"}, 400);
   CHECK(r.code == 1);
   CHECK(r.output == "pssray: error: " + (dir / "stats.json") + ": cannot write: File too large\n");
   CHECK(read_bytes(dir / "stats.json") == kOld);

@@ -14,7 +14,7 @@ namespace {
 
 std::unique_ptr<Object> prim(std::unique_ptr<Shape> s) { return std::make_unique<Primitive>(std::move(s)); }
 
-// The unit sphere clipped by plane { y, 0 } (inside: y < 0): its lower half, open at the top.
+// The unit sphere clipped by plane { y, 0 } (inside: y < 0): its lower cup, open at the top.
 std::unique_ptr<Object> lower_half_sphere() {
   std::vector<std::unique_ptr<Object>> clips;
   clips.push_back(prim(make_plane(Vec3(0, 1, 0), 0)));
@@ -38,34 +38,34 @@ std::vector<X> cross(const Object& o, const Ray& r, double tmin = 0, double tmax
 }  // namespace
 
 TEST_CASE("clipped_by: the object's crossings inside the clip remain, the clip adds no surface") {
-  auto half = lower_half_sphere();
+  auto cup = lower_half_sphere();
   // Below the cut: both sphere crossings, at x = -sqrt(0.75) and +sqrt(0.75).
-  auto v = cross(*half, Ray{Vec3(-2, -0.5, 0), Vec3(1, 0, 0)});
+  auto v = cross(*cup, Ray{Vec3(-2, -0.5, 0), Vec3(1, 0, 0)});
   REQUIRE(v.size() == 2);
   CHECK(v[0].t == doctest::Approx(2 - std::sqrt(0.75)));
   CHECK((v[0].entering && v[0].surface && !v[1].entering && v[1].surface));
   // Above the cut: nothing.
-  CHECK(cross(*half, Ray{Vec3(-2, 0.5, 0), Vec3(1, 0, 0)}).empty());
+  CHECK(cross(*cup, Ray{Vec3(-2, 0.5, 0), Vec3(1, 0, 0)}).empty());
   // Upward through the middle: the sphere's entry at y = -1, then the cut at y = 0 where the
   // solid ends without a surface; the sphere's exit at y = 1 is gone.
-  v = cross(*half, Ray{Vec3(0, -2, 0), Vec3(0, 1, 0)});
+  v = cross(*cup, Ray{Vec3(0, -2, 0), Vec3(0, 1, 0)});
   REQUIRE(v.size() == 2);
   CHECK(v[0].t == doctest::Approx(1));
   CHECK((v[0].entering && v[0].surface));
   CHECK(v[1].t == doctest::Approx(2));
   CHECK((!v[1].entering && !v[1].surface));
   // Downward from above: the first surface is the inside of the bowl at y = -1.
-  v = cross(*half, Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)});
+  v = cross(*cup, Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)});
   REQUIRE(v.size() == 2);
   CHECK((!v[0].surface && v[0].t == doctest::Approx(2)));
   CHECK((v[1].surface && !v[1].entering && v[1].t == doctest::Approx(3)));
-  CHECK(half->inside(Vec3(0, -0.5, 0)));
-  CHECK_FALSE(half->inside(Vec3(0, 0.5, 0)));
-  CHECK(half->bounds().hi.y() == doctest::Approx(1));  // the plane's bounds are infinite
+  CHECK(cup->inside(Vec3(0, -0.5, 0)));
+  CHECK_FALSE(cup->inside(Vec3(0, 0.5, 0)));
+  CHECK(cup->bounds().hi.y() == doctest::Approx(1));  // the plane's bounds are infinite
 }
 
 TEST_CASE("clipped_by: an enclosing intersection sees the solid end at the clip") {
-  // intersection { clipped half sphere, box { <-2,-0.5,-2>, <2,2,2> } } along +y at x = 0:
+  // intersection { clipped cup sphere, box { <-2,-0.5,-2>, <2,2,2> } } along +y at x = 0:
   // the solid is -0.5 < y < 0; the top at y = 0 is the clip's (no surface), the bottom the box's.
   std::vector<std::unique_ptr<Object>> kids;
   kids.push_back(lower_half_sphere());
@@ -80,12 +80,12 @@ TEST_CASE("clipped_by: an enclosing intersection sees the solid end at the clip"
 }
 
 TEST_CASE("clipped_by: shadow queries see only surfaces") {
-  auto half = lower_half_sphere();
+  auto cup = lower_half_sphere();
   RenderContext ctx;
   // Through the open top and out through the bowl: a surface at y = -1.
-  CHECK(half->occludes(Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)}, 0, 10, ctx));
+  CHECK(cup->occludes(Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)}, 0, 10, ctx));
   // Ending before the bowl: only the clip's boundary lies on the segment.
-  CHECK_FALSE(half->occludes(Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)}, 0, 2.5, ctx));
+  CHECK_FALSE(cup->occludes(Ray{Vec3(0, 2, 0), Vec3(0, -1, 0)}, 0, 2.5, ctx));
 }
 
 TEST_CASE("bounded_by: rays that miss the bound skip the object, rays that meet it see all of it") {
@@ -106,17 +106,17 @@ TEST_CASE("bounded_by: rays that miss the bound skip the object, rays that meet 
 }
 
 TEST_CASE("bounded_by: nearest is the first surface crossing of intersect(), behind the same cull") {
-  // A box bounded by a smaller sphere, and a clipped half sphere inside it (the object's own
+  // A box bounded by a smaller sphere, and a clipped cup sphere inside it (the object's own
   // nearest is the intersect() path there), over a fan of rays through, past and beside both.
   std::vector<std::unique_ptr<Object>> bound;
   bound.push_back(prim(make_sphere(Vec3::Zero(), 0.9)));
   BoundedObject box(prim(make_box(Vec3(-1, -1, -1), Vec3(1, 1, 1))), std::move(bound));
   std::vector<std::unique_ptr<Object>> bound2;
   bound2.push_back(prim(make_sphere(Vec3(0, -0.3, 0), 0.8)));
-  BoundedObject half(lower_half_sphere(), std::move(bound2));
+  BoundedObject cup(lower_half_sphere(), std::move(bound2));
   RenderContext ctx;
   int hits = 0, misses = 0;
-  for (const BoundedObject* b : {&box, &half}) {
+  for (const BoundedObject* b : {&box, &cup}) {
     for (int i = 0; i <= 40; ++i) {
       for (int j = 0; j <= 8; ++j) {
         const Ray ray{Vec3(-3, -1.2 + 0.06 * i, -0.4 + 0.1 * j), Vec3(1, 0.1 * (j - 4), 0.05 * (i - 20)).normalized()};

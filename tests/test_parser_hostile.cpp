@@ -96,10 +96,12 @@ TEST_CASE("hostile: long source lines and names are echoed in part") {
                    "...\n" + std::string(83, ' ') + "^");
   const std::string name(5000, 'n');
   const std::string missing = error_of("#include \"" + name + "\"");
-  CHECK(missing.find("error: cannot find include file \"" + std::string(900, 'n')) != std::string::npos);
+  // Built by append: GCC 12 warns (-Warray-bounds, wrongly) on a literal + std::string here.
+  const std::string missing_prefix = std::string("error: cannot find include file \"").append(900, 'n');
+  CHECK(missing.find(missing_prefix) != std::string::npos);
   CHECK(missing.size() < 1500);
   CHECK(error_of("#declare S = 1;\n\"" + name + "\"") ==
-        "scene.pss:2:1: error: expected a statement, found string \"" + std::string(60, 'n') + "...\"\n\"" +
+        std::string("scene.pss:2:1: error: expected a statement, found string \"").append(60, 'n') + "...\"\n\"" +
             std::string(159, 'n') + "...\n^");
 }
 

@@ -14,13 +14,13 @@ namespace {
 
 std::string guard(const std::string& name) { return pss::test::source_path("tests/data/pointcloud/guards/" + name); }
 
-std::string error_of(const std::string& name) {
+std::string guard_error(const std::string& name) {
   return pss::test::cloud_load_error(guard(name));
 }
 
 // The message with the file's path taken off the front.
 std::string message_of(const std::string& name) {
-  const std::string e = error_of(name), prefix = guard(name);
+  const std::string e = guard_error(name), prefix = guard(name);
   return e.rfind(prefix, 0) == 0 ? e.substr(prefix.size()) : "(unprefixed) " + e;
 }
 
@@ -142,7 +142,7 @@ TEST_CASE("pointcloud guards: a text number beyond double range") {
 TEST_CASE("pointcloud guards: file bytes in messages are made printable and short") {
   // a NUL would end the message there; an escape sequence would reach the terminal
   CHECK(message_of("ply_nul_keyword.ply") == ":3: unknown PLY header keyword 'el\\x00em\\x1b[2J'");
-  const std::string long_token = error_of("xyz_long_token.xyz");
+  const std::string long_token = guard_error("xyz_long_token.xyz");
   CHECK(long_token.size() == pss::kMaxErrorMessage + 3);
   CHECK(long_token.substr(long_token.size() - 8) == "77777...");
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/pointcloud/load.h"
+#include "tests/pointcloud_test_util.h"
 #include "tests/test_support.h"
 
 using pss::load_point_cloud;
@@ -11,27 +12,18 @@ using pss::PointCloud;
 using pss::PointCloudError;
 using pss::Vec3;
 
+using pss::test::cloud_data;
+using pss::test::cloud_load_error;
+
 namespace {
 
-std::string data(const std::string& name) { return pss::test::source_path("tests/data/pointcloud/" + name); }
-
-PointCloud load(const std::string& name, std::vector<std::string>& warnings) { return load_point_cloud(data(name), warnings); }
+PointCloud load(const std::string& name, std::vector<std::string>& warnings) { return load_point_cloud(cloud_data(name), warnings); }
 
 PointCloud load_clean(const std::string& name) {
   std::vector<std::string> warnings;
   PointCloud c = load(name, warnings);
   CHECK(warnings.empty());
   return c;
-}
-
-std::string error_of(const std::string& path) {
-  std::vector<std::string> warnings;
-  try {
-    load_point_cloud(path, warnings);
-  } catch (const PointCloudError& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 void check_fib_sphere(const PointCloud& c, std::size_t n, double r) {
@@ -164,27 +156,27 @@ TEST_CASE("pointcloud repair: duplicates keep the first normal, -0 equals +0") {
 }
 
 TEST_CASE("pointcloud load: errors name the file") {
-  CHECK(error_of(data("nothere.ply")) == data("nothere.ply") + ": file not found");
-  CHECK(error_of(data("nothere.xyz")) == data("nothere.xyz") + ": file not found");
-  CHECK(error_of(data("points.obj")) ==
-        data("points.obj") + ": unknown point cloud format '.obj' (expected .ply, .pcd, .xyz, .txt, .gltf or .glb)");
-  CHECK(error_of(data("bad_count.xyz")) == data("bad_count.xyz") + ":17: expected 3 or 6 numbers, found 2");
-  CHECK(error_of(data("bad_token.xyz")) == data("bad_token.xyz") + ":2: 'abc' is not a number");
-  CHECK(error_of(data("mixed.xyz")) == data("mixed.xyz") + ":2: found 3 numbers, but line 1 has 6");
-  CHECK(error_of(data("empty.xyz")) == data("empty.xyz") + ": no points in file");
-  CHECK(error_of(data("few.xyz")) == data("few.xyz") + ": needs at least 10 points for a surface fit, has 4");
-  CHECK(error_of(data("truncated_ascii.ply")) ==
-        data("truncated_ascii.ply") + ": truncated file: header declares 50 vertices, file has 30");
-  CHECK(error_of(data("truncated_binary.ply")) ==
-        data("truncated_binary.ply") + ": truncated file: header declares 100 vertices, file has 59");
-  CHECK(error_of(data("bad_component.gltf")) ==
-        data("bad_component.gltf") + ": accessor 0 (POSITION): component type 5123 is not supported (only 5126, float)");
-  CHECK(error_of(data("truncated_mesh.ply")) ==
-        data("truncated_mesh.ply") + ": truncated file: header declares 20 'face' elements, file has 8");
-  CHECK(error_of(data("truncated_binary.pcd")) ==
-        data("truncated_binary.pcd") + ": truncated file: header declares 15 points, file has 12");
-  CHECK(error_of(data("noext")) == data("noext") + ": no file extension (expected .ply, .pcd, .xyz, .txt, .gltf or .glb)");
-  CHECK(error_of(pss::test::source_path("tests/data/pointcloud.ply")) ==
+  CHECK(cloud_load_error(cloud_data("nothere.ply")) == cloud_data("nothere.ply") + ": file not found");
+  CHECK(cloud_load_error(cloud_data("nothere.xyz")) == cloud_data("nothere.xyz") + ": file not found");
+  CHECK(cloud_load_error(cloud_data("points.obj")) ==
+        cloud_data("points.obj") + ": unknown point cloud format '.obj' (expected .ply, .pcd, .xyz, .txt, .gltf or .glb)");
+  CHECK(cloud_load_error(cloud_data("bad_count.xyz")) == cloud_data("bad_count.xyz") + ":17: expected 3 or 6 numbers, found 2");
+  CHECK(cloud_load_error(cloud_data("bad_token.xyz")) == cloud_data("bad_token.xyz") + ":2: 'abc' is not a number");
+  CHECK(cloud_load_error(cloud_data("mixed.xyz")) == cloud_data("mixed.xyz") + ":2: found 3 numbers, but line 1 has 6");
+  CHECK(cloud_load_error(cloud_data("empty.xyz")) == cloud_data("empty.xyz") + ": no points in file");
+  CHECK(cloud_load_error(cloud_data("few.xyz")) == cloud_data("few.xyz") + ": needs at least 10 points for a surface fit, has 4");
+  CHECK(cloud_load_error(cloud_data("truncated_ascii.ply")) ==
+        cloud_data("truncated_ascii.ply") + ": truncated file: header declares 50 vertices, file has 30");
+  CHECK(cloud_load_error(cloud_data("truncated_binary.ply")) ==
+        cloud_data("truncated_binary.ply") + ": truncated file: header declares 100 vertices, file has 59");
+  CHECK(cloud_load_error(cloud_data("bad_component.gltf")) ==
+        cloud_data("bad_component.gltf") + ": accessor 0 (POSITION): component type 5123 is not supported (only 5126, float)");
+  CHECK(cloud_load_error(cloud_data("truncated_mesh.ply")) ==
+        cloud_data("truncated_mesh.ply") + ": truncated file: header declares 20 'face' elements, file has 8");
+  CHECK(cloud_load_error(cloud_data("truncated_binary.pcd")) ==
+        cloud_data("truncated_binary.pcd") + ": truncated file: header declares 15 points, file has 12");
+  CHECK(cloud_load_error(cloud_data("noext")) == cloud_data("noext") + ": no file extension (expected .ply, .pcd, .xyz, .txt, .gltf or .glb)");
+  CHECK(cloud_load_error(pss::test::source_path("tests/data/pointcloud.ply")) ==
         pss::test::source_path("tests/data/pointcloud.ply") + ": file not found");
 }
 

@@ -12,17 +12,17 @@ namespace {
 
 // Sanitizer builds render a quarter of the pixels: the samples' code paths are the same.
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr int kWidth = 32, kHeight = 24;
+constexpr int kSampleWidth = 32, kSampleHeight = 24;
 #else
-constexpr int kWidth = 64, kHeight = 48;
+constexpr int kSampleWidth = 64, kSampleHeight = 48;
 #endif
 
 double covered_fraction(const std::string& sample, std::vector<std::string>* warnings = nullptr) {
   const pss::Scene scene = pss::load_scene_file(pss::test::source_path("samples/" + sample));
   if (warnings) *warnings = scene.warnings;
   pss::RenderOptions opt;
-  opt.width = kWidth;
-  opt.height = kHeight;
+  opt.width = kSampleWidth;
+  opt.height = kSampleHeight;
   pss::RenderStats stats;
   const pss::Image img = pss::render(scene, opt, stats);
   size_t covered = 0;

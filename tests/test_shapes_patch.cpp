@@ -15,10 +15,8 @@ using namespace pss::test;
 
 namespace {
 
-const Shape& shape_of(const Scene& s) { return prim(s, 0).shape(); }
-
 // The located message of a 3.7 scene holding `body` (line 3), without the source line under it.
-std::string error37(const std::string& body) {
+std::string error37_line(const std::string& body) {
   const std::string e = error_of(scene37(body), "t.pss");
   return e.substr(0, e.find('\n'));
 }
@@ -152,19 +150,19 @@ TEST_CASE("bicubic_patch: the scene syntax, with located errors") {
   const Scene old_type = load37(std::string("bicubic_patch { type 3 ") + kDocPoints + " }");
   REQUIRE(!old_type.warnings.empty());
   CHECK(old_type.warnings[0].find("bicubic_patch: patch type 3 is no longer supported, using type 1") != std::string::npos);
-  CHECK(error37(std::string("bicubic_patch { u_steps 3 ") + kDocPoints + " }") ==
+  CHECK(error37_line(std::string("bicubic_patch { u_steps 3 ") + kDocPoints + " }") ==
         "t.pss:3:1: error: bicubic_patch: needs its type: 'type 0' or 'type 1'");
-  CHECK(error37(std::string("bicubic_patch { type 1 u_steps 1e9 ") + kDocPoints + " }") ==
+  CHECK(error37_line(std::string("bicubic_patch { type 1 u_steps 1e9 ") + kDocPoints + " }") ==
         "t.pss:3:1: error: bicubic_patch: u_steps must be from 0 to 10, got 1e+09");
-  CHECK(error37(std::string("bicubic_patch { type 1 v_steps -3 ") + kDocPoints + " }") ==
+  CHECK(error37_line(std::string("bicubic_patch { type 1 v_steps -3 ") + kDocPoints + " }") ==
         "t.pss:3:1: error: bicubic_patch: v_steps must be from 0 to 10, got -3");
-  CHECK(error37(std::string("bicubic_patch { type -1 ") + kDocPoints + " }") ==
+  CHECK(error37_line(std::string("bicubic_patch { type -1 ") + kDocPoints + " }") ==
         "t.pss:3:1: error: bicubic_patch: type must be 0 or 1, got -1");
-  CHECK(error37("bicubic_patch { type 1 <0,0,0>, <1,0,0>, <2,0,0> }") ==
+  CHECK(error37_line("bicubic_patch { type 1 <0,0,0>, <1,0,0>, <2,0,0> }") ==
         "t.pss:3:1: error: bicubic_patch: needs 16 control points, got 3 values");
-  CHECK(error37(std::string("bicubic_patch { type 1 uv_vectors <0,0>, <1,0>, <1,1>, <0,1,0> ") + kDocPoints + " }") ==
+  CHECK(error37_line(std::string("bicubic_patch { type 1 uv_vectors <0,0>, <1,0>, <1,1>, <0,1,0> ") + kDocPoints + " }") ==
         "t.pss:3:1: error: bicubic_patch: uv_vectors 4 must be a 2-D vector <u, v>");
-  CHECK(error37("bicubic_patch { type 1 <0,0,0>, <1,0,0>, <2,0,0>, <3,0,0>, <0,1,0>, <1,1,0>, <2,1,0>, <3,1,0>, "
+  CHECK(error37_line("bicubic_patch { type 1 <0,0,0>, <1,0,0>, <2,0,0>, <3,0,0>, <0,1,0>, <1,1,0>, <2,1,0>, <3,1,0>, "
                 "<0,2,0>, <1,2,0>, <2,2,0>, <3,2,0>, <0,3,0>, <1,3,0>, <2,3,0>, 7 }") ==
         "t.pss:3:1: error: bicubic_patch: control point 16 must be a 3-D vector, got a number");
 }
@@ -217,9 +215,9 @@ TEST_CASE("ovus: POV-Ray's sphere for a top radius twice the bottom or more; loc
   CHECK(std::string(shape_of(big).name()) == "sphere");
   CHECK(shape_of(big).inside(Vec3(0, 3.4, 0)));
   CHECK(std::string(shape_of(load37("ovus { 1, 0 }")).name()) == "sphere");
-  CHECK(error37("ovus { -1, 1 }") == "t.pss:3:1: error: ovus: both radii must be positive, got -1 and 1");
-  CHECK(error37("ovus { 0, 0 }") == "t.pss:3:1: error: ovus: both radii are 0 (no surface)");
-  CHECK(error37("ovus { 1 }").find("t.pss:3:") == 0);
+  CHECK(error37_line("ovus { -1, 1 }") == "t.pss:3:1: error: ovus: both radii must be positive, got -1 and 1");
+  CHECK(error37_line("ovus { 0, 0 }") == "t.pss:3:1: error: ovus: both radii are 0 (no surface)");
+  CHECK(error37_line("ovus { 1 }").find("t.pss:3:") == 0);
 }
 
 TEST_CASE("flat box: a rectangle entered and left at one t; nothing inside; CSG keeps its cross-section") {

@@ -12,8 +12,6 @@ using namespace pss::test;
 
 namespace {
 
-const Shape& shape_of(const Scene& s) { return prim(s, 0).shape(); }
-
 // The crossings' t along a ray, for the analytic cases.
 std::vector<double> ts(const Shape& s, const Vec3& o, const Vec3& d) {
   std::vector<double> out;

@@ -8,15 +8,6 @@
 using namespace pss;
 using namespace pss::test;
 
-namespace {
-PatternModifiers with_space(const Transform& t) {
-  PatternModifiers m;
-  m.space = t;
-  return m;
-}
-const TestPatternArgs kNone;
-}  // namespace
-
 TEST_CASE("patterns: list patterns against POV-Ray") {
   const Transform xz = rotated(Vec3(-90, 0, 0)).then(scaled(0.5));
   check_against_povray("hexagon", make_test_pattern("hexagon", kNone, with_space(xz)), 1, 0);

@@ -18,14 +18,6 @@ double value_at(const Pattern& p, const Vec3& pt) {
   return p.value(at, ctx);
 }
 
-PatternModifiers with_space(const Transform& t) {
-  PatternModifiers m;
-  m.space = t;
-  return m;
-}
-
-const TestPatternArgs kNone;
-
 }  // namespace
 
 TEST_CASE("patterns: formulas at chosen points") {

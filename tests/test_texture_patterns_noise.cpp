@@ -23,8 +23,6 @@ PatternModifiers generator(int g) {
   return m;
 }
 
-const TestPatternArgs kNone;
-
 }  // namespace
 
 TEST_CASE("patterns: noise ranges") {

@@ -56,8 +56,6 @@ PatternModifiers scaled_mods(double s) {
   return m;
 }
 
-const TestPatternArgs kNone;
-
 }  // namespace
 
 TEST_CASE("patterns: bumps and dents are POV-Ray's pixel for pixel") {

@@ -86,4 +86,14 @@ inline Transform rotated(const Vec3& deg) { return Transform::rotate(deg); }
 inline Transform scaled(double s) { return Transform::scale(Vec3::Constant(s)); }
 inline Transform translated(const Vec3& v) { return Transform::translate(v); }
 
+// A pattern without arguments.
+inline const TestPatternArgs kNone;
+
+// Modifiers that only place the pattern.
+inline PatternModifiers with_space(const Transform& t) {
+  PatternModifiers m;
+  m.space = t;
+  return m;
+}
+
 }  // namespace pss::test
