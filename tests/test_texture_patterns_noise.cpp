@@ -24,8 +24,6 @@ PatternModifiers generator(int g) {
   return m;
 }
 
-const TestPatternArgs kNone;
-
 }  // namespace
 
 TEST_CASE("patterns: noise ranges") {
