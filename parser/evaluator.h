@@ -199,7 +199,7 @@ class Evaluator {
   void file_read(const Item& it, int handle);
   Value read_literal(SceneFile& f);
   void store_read_value(const Expr& target, Value v);
-  void file_write(const Item& it, SceneFile& f);
+  void file_write(const Item& it, int handle);
   void close_files_at_end(const FileLoc& loc);
   void debug_message(const std::string& text);
   Value eval_call(const Expr& e);

@@ -27,7 +27,9 @@ enum class Ctx { Top, Shape, Csg, ObjectRef, Camera,
                  Spline,       // spline { [Name] [type] t, <v> ... } (parser/language/eval_spline.cpp)
                  LightGroup,   // light_group { objects, lights, object identifiers, global_lights b }
                  Tiles,        // tiles { texture { } tile2 texture { } } (a texture's old checker)
-                 ObjectPattern };  // pigment { object { Name | object  entry [,] entry } }
+                 ObjectPattern,  // pigment { object { Name | object  entry [,] entry } }
+                 FileWrite };    // #write (F, values and directives giving values): up to ')'
+
 
 // How a keyword's argument is written.
 enum class Arg {

@@ -126,10 +126,14 @@ void Parser::items(const BodyCtx& bc, std::vector<Item>& out) {
     ~EntryFlag() { flag = saved; }
   } entry_flag{in_map_entry_, in_map_entry_};
   if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon) in_map_entry_ = true;
-  while (!ends_item_list(cur())) {
+  const bool write_args = bc.ctx == Ctx::FileWrite;  // #write (F, ...): up to ')', the commas optional
+  if (write_args) accept_punct(",");
+  while (!ends_item_list(cur()) && !(write_args && cur().is_punct(")"))) {
     if (bc.ctx == Ctx::Map && cur().is_punct("[")) map_entry(bc, out);
+    else if (write_args && cur().kind != TokenKind::Directive) write_argument(out);
     else item(bc, out);
-    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline || bc.ctx == Ctx::ObjectPattern)
+    if (bc.ctx == Ctx::MeshList || bc.ctx == Ctx::Polygon || bc.ctx == Ctx::Spline || bc.ctx == Ctx::ObjectPattern ||
+        write_args)
       accept_punct(",");  // vertex_vectors { 3, <..>, <..> }, spline { 0, <..>, 1, <..> }
   }
 }

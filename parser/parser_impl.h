@@ -131,6 +131,7 @@ class Parser {
   void switch_directive(const BodyCtx& bc, Item& it, const Token& open);
   void declare_value(Item& it);
   void file_io_directive(Item& it);  // #fopen #fclose #read #write (language/parse_file_io.cpp)
+  void write_argument(std::vector<Item>& out);  // one value of #write (language/parse_file_io.cpp)
   void optional_semicolon() { accept_punct(";"); }
 };
 

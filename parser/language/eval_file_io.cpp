@@ -68,7 +68,7 @@ void Evaluator::file_io(const Item& it) {
     return file_read(it, handle);
   }
   if (f.reading) throw_error(it.loc, "file '" + it.file_handle + "' was opened for reading, not writing");
-  file_write(it, f);
+  file_write(it, handle);
 }
 
 void Evaluator::file_open(const Item& it) {
@@ -158,19 +158,18 @@ void Evaluator::store_read_value(const Expr& target, Value v) {
   store(*slot, std::move(v), target.loc);
 }
 
-void Evaluator::file_write(const Item& it, SceneFile& f) {
+// The values are items: a directive among them runs as it comes (a loop may give many values,
+// or close the file, which is checked after).
+void Evaluator::file_write(const Item& it, int handle) {
   std::string out;
-  for (size_t i = 0; i < it.args.size(); ++i) {
-    const Expr& e = *it.args[i];
-    if (e.kind == ExprKind::Ident && is_binary_word_type(e.text) && i + 1 < it.args.size()) {
-      const Value v = eval(*it.args[++i]);
-      if (v.kind != ValueKind::Float && v.kind != ValueKind::Vector)
-        throw_error(it.args[i]->loc, "#write " + e.text + " needs a float or vector, found " + kind_name(v.kind));
-      for (double c : v.v) out += binary_word(e.text, c);
-      continue;
-    }
+  walk(it.body, [&](const Item& value) {
+    const Expr& e = *value.args[0];
     const Value v = eval(e);
-    if (v.kind == ValueKind::String) {
+    if (value.kind == ItemKind::Keyword) {  // a binary type and its value
+      if (v.kind != ValueKind::Float && v.kind != ValueKind::Vector)
+        throw_error(e.loc, "#write " + value.word + " needs a float or vector, found " + kind_name(v.kind));
+      for (double c : v.v) out += binary_word(value.word, c);
+    } else if (v.kind == ValueKind::String) {
       out += v.s;
     } else if (v.kind == ValueKind::Float) {
       out += written_float(v.v[0]);
@@ -184,12 +183,15 @@ void Evaluator::file_write(const Item& it, SceneFile& f) {
     } else {
       throw_error(e.loc, "#write writes floats, vectors and strings, not " + std::string(kind_name(v.kind)));
     }
-  }
+    if (files_.written + out.size() > SceneFiles::kMaxWrittenBytes)
+      throw_error(it.loc, "the scene wrote more than " + std::to_string(SceneFiles::kMaxWrittenBytes) +
+                              " bytes with #write");
+  });
+  const auto f = files_.open.find(handle);
+  if (f == files_.open.end())
+    throw_error(it.loc, "'" + it.file_handle + "' was closed while its #write ran");
   files_.written += out.size();
-  if (files_.written > SceneFiles::kMaxWrittenBytes)
-    throw_error(it.loc, "the scene wrote more than " + std::to_string(SceneFiles::kMaxWrittenBytes) +
-                            " bytes with #write");
-  f.text += out;
+  f->second.text += out;
 }
 
 // At the end of a parse that succeeded: files still open for writing are written, as

@@ -1,5 +1,7 @@
 #include "parser/language/open_branches.h"
 
+#include "parser/language/hoisted_branches.h"
+
 namespace pss {
 
 namespace {
@@ -109,12 +111,17 @@ bool splice_pass(const std::vector<Token>& t, std::vector<Token>& out) {
 
 bool splice_open_branches(const std::vector<Token>& tokens, std::vector<Token>& out) {
   // Nested open #ifs are rewritten by later passes (a pass copies what it rewrites as is).
-  constexpr int kMaxPasses = 8;
+  // The tail copy above needs nothing of the condition, so it goes first; an #if it cannot
+  // take is hoisted over its body when that is exact (language/hoisted_branches.h).
+  constexpr int kMaxPasses = 16;
   const size_t limit = 4 * tokens.size() + 4096;
-  if (!splice_pass(tokens, out)) return false;
+  auto pass = [limit](const std::vector<Token>& in, std::vector<Token>& to) {
+    return splice_pass(in, to) || hoist_unbalanced_branches(in, to, limit);
+  };
+  if (!pass(tokens, out)) return false;
   std::vector<Token> next;
-  for (int pass = 1; pass < kMaxPasses && out.size() <= limit; ++pass) {
-    if (!splice_pass(out, next) || next.size() > limit) break;
+  for (int p = 1; p < kMaxPasses && out.size() <= limit; ++p) {
+    if (!pass(out, next) || next.size() > limit) break;
     out.swap(next);
   }
   return true;

@@ -16,8 +16,9 @@ namespace pss {
 
 // Gives in `out` the tokens with every such #if / #ifdef / #ifndef rewritten (all its branches, #else
 // included, open exactly one more '{' than they close, and the rest closes it before any
-// directive that ends an enclosing one). Anything else is left as it is, for the parser to
-// report. The copies are bounded: past a few times the input's size the rest stays as is.
+// directive that ends an enclosing one), and every other #if whose branches do not balance
+// hoisted over its body where that is exact (language/hoisted_branches.h). Anything else is
+// left as it is, for the parser to report. The copies are bounded: past a few times the input's size the rest stays as is.
 // False (out untouched) when there is no such #if.
 bool splice_open_branches(const std::vector<Token>& tokens, std::vector<Token>& out);
 
