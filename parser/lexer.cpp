@@ -6,6 +6,7 @@
 namespace pss {
 
 std::string Token::describe() const {
+  if (!shown.empty()) return shown;
   switch (kind) {
     case TokenKind::End:
       return "end of file";

@@ -16,6 +16,9 @@ struct Token {
   std::string text;   // the word, the punctuation, the string's contents, the number's spelling
   double number = 0;  // Number
   FileLoc loc;
+  // A token a rewrite made (parser/language/hoisted_branches.h: the #else of an #if written
+  // without one) is named in messages as the text at its place: '#end'.
+  std::string shown;
 
   bool is(TokenKind k, const char* t) const { return kind == k && text == t; }
   bool is_punct(const char* p) const { return is(TokenKind::Punct, p); }

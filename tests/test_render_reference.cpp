@@ -134,6 +134,7 @@ constexpr Gate kGates[] = {
     // meshes (54-57)
     {"54_mesh_bunny", 110, 24}, {"55_mesh_shapes", 0, 0},  // 54: README
     {"56_bicubic_patch", 0, 0},
+    {"57_hf_macros", 1, 1},  // shapes.inc's HF_Square and HF_Sphere (inline mesh2 through HFCreate_)
     // object modifiers: no_image, no_reflection, double_illuminate (59)
     {"59_visibility", 0, 0},
     // atmosphere, lights, cameras (60-79)
@@ -327,6 +328,7 @@ TEST_CASE("render reference: 54_mesh_bunny as mesh2") {
 }
 TEST_CASE("render reference: 55_mesh_shapes") { check_scene("55_mesh_shapes"); }
 TEST_CASE("render reference: 56_bicubic_patch") { check_scene("56_bicubic_patch"); }
+TEST_CASE("render reference: 57_hf_macros") { check_scene("57_hf_macros"); }
 TEST_CASE("render reference: 59_visibility") { check_scene("59_visibility"); }
 
 // Every scene in the folder has figures in kGates (and a test case above) and a committed

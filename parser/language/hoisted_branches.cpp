@@ -1,5 +1,6 @@
 #include "parser/language/hoisted_branches.h"
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -76,9 +77,12 @@ class BranchHoister {
  private:
   const std::vector<Token>& t_;
   const size_t max_tokens_;
-  std::vector<size_t> end_of_;  // an opener's #end (kNone: none, or not an opener)
+  std::vector<size_t> end_of_;    // an opener's #end (kNone: none, or not an opener)
+  std::vector<size_t> start_of_;  // an #end's opener
   std::vector<size_t> parts_;   // the #if being hoisted: #if, each #elseif / #else, #end
   size_t body_begin_ = 0, body_end_ = 0;  // its directive body [begin, end)
+  size_t span_begin_ = 0, span_end_ = 0;  // the part of the body each copy takes in
+  bool resolves_ = false;                 // whether the span leaves the conditions as they are
   std::set<std::string> params_;          // parameters of the macros around it
 
   void match_ends();
@@ -87,8 +91,14 @@ class BranchHoister {
   bool balanced(size_t from, size_t to) const;
   bool unbalanced_if(size_t i);
   bool find_body(size_t i);
+  bool opaque(size_t j) const;
+  size_t closes_outside(size_t from, size_t to) const;
+  long depth_change(size_t from, size_t to) const;
+  size_t statement_start(size_t o) const;
+  size_t find_span_end() const;
+  void find_span();
   bool condition_reads(size_t from, size_t to, std::set<std::string>& reads) const;
-  bool may_change(const std::set<std::string>& reads) const;
+  bool may_change(size_t from, size_t to, const std::set<std::string>& reads) const;
   bool hoistable();
   Fact fact_of(size_t p) const;
   void emit_copies(std::vector<Token>& out) const;
@@ -98,11 +108,13 @@ class BranchHoister {
 
 void BranchHoister::match_ends() {
   end_of_.assign(t_.size(), kNone);
+  start_of_.assign(t_.size(), kNone);
   std::vector<size_t> open;
   for (size_t j = 0; j < t_.size(); ++j) {
     if (opens(t_[j])) open.push_back(j);
     else if (is_directive(t_[j], "end") && !open.empty()) {
       end_of_[open.back()] = j;
+      start_of_[j] = open.back();
       open.pop_back();
     }
   }
@@ -218,10 +230,10 @@ bool BranchHoister::condition_reads(size_t from, size_t to, std::set<std::string
 // function, which looks the same) or an #include may change anything; when a condition reads
 // a macro parameter, which may be the caller's variable by reference, so may a #declare or an
 // assignment to another parameter.
-bool BranchHoister::may_change(const std::set<std::string>& reads) const {
+bool BranchHoister::may_change(size_t from, size_t to, const std::set<std::string>& reads) const {
   bool reads_param = false;
   for (const std::string& r : reads) reads_param = reads_param || params_.count(r) > 0;
-  for (size_t j = body_begin_; j < body_end_; ++j) {
+  for (size_t j = from; j < to; ++j) {
     const Token& x = t_[j];
     if (x.kind == TokenKind::Word && t_[j + 1].is_punct("(") && !is_reserved(x.text) &&
         !(j > 0 && is_directive(t_[j - 1], "macro")))
@@ -234,12 +246,104 @@ bool BranchHoister::may_change(const std::set<std::string>& reads) const {
   return false;
 }
 
+// Exact when the conditions are pure and the span before the #if cannot change them; an #if
+// on the same condition in a copy is resolved when the whole span cannot.
 bool BranchHoister::hoistable() {
   std::set<std::string> reads;
   for (size_t b = 0; b + 1 < parts_.size(); ++b)
     if (!is_directive(t_[parts_[b]], "else") && !condition_reads(parts_[b] + 1, header_end(parts_[b]), reads))
       return false;
-  return !may_change(reads);
+  if (may_change(span_begin_, parts_.front(), reads)) return false;
+  resolves_ = !may_change(span_begin_, span_end_, reads);
+  return true;
+}
+
+// A conditional or macro definition, judged on its own.
+bool BranchHoister::opaque(size_t j) const {
+  const Token& x = t_[j];
+  return (is_if(x) || is_directive(x, "switch") || is_directive(x, "macro")) && end_of_[j] != kNone;
+}
+
+// How many braces and parentheses t[from, to) closes that it did not open.
+size_t BranchHoister::closes_outside(size_t from, size_t to) const {
+  size_t open = 0, outside = 0;
+  for (size_t j = from; j < to; ++j) {
+    const Token& x = t_[j];
+    if (opaque(j) && end_of_[j] < to) j = end_of_[j];
+    else if (x.is_punct("{") || x.is_punct("(")) ++open;
+    else if (x.is_punct("}") || x.is_punct(")")) open > 0 ? --open : ++outside;
+  }
+  return outside;
+}
+
+// Braces and parentheses t[from, to) opens, less those it closes.
+long BranchHoister::depth_change(size_t from, size_t to) const {
+  long depth = 0;
+  for (size_t j = from; j < to; ++j) {
+    const Token& x = t_[j];
+    if (opaque(j) && end_of_[j] < to) j = end_of_[j];
+    else if (x.is_punct("{") || x.is_punct("(")) ++depth;
+    else if (x.is_punct("}") || x.is_punct(")")) --depth;
+  }
+  return depth;
+}
+
+// Where the statement holding the bracket at t[o] begins: its keyword (`mesh2 {`), its
+// directive (`#write (`), or the `#declare Name =` a block is the value of.
+size_t BranchHoister::statement_start(size_t o) const {
+  size_t s = o;
+  if (s > body_begin_ && (t_[s - 1].kind == TokenKind::Word || (t_[o].is_punct("(") && t_[s - 1].kind == TokenKind::Directive)))
+    --s;
+  if (s > body_begin_ && t_[s - 1].is_punct("="))  // back over the name and its subscripts
+    for (size_t k = s - 1; k-- > body_begin_;) {
+      if (is_directive(t_[k], "declare") || is_directive(t_[k], "local")) return k;
+      if (t_[k].kind == TokenKind::Directive || t_[k].is_punct("{") || t_[k].is_punct("}")) break;
+    }
+  return s;
+}
+
+// From the #if back to the statement holding the last bracket a branch closes that it did not
+// open; on to where every branch has closed that statement, or the body's end.
+void BranchHoister::find_span() {
+  const size_t i = parts_.front();
+  size_t need = 0;
+  for (size_t b = 0; b + 1 < parts_.size(); ++b)
+    need = std::max(need, closes_outside(header_end(parts_[b]), parts_[b + 1]));
+  span_begin_ = need > 0 ? body_begin_ : i;
+  size_t pending = 0, found = 0;
+  for (size_t j = i; need > 0 && j-- > body_begin_;) {
+    const Token& x = t_[j];
+    if (is_directive(x, "end") && start_of_[j] != kNone && opaque(start_of_[j])) j = start_of_[j];
+    else if (x.is_punct("}") || x.is_punct(")")) ++pending;
+    else if ((x.is_punct("{") || x.is_punct("(")) && pending > 0) --pending;
+    else if ((x.is_punct("{") || x.is_punct("(")) && ++found == need) {
+      span_begin_ = statement_start(j);
+      break;
+    }
+  }
+  span_end_ = find_span_end();
+}
+
+// After the bracket that closes the span's statement, when every branch closes it at the same
+// place with no conditional before; else the body's end.
+size_t BranchHoister::find_span_end() const {
+  const size_t end = parts_.back();
+  const size_t branches = parts_.size() - 1;
+  const bool has_else = is_directive(t_[parts_[branches - 1]], "else");
+  size_t common = kNone;
+  for (size_t b = 0; b < branches + (has_else ? 0 : 1); ++b) {
+    long depth = depth_change(span_begin_, parts_.front());
+    if (b < branches) depth += depth_change(header_end(parts_[b]), parts_[b + 1]);
+    size_t r = end + 1;
+    for (; depth > 0 && r < body_end_; ++r) {
+      if (opaque(r)) return body_end_;
+      if (t_[r].is_punct("{") || t_[r].is_punct("(")) ++depth;
+      else if (t_[r].is_punct("}") || t_[r].is_punct(")")) --depth;
+    }
+    if (depth != 0 || (common != kNone && common != r)) return body_end_;
+    common = r;
+  }
+  return common;
 }
 
 // The condition of the branch at t[p] as a fact of the copy that takes it.
@@ -305,16 +409,17 @@ void BranchHoister::emit_copies(std::vector<Token>& out) const {
       h = header_end(parts_[b]);
       out.insert(out.end(), t_.begin() + static_cast<std::ptrdiff_t>(parts_[b]),
                  t_.begin() + static_cast<std::ptrdiff_t>(h));
-      if (!is_directive(t_[parts_[b]], "else")) facts.push_back(fact_of(parts_[b]));
+      if (!is_directive(t_[parts_[b]], "else") && resolves_) facts.push_back(fact_of(parts_[b]));
     } else {
       Token e = t_[end];
       e.text = "else";
+      e.shown = "'#end'";
       out.push_back(e);
     }
-    resolve(body_begin_, first, facts, out, 0);
+    resolve(span_begin_, first, facts, out, 0);
     if (b < branches) resolve(h, parts_[b + 1], facts, out, 0);
-    resolve(end + 1, body_end_, facts, out, 0);
-    if (b < branches && !is_directive(t_[parts_[b]], "else")) facts.back().holds = !facts.back().holds;
+    resolve(end + 1, span_end_, facts, out, 0);
+    if (b < branches && !is_directive(t_[parts_[b]], "else") && resolves_) facts.back().holds = !facts.back().holds;
   }
   out.push_back(t_[end]);
 }
@@ -326,21 +431,23 @@ bool BranchHoister::run(std::vector<Token>& out) {
     out.insert(out.end(), t_.begin() + static_cast<std::ptrdiff_t>(from), t_.begin() + static_cast<std::ptrdiff_t>(to));
   };
   for (size_t i = 0; i < t_.size(); ++i) {
-    if (!unbalanced_if(i) || !find_body(i) || body_begin_ < copied) continue;
-    if (body_begin_ == i && body_end_ == parts_.back() + 1) continue;  // nothing around it to take in
+    if (!unbalanced_if(i) || !find_body(i)) continue;
+    find_span();
+    if (span_begin_ < copied) continue;  // in a span hoisted in this pass: the next pass sees it
+    if (span_begin_ == i && span_end_ == parts_.back() + 1) continue;  // nothing around it to take in
     if (!hoistable()) continue;
     const size_t copies = parts_.size() - (is_directive(t_[parts_[parts_.size() - 2]], "else") ? 1 : 0);
-    const size_t projected = (changed ? out.size() : 0) + (body_begin_ - copied) +
-                             copies * (body_end_ - body_begin_) + (t_.size() - body_end_);
+    const size_t projected = (changed ? out.size() : 0) + (span_begin_ - copied) +
+                             copies * (span_end_ - span_begin_) + (t_.size() - span_end_);
     if (projected > max_tokens_) continue;
     if (!changed) {
       out.clear();
       changed = true;
     }
-    copy(copied, body_begin_);
+    copy(copied, span_begin_);
     emit_copies(out);
-    copied = body_end_;
-    i = body_end_ - 1;
+    copied = span_end_;
+    i = span_end_ - 1;
   }
   if (changed) copy(copied, t_.size());
   return changed;
