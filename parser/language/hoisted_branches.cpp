@@ -23,7 +23,8 @@ bool is_if(const Token& t) {
 bool opens(const Token& t) {
   if (t.kind != TokenKind::Directive) return false;
   const std::string& d = t.text;
-  return d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" || d == "macro";
+  return d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" ||
+         d == "macro";
 }
 
 // A directive that divides the one around it into bodies.
@@ -34,7 +35,9 @@ bool divides(const Token& t) {
 }
 
 // Directives whose body begins after a parenthesised header.
-bool has_header(const Token& t) { return opens(t) || t.text == "elseif" || t.text == "case" || t.text == "range"; }
+bool has_header(const Token& t) {
+  return opens(t) || t.text == "elseif" || t.text == "case" || t.text == "range";
+}
 
 // Built-ins whose value depends on more than their arguments: a condition calling them may not move.
 bool has_side_effect(const std::string& fn) { return fn == "rand" || fn == "seed" || fn == "file_exists"; }
@@ -71,15 +74,17 @@ struct Fact {
 
 class BranchHoister {
  public:
-  BranchHoister(const std::vector<Token>& t, size_t max_tokens) : t_(t), max_tokens_(max_tokens) { match_ends(); }
+  BranchHoister(const std::vector<Token>& t, size_t max_tokens) : t_(t), max_tokens_(max_tokens) {
+    match_ends();
+  }
   bool run(std::vector<Token>& out);
 
  private:
   const std::vector<Token>& t_;
   const size_t max_tokens_;
-  std::vector<size_t> end_of_;    // an opener's #end (kNone: none, or not an opener)
-  std::vector<size_t> start_of_;  // an #end's opener
-  std::vector<size_t> parts_;   // the #if being hoisted: #if, each #elseif / #else, #end
+  std::vector<size_t> end_of_;            // an opener's #end (kNone: none, or not an opener)
+  std::vector<size_t> start_of_;          // an #end's opener
+  std::vector<size_t> parts_;             // the #if being hoisted: #if, each #elseif / #else, #end
   size_t body_begin_ = 0, body_end_ = 0;  // its directive body [begin, end)
   size_t span_begin_ = 0, span_end_ = 0;  // the part of the body each copy takes in
   bool resolves_ = false;                 // whether the span leaves the conditions as they are
@@ -103,7 +108,8 @@ class BranchHoister {
   Fact fact_of(size_t p) const;
   void emit_copies(std::vector<Token>& out) const;
   bool matches(const Fact& f, size_t from, size_t to) const;
-  void resolve(size_t from, size_t to, const std::vector<Fact>& facts, std::vector<Token>& out, int depth) const;
+  void resolve(size_t from, size_t to, const std::vector<Fact>& facts, std::vector<Token>& out,
+               int depth) const;
 };
 
 void BranchHoister::match_ends() {
@@ -121,7 +127,7 @@ void BranchHoister::match_ends() {
 }
 
 // Where the body of the directive at t[j] begins: after its parenthesised header, or after
-// #macro's name and parameters; kNone when a header is not parenthesised.
+// #macro's name and parameters; kNone when a header is not one parenthesised group.
 size_t BranchHoister::header_end(size_t j) const {
   const Token& d = t_[j];
   if (!has_header(d)) return j + 1;
@@ -131,9 +137,14 @@ size_t BranchHoister::header_end(size_t j) const {
   int depth = 0;
   for (; t_[k].kind != TokenKind::End; ++k) {
     if (t_[k].is_punct("(")) ++depth;
-    else if (t_[k].is_punct(")") && --depth == 0) return k + 1;
+    else if (t_[k].is_punct(")") && --depth == 0) break;
   }
-  return kNone;
+  if (t_[k].kind == TokenKind::End) return kNone;
+  // `#if (A) | (B)`: the condition goes on past the parentheses (POV-Ray reads an expression)
+  const Token& after = t_[k + 1];
+  if (after.kind == TokenKind::Punct && std::string("|&+-*/<>=!?.:").find(after.text[0]) != std::string::npos)
+    return kNone;
+  return k + 1;
 }
 
 // The #if at t[i] divided: the #if, each #elseif and #else, and its #end.
@@ -292,7 +303,8 @@ long BranchHoister::depth_change(size_t from, size_t to) const {
 // directive (`#write (`), or the `#declare Name =` a block is the value of.
 size_t BranchHoister::statement_start(size_t o) const {
   size_t s = o;
-  if (s > body_begin_ && (t_[s - 1].kind == TokenKind::Word || (t_[o].is_punct("(") && t_[s - 1].kind == TokenKind::Directive)))
+  if (s > body_begin_ &&
+      (t_[s - 1].kind == TokenKind::Word || (t_[o].is_punct("(") && t_[s - 1].kind == TokenKind::Directive)))
     --s;
   if (s > body_begin_ && t_[s - 1].is_punct("="))  // back over the name and its subscripts
     for (size_t k = s - 1; k-- > body_begin_;) {
@@ -419,7 +431,8 @@ void BranchHoister::emit_copies(std::vector<Token>& out) const {
     resolve(span_begin_, first, facts, out, 0);
     if (b < branches) resolve(h, parts_[b + 1], facts, out, 0);
     resolve(end + 1, span_end_, facts, out, 0);
-    if (b < branches && !is_directive(t_[parts_[b]], "else") && resolves_) facts.back().holds = !facts.back().holds;
+    if (b < branches && !is_directive(t_[parts_[b]], "else") && resolves_)
+      facts.back().holds = !facts.back().holds;
   }
   out.push_back(t_[end]);
 }
@@ -428,7 +441,8 @@ bool BranchHoister::run(std::vector<Token>& out) {
   bool changed = false;
   size_t copied = 0;  // t[0, copied) is in out
   auto copy = [&](size_t from, size_t to) {
-    out.insert(out.end(), t_.begin() + static_cast<std::ptrdiff_t>(from), t_.begin() + static_cast<std::ptrdiff_t>(to));
+    out.insert(out.end(), t_.begin() + static_cast<std::ptrdiff_t>(from),
+               t_.begin() + static_cast<std::ptrdiff_t>(to));
   };
   for (size_t i = 0; i < t_.size(); ++i) {
     if (!unbalanced_if(i) || !find_body(i)) continue;

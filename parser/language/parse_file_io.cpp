@@ -1,5 +1,6 @@
 // #fopen Id "file" read|write|append, #fclose Id, #read (Id, Var, ...), #write (Id, [type] item, ...)
-// as POV-Ray 3.7 writes them (#write's values as items: directives may give them); the evaluator (language/eval_file_io.cpp) runs them.
+// as POV-Ray 3.7 writes them (#write's values as items: directives may give them); the evaluator
+// (language/eval_file_io.cpp) runs them.
 #include "parser/language/scene_files.h"
 #include "parser/parser_impl.h"
 
