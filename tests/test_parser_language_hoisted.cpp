@@ -81,7 +81,7 @@ TEST_CASE("hoisted branches: the branch taken closes the block, in every form of
         "scene.pss:4:68: error: expected '}' to close 'union' at 4:1, found '#end'");
 }
 
-TEST_CASE("hoisted branches: not when the body may change the condition; errors keep their place") {
+TEST_CASE("hoisted branches: not when the body may change the condition, and errors keep their place") {
   // the body sets W before the #if: running the condition first would not be what POV-Ray does
   CHECK(error_head(
             scene37("#declare W = 1;\nunion { #declare W = 0; sphere { 0, 1 } #if (W) } #else } #end\n")) ==
@@ -99,7 +99,7 @@ TEST_CASE("hoisted branches: not when the body may change the condition; errors 
         "scene.pss:4:49: error: expected '}' to close 'union' at 4:1, found '#else'");
 }
 
-TEST_CASE("#write: directives among its values; a file closed while its #write runs") {
+TEST_CASE("#write: directives among its values, and a file closed while its #write runs") {
   const fs::path dir = temp_path("hoisted_write_loop");
   fs::remove_all(dir);
   fs::create_directories(dir);
