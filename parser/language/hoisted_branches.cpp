@@ -84,6 +84,12 @@ class BranchHoister {
   const size_t max_tokens_;
   std::vector<size_t> end_of_;            // an opener's #end (kNone: none, or not an opener)
   std::vector<size_t> start_of_;          // an #end's opener
+  std::vector<size_t> owner_;             // an #if's body: the opener or divider it begins after
+  std::vector<size_t> next_part_;         // an opener's or divider's next divider or #end
+  std::vector<size_t> macro_around_;      // an #if's or #macro's innermost enclosing #macro
+  // Token visits of the scans per #if, bounded per pass so that many #ifs that cannot be
+  // hoisted cost linear time; past the budget the rest of the pass leaves them as they are.
+  mutable size_t work_ = 0;
   std::vector<size_t> parts_;             // the #if being hoisted: #if, each #elseif / #else, #end
   size_t body_begin_ = 0, body_end_ = 0;  // its directive body [begin, end)
   size_t span_begin_ = 0, span_end_ = 0;  // the part of the body each copy takes in
@@ -112,16 +118,29 @@ class BranchHoister {
                int depth) const;
 };
 
+// One scan: each directive's #end, each #if's body and enclosing macro.
 void BranchHoister::match_ends() {
-  end_of_.assign(t_.size(), kNone);
-  start_of_.assign(t_.size(), kNone);
-  std::vector<size_t> open;
+  for (auto* v : {&end_of_, &start_of_, &owner_, &next_part_, &macro_around_}) v->assign(t_.size(), kNone);
+  struct Open {
+    size_t opener, part, macro;  // the directive, its current opener or divider, the macro around it
+  };
+  std::vector<Open> open;
   for (size_t j = 0; j < t_.size(); ++j) {
-    if (opens(t_[j])) open.push_back(j);
-    else if (is_directive(t_[j], "end") && !open.empty()) {
-      end_of_[open.back()] = j;
-      start_of_[j] = open.back();
-      open.pop_back();
+    const size_t macro = open.empty() ? kNone : open.back().macro;
+    if (is_if(t_[j]) || is_directive(t_[j], "macro")) {
+      owner_[j] = open.empty() ? kNone : open.back().part;
+      macro_around_[j] = macro;
+    }
+    if (opens(t_[j])) {
+      open.push_back({j, j, is_directive(t_[j], "macro") ? j : macro});
+    } else if (!open.empty() && (divides(t_[j]) || is_directive(t_[j], "end"))) {
+      next_part_[open.back().part] = j;
+      open.back().part = j;
+      if (is_directive(t_[j], "end")) {
+        end_of_[open.back().opener] = j;
+        start_of_[j] = open.back().opener;
+        open.pop_back();
+      }
     }
   }
 }
@@ -194,33 +213,14 @@ bool BranchHoister::unbalanced_if(size_t i) {
 // file) and the parameters of the macros around it.
 bool BranchHoister::find_body(size_t i) {
   params_.clear();
-  bool found = false;
-  int depth = 0;
-  for (size_t j = i; j-- > 0;) {
-    const Token& x = t_[j];
-    if (is_directive(x, "end")) ++depth;
-    if (!opens(x) && !divides(x)) continue;
-    if (depth > 0) {
-      if (opens(x)) --depth;
-      continue;
-    }
-    if (!found) {
-      body_begin_ = header_end(j);
-      if (body_begin_ == kNone) return false;
-      found = true;
-    }
-    if (x.text == "macro")
-      for (size_t k = j + 3; t_[k].kind == TokenKind::Word || t_[k].is_punct(","); ++k)
-        if (t_[k].kind == TokenKind::Word) params_.insert(t_[k].text);
-  }
-  if (!found) body_begin_ = 0;
-  body_end_ = parts_.back() + 1;
-  for (depth = 0; t_[body_end_].kind != TokenKind::End; ++body_end_) {
-    const Token& x = t_[body_end_];
-    if (opens(x)) ++depth;
-    else if (is_directive(x, "end") && depth-- == 0) break;
-    else if (depth == 0 && divides(x)) break;
-  }
+  const size_t owner = owner_[i];
+  body_begin_ = owner == kNone ? 0 : header_end(owner);
+  if (body_begin_ == kNone || body_begin_ > i) return false;
+  body_end_ = owner == kNone ? t_.size() - 1 : next_part_[owner];
+  if (body_end_ == kNone) body_end_ = t_.size() - 1;
+  for (size_t m = macro_around_[i]; m != kNone; m = macro_around_[m])
+    for (size_t k = m + 3; t_[k].kind == TokenKind::Word || t_[k].is_punct(","); ++k)
+      if (t_[k].kind == TokenKind::Word) params_.insert(t_[k].text);
   return true;
 }
 
@@ -244,7 +244,7 @@ bool BranchHoister::condition_reads(size_t from, size_t to, std::set<std::string
 bool BranchHoister::may_change(size_t from, size_t to, const std::set<std::string>& reads) const {
   bool reads_param = false;
   for (const std::string& r : reads) reads_param = reads_param || params_.count(r) > 0;
-  for (size_t j = from; j < to; ++j) {
+  for (size_t j = from; j < to; ++j, ++work_) {
     const Token& x = t_[j];
     if (x.kind == TokenKind::Word && t_[j + 1].is_punct("(") && !is_reserved(x.text) &&
         !(j > 0 && is_directive(t_[j - 1], "macro")))
@@ -324,6 +324,7 @@ void BranchHoister::find_span() {
   span_begin_ = need > 0 ? body_begin_ : i;
   size_t pending = 0, found = 0;
   for (size_t j = i; need > 0 && j-- > body_begin_;) {
+    ++work_;
     const Token& x = t_[j];
     if (is_directive(x, "end") && start_of_[j] != kNone && opaque(start_of_[j])) j = start_of_[j];
     else if (x.is_punct("}") || x.is_punct(")")) ++pending;
@@ -347,7 +348,7 @@ size_t BranchHoister::find_span_end() const {
     long depth = depth_change(span_begin_, parts_.front());
     if (b < branches) depth += depth_change(header_end(parts_[b]), parts_[b + 1]);
     size_t r = end + 1;
-    for (; depth > 0 && r < body_end_; ++r) {
+    for (; depth > 0 && r < body_end_; ++r, ++work_) {
       if (opaque(r)) return body_end_;
       if (t_[r].is_punct("{") || t_[r].is_punct("(")) ++depth;
       else if (t_[r].is_punct("}") || t_[r].is_punct(")")) --depth;
@@ -444,7 +445,8 @@ bool BranchHoister::run(std::vector<Token>& out) {
     out.insert(out.end(), t_.begin() + static_cast<std::ptrdiff_t>(from),
                t_.begin() + static_cast<std::ptrdiff_t>(to));
   };
-  for (size_t i = 0; i < t_.size(); ++i) {
+  const size_t budget = 8 * t_.size() + 1'000'000;
+  for (size_t i = 0; i < t_.size() && work_ <= budget; ++i) {
     if (!unbalanced_if(i) || !find_body(i)) continue;
     find_span();
     if (span_begin_ < copied) continue;  // in a span hoisted in this pass: the next pass sees it
