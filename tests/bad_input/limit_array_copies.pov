@@ -1,4 +1,4 @@
-// expect: tests/bad_input/limit_array_copies.pov:7:12: error: scene made or copied more than 50000000 array elements in total
+// expect: tests/bad_input/limit_array_copies.pov:8:12: error: scene made or copied more than 50000000 array elements in total
 // (each copy of a 4-million-element array costs as much as 4 million loop iterations)
 // (the 50 million element copies take 6-13 s on a loaded 2-core machine, hence the bound)
 // seconds: 60
