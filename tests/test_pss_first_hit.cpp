@@ -3,8 +3,9 @@
 //   outside, with a finite tmax, from inside the box, and secondary rays leaving a hit in both
 //   directions), the first hit must be exactly the first crossing intersect() lists (the same
 //   t, orientation and normal, or none when the list is empty), except where intersect()
-//   drops a lone last entry whose exit it missed (a CSG list must alternate; first_hit keeps
-//   such an entry, as a mesh shows it): there the brute force below decides. A first hit that
+//   drops a lone last entry whose exit it missed or a first exit of a ray from outside whose
+//   entry lies beyond the balls (a CSG list must alternate; first_hit keeps either, as a mesh
+//   shows it): there the brute force below decides. A first hit that
 //   skipped a nearer crossing, or stopped at one the full list drops, fails here.
 // - against a brute force that shares nothing with the intersector but the projection: a
 //   fine march of the MLS implicit function (x's offset from its projection) along camera-like
@@ -106,13 +107,14 @@ void compare(const PointSetShape& s, const Ray& ray, double tmin, double tmax, C
   bool same = found == expected;
   if (found && expected)
     same = first.t == all.front().t && first.entering == all.front().entering && first.normal == all.front().normal;
-  if (found && !expected) {
-    // intersect() dropped a lone last entry (no exit found behind it); first_hit keeps it, so
-    // the brute force decides: the implicit function's first crossing after the start.
+  if (found && (!expected || (!first.entering && all.front().entering))) {
+    // intersect() dropped a lone last entry (no exit found behind it) or a first exit from
+    // outside (its entry beyond the balls); first_hit keeps either, so the brute force
+    // decides: the implicit function's first crossing after the start.
     ++cmp.lone;
     MarchHit m{};
     const double h = s.params().h, from = std::max(tmin, 0.0) + (ray.leaves ? 0.25 * h : 0.0);
-    same = first.entering && march_first(s, ray, from, std::min(tmax, 10.0), m) && m.entering &&
+    same = march_first(s, ray, from, std::min(tmax, 10.0), m) && m.entering == first.entering &&
            std::abs(m.t - first.t) < 1e-3 * h;
   }
   if (!same) {
@@ -182,10 +184,10 @@ TEST_CASE("bunny first_hit is the first crossing of the MLS implicit function, m
   CHECK(neither > rays / 10);
   CHECK(agree == both);
   CHECK(only_first == 0);
-  // One ray of this seed (77) crosses a real zero of the implicit (f 1e-10 h, at 0.22 h from a
-  // point, cosine 0.47 with the normal) that intersect() misses as well: a pinhole of the
-  // intersector, not of first_hit, found by this march and left open (docs/performance.md).
-  CHECK(only_march <= 1);
+  // Ray 77 of this seed comes up through the bunny's open base: the implicit function is
+  // negative where it enters the balls (the surface closing the hole lies beyond them) and its
+  // first zero there is an exit. intersect() drops that exit (CSG); first_hit keeps it.
+  CHECK(only_march == 0);
 }
 
 TEST_CASE("bunny first_hit is intersect()'s first crossing where intersect() keeps it, over random rays of every kind") {
@@ -232,7 +234,7 @@ TEST_CASE("bunny first_hit is intersect()'s first crossing where intersect() kee
   }
   MESSAGE("hits: outside " << outside.hits << "/" << outside.rays << ", limited " << limited.hits << "/"
                            << limited.rays << ", from the box " << inner.hits << "/" << inner.rays << ", secondary "
-                           << secondary.hits << "/" << secondary.rays << "; lone entries intersect() drops: outside "
+                           << secondary.hits << "/" << secondary.rays << "; lone crossings intersect() drops: outside "
                            << outside.lone << ", limited " << limited.lone << ", from the box " << inner.lone
                            << ", secondary " << secondary.lone);
   for (const Comparison* k : {&outside, &limited, &inner, &secondary}) {

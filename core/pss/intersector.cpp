@@ -272,6 +272,17 @@ bool PssIntersector::find_missing(const Ray& ray, double lo, double hi, bool ent
   return false;
 }
 
+bool PssIntersector::inside_at_first_ball(const Ray& ray, Scratch& s, TraceStats& stats) const {
+  if (s.segs.empty()) return false;
+  double first = s.segs.front().t0;
+  for (const Segment& g : s.segs) first = std::min(first, g.t0);
+  s.start_nb.radius = -1;  // gathered afresh: the fit is a function of the point alone
+  const LocalSurface at = projector_.fit(ray.at(first), s.start_nb);
+  ++stats.pss_projections;
+  stats.pss_plane_passes += static_cast<uint64_t>(at.plane_passes);
+  return at.valid() && at.offset < 0;
+}
+
 int PssIntersector::centre_roots(const Ray& ray, const Segment& seg, double& a, double& b, double roots[2],
                                  Scratch& s, TraceStats& stats) const {
   const LocalSurface centre = centre_fit(seg.ball, s, stats);

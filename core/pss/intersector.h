@@ -120,6 +120,10 @@ class PssIntersector {
   // steep, sparsely sampled parts, where no ball's own centre root falls inside its segment).
   bool find_missing(const Ray& ray, double lo, double hi, bool entering, LocalCrossing& hit, Scratch& s,
                     TraceStats& stats) const;
+  // Whether the implicit function (the offset from the projection, one fresh projection) says
+  // the ray is inside where it enters its first ball: then a first exit with no entry found
+  // before it was entered through a hole beyond the balls (first_hit keeps such an exit).
+  bool inside_at_first_ball(const Ray& ray, Scratch& s, TraceStats& stats) const;
   // A secondary or shadow ray usually starts on this very surface (its origin is a hit, and
   // tmin a hair past it). Every ball around its start then has a centre root just after tmin
   // that iterates back to the start, leaves the ball and fails. Centre roots within h/10 of

@@ -8,10 +8,15 @@
 // segment, so once the walk reaches the ball whose segment starts at T, every crossing before
 // T is known exactly as in the full list (the balls before it were walked in the same order,
 // each seeing the same crossings already found). The first crossing the sweeps keep is then
-// the full list's first crossing, and the walk stops there, with one difference: intersect()
-// drops a lone last entry (a ray from outside that leaves the box within range with no exit
-// found after it), first_hit keeps it, as a mesh would show it. So a first hit behind an entry
-// solves no exit: camera rays do not pay for the far side of the solid.
+// the full list's first crossing, and the walk stops there, with two differences, both where
+// intersect() drops a crossing so that a CSG list alternates and a mesh would show it:
+// - a lone last entry (a ray from outside that leaves the box within range with no exit found
+//   after it) is kept. So a first hit behind an entry solves no exit: camera rays do not pay
+//   for the far side of the solid.
+// - a first exit of a ray from outside the box, whose entry the repair does not find, is kept:
+//   the ray came in through a hole of the scan (the bunny's open base), where the implicit
+//   surface closes the hole beyond every ball, and meets the wall from inside, as it would
+//   through a hole of a mesh (the implicit function changes sign there: tests/test_pss_first_hit.cpp).
 #include <algorithm>
 
 #include "core/pss/intersector.h"
@@ -26,7 +31,6 @@ struct PssIntersector::FirstHitSweep {
   TraceStats& stats;
   double tmin, tmax;
   bool repair;       // repair_alternation's rays: from outside the box, closed surface
-  bool start_known;  // keep_alternating's start state is the first crossing's (start in the box, or open)
   double prev_t;     // repair_alternation's last crossing (tb0 at first) ...
   bool repair_inside = false;  // ... and its state
   bool keep_inside = false;    // keep_alternating's state
@@ -49,6 +53,10 @@ struct PssIntersector::FirstHitSweep {
       repair_inside = missing.entering;
       prev_t = missing.t;
     }
+    // A first exit whose entry the repair did not find: kept only when the implicit function
+    // says the ray was inside where it met the balls (it came in through a hole); else
+    // dropped, as trace() drops it (keep() then sees it repeat the state outside).
+    if (!started && !e.entering && !pss.inside_at_first_ball(ray, s, stats)) started = true;
     repair_inside = e.entering;
     prev_t = e.t;
     keep(e);
@@ -57,7 +65,9 @@ struct PssIntersector::FirstHitSweep {
   // keep_alternating's step.
   void keep(const LocalCrossing& e) {
     if (decided()) return;
-    if (!started) keep_inside = start_known && !e.entering;  // trace(): an exit first, started inside
+    // An exit first: started inside (trace() says so of a start in the box or an open scan;
+    // from outside, feed() lets it through only when it was entered beyond the balls).
+    if (!started) keep_inside = !e.entering;
     started = true;
     if (e.entering == keep_inside) return;  // repeats the state: dropped
     keep_inside = e.entering;
@@ -80,7 +90,7 @@ bool PssIntersector::first_hit(const Ray& ray, double tmin, double tmax, LocalCr
   const StartSurface start = start_surface(ray, s, stats);
   // (The repair's search for the last exit of a ray that ends inside, after the balls, is
   // not needed: that state follows a kept entry, which is the answer.)
-  FirstHitSweep sweep{*this, ray, s, stats, tmin, tmax, !start_in_box && !open, start_in_box || open, tb0};
+  FirstHitSweep sweep{*this, ray, s, stats, tmin, tmax, !start_in_box && !open, tb0};
   std::vector<LocalCrossing>& found = s.found;
   found.clear();
   size_t fed = 0;
