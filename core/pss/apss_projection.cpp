@@ -2,7 +2,7 @@
 
 namespace pss {
 
-LocalSurface ApssProjector::fit(const Vec3& x, Neighbourhood& nb) const {
+LocalSurface ApssProjector::fit(const Vec3& x, Neighbourhood& nb, FitUse) const {
   LocalSurface out;
   out.plane_passes = 1;
   const double h = params_.h, inv_h = 1.0 / h;

@@ -12,7 +12,7 @@ class ApssProjector final : public Projector {
  public:
   using Projector::Projector;
   using Projector::fit;
-  LocalSurface fit(const Vec3& x, Neighbourhood& nb) const override;
+  LocalSurface fit(const Vec3& x, Neighbourhood& nb, FitUse use = FitUse::projection) const override;
 };
 
 }  // namespace pss

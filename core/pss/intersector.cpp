@@ -88,7 +88,7 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, Scratch& s, TraceStats& s
       ball, centres_[ball], 1.0 / params_.h,
       [&] {
         ball_neighbours(ball, s);
-        LocalSurface computed = projector_.fit(centres_[ball], s.nb);
+        LocalSurface computed = projector_.fit(centres_[ball], s.nb, FitUse::seed);
         stats.pss_plane_passes += static_cast<uint64_t>(computed.plane_passes);
         return computed;
       },

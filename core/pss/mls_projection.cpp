@@ -272,13 +272,10 @@ void compact_near(const NeighbourArrays& all, const Vec3& centre, double radius,
 
 }  // namespace
 
-bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, PlaneFit& out) const {
+bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, double tol, PlaneFit& out) const {
   Vec3& xr = out.xr;
   Vec3& q = out.q;
   Vec3& n = out.n;
-  // Convergence of the plane's fixed point: a small fraction of the projection epsilon, with
-  // a floor at roundoff level of the cloud's scale.
-  const double tol = std::max(0.5 * params_.eps(), 1e-15 * params_.h);
   ensure(x, nb);
   xr = x - nb.anchor;
   q = xr;
@@ -334,10 +331,15 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, PlaneFit& out) co
   return true;
 }
 
-LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb) const {
+LocalSurface MlsProjector::fit(const Vec3& x, Neighbourhood& nb, FitUse use) const {
   LocalSurface out;
   PlaneFit plane;
-  const bool have_plane = fit_plane(x, nb, plane);
+  // A projection's plane converges to a small fraction of epsilon, with a floor at roundoff
+  // level of the cloud's scale; a seed's to kSeedPlaneTolerance h (projector.h; measured on
+  // the phong bunny: about 3.4 plane passes per centre fit instead of 5.0, the same projections).
+  const double tol = std::max(0.5 * params_.eps(), 1e-15 * params_.h);
+  const double seed_tol = std::max(tol, kSeedPlaneTolerance * params_.h);
+  const bool have_plane = fit_plane(x, nb, use == FitUse::seed ? seed_tol : tol, plane);
   out.plane_passes = plane.passes;
   if (!have_plane) return out;
   const Vec3 &xr = plane.xr, &q = plane.q, &n = plane.n;

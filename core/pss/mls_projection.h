@@ -12,7 +12,7 @@ class MlsProjector final : public Projector {
  public:
   using Projector::Projector;
   using Projector::fit;
-  LocalSurface fit(const Vec3& x, Neighbourhood& nb) const override;
+  LocalSurface fit(const Vec3& x, Neighbourhood& nb, FitUse use = FitUse::projection) const override;
 
  private:
   struct PlaneSums;  // one plane pass's weighted moments (mls_projection.cpp)
@@ -27,8 +27,9 @@ class MlsProjector final : public Projector {
   // Passes after the first run over the points within the support plus this margin (in h)
   // of the plane's centre, picked again when the centre moves farther.
   static constexpr double kNearMargin = 0.1;
-  // False where x has too few neighbours (outside the support).
-  bool fit_plane(const Vec3& x, Neighbourhood& nb, PlaneFit& out) const;
+  // False where x has too few neighbours (outside the support). tol: the convergence of the
+  // plane's fixed point (its centre's and, times h, its normal's last step).
+  bool fit_plane(const Vec3& x, Neighbourhood& nb, double tol, PlaneFit& out) const;
   // The weights of `pts` around q, with the normal-agreement factor against n when `agree`,
   // into nb, and the moments they give.
   PlaneSums plane_sums(const NeighbourArrays& pts, Neighbourhood& nb, const Vec3& q, const Vec3& n,

@@ -53,6 +53,14 @@ struct Neighbourhood {
   }
 };
 
+// What a fit is for. A projection gives rho and the offset, which a hit must have within
+// epsilon, so its reference plane is converged to a fraction of epsilon. A seed is a ball's
+// cached centre fit: it only gives rays their first points (~1e-3 h off the surface) and
+// signs, kept in floats, and projections refine those to epsilon, so its plane stops at
+// kSeedPlaneTolerance h (MLS; APSS has no iteration).
+enum class FitUse { projection, seed };
+constexpr double kSeedPlaneTolerance = 2e-4;
+
 class Projector {
  public:
   // points, normals and tree must outlive the projector. normals: one unit outward normal
@@ -66,7 +74,7 @@ class Projector {
   // within epsilon of its own projection). `nb` holds neighbours gathered by the caller; the
   // fit re-gathers into it when they do not cover its weight support. Returns kind == invalid
   // where x has too few neighbours (outside the surface's support).
-  virtual LocalSurface fit(const Vec3& x, Neighbourhood& nb) const = 0;
+  virtual LocalSurface fit(const Vec3& x, Neighbourhood& nb, FitUse use = FitUse::projection) const = 0;
 
   // Convenience forms that gather their own neighbours (allocating: for tests and tools; the
   // intersector passes its thread's neighbourhood).
