@@ -281,8 +281,8 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, double tol, Plane
   q = xr;
   n = Vec3::UnitZ();
   bool have_n = false;
-  // After the first pass q moves little: later passes run over the points near it only (the
-  // others have weight 0 while q stays within kNearMargin h of where they were picked).
+  // Every pass runs over the points near q only (the others have weight 0 while q stays
+  // within kNearMargin h of where they were picked; the gathered set reaches ~1 h farther).
   const NeighbourArrays* pts = &nb.all;
   Vec3 near_centre = Vec3::Zero();
   const double margin = kNearMargin * params_.h;
@@ -300,7 +300,7 @@ bool MlsProjector::fit_plane(const Vec3& x, Neighbourhood& nb, double tol, Plane
       q = qa - nb.anchor;
       pts = &nb.all;
     }
-    if (it > 0 && (pts == &nb.all || (q - near_centre).norm() > margin)) {
+    if (pts == &nb.all || (q - near_centre).norm() > margin) {
       near_centre = q;
       compact_near(nb.all, q, params_.support() + margin, nb.near);
       pts = &nb.near;

@@ -24,8 +24,8 @@ class MlsProjector final : public Projector {
     int passes = 0;  // plane passes taken (statistics)
     const NeighbourArrays* points = nullptr;
   };
-  // Passes after the first run over the points within the support plus this margin (in h)
-  // of the plane's centre, picked again when the centre moves farther.
+  // Plane passes run over the points within the support plus this margin (in h) of the
+  // plane's centre, picked again when the centre moves farther.
   static constexpr double kNearMargin = 0.1;
   // False where x has too few neighbours (outside the support). tol: the convergence of the
   // plane's fixed point (its centre's and, times h, its normal's last step).
