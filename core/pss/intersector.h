@@ -57,8 +57,9 @@ class PssIntersector {
   // The first crossing intersect() would return for the same arguments, or false when it
   // would return none, without the work intersect() does past it: the balls are walked front
   // to back and the walk stops at that crossing (see intersector_first_hit.cpp). Unlike
-  // intersect(), it keeps a lone last entry whose exit was missed. For rays that need only
-  // the nearest hit (camera, reflected and refracted rays of a point set outside CSG).
+  // intersect(), it keeps a lone last entry whose exit was missed, and a first exit of a ray
+  // from outside that came in through a hole of the scan beyond the balls. For rays that need
+  // only the nearest hit (camera, reflected and refracted rays of a point set outside CSG).
   bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const;
 
   // Any crossing in (tmin, tmax)? Balls are tried nearest-to-the-ray first, ordered by
