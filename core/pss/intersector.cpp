@@ -88,7 +88,7 @@ LocalSurface PssIntersector::centre_fit(uint32_t ball, Scratch& s, TraceStats& s
       ball, centres_[ball], 1.0 / params_.h,
       [&] {
         ball_neighbours(ball, s);
-        LocalSurface computed = projector_.fit(centres_[ball], s.nb);
+        LocalSurface computed = projector_.fit(centres_[ball], s.nb, FitUse::seed);
         stats.pss_plane_passes += static_cast<uint64_t>(computed.plane_passes);
         return computed;
       },
@@ -270,6 +270,17 @@ bool PssIntersector::find_missing(const Ray& ray, double lo, double hi, bool ent
       return true;
   }
   return false;
+}
+
+bool PssIntersector::inside_at_first_ball(const Ray& ray, Scratch& s, TraceStats& stats) const {
+  if (s.segs.empty()) return false;
+  double first = s.segs.front().t0;
+  for (const Segment& g : s.segs) first = std::min(first, g.t0);
+  s.start_nb.radius = -1;  // gathered afresh: the fit is a function of the point alone
+  const LocalSurface at = projector_.fit(ray.at(first), s.start_nb);
+  ++stats.pss_projections;
+  stats.pss_plane_passes += static_cast<uint64_t>(at.plane_passes);
+  return at.valid() && at.offset < 0;
 }
 
 int PssIntersector::centre_roots(const Ray& ray, const Segment& seg, double& a, double& b, double roots[2],

@@ -57,8 +57,9 @@ class PssIntersector {
   // The first crossing intersect() would return for the same arguments, or false when it
   // would return none, without the work intersect() does past it: the balls are walked front
   // to back and the walk stops at that crossing (see intersector_first_hit.cpp). Unlike
-  // intersect(), it keeps a lone last entry whose exit was missed. For rays that need only
-  // the nearest hit (camera, reflected and refracted rays of a point set outside CSG).
+  // intersect(), it keeps a lone last entry whose exit was missed, and a first exit of a ray
+  // from outside that came in through a hole of the scan beyond the balls. For rays that need
+  // only the nearest hit (camera, reflected and refracted rays of a point set outside CSG).
   bool first_hit(const Ray& ray, double tmin, double tmax, LocalCrossing& hit, ThreadContext& ctx) const;
 
   // Any crossing in (tmin, tmax)? Balls are tried nearest-to-the-ray first, ordered by
@@ -120,6 +121,10 @@ class PssIntersector {
   // steep, sparsely sampled parts, where no ball's own centre root falls inside its segment).
   bool find_missing(const Ray& ray, double lo, double hi, bool entering, LocalCrossing& hit, Scratch& s,
                     TraceStats& stats) const;
+  // Whether the implicit function (the offset from the projection, one fresh projection) says
+  // the ray is inside where it enters its first ball: then a first exit with no entry found
+  // before it was entered through a hole beyond the balls (first_hit keeps such an exit).
+  bool inside_at_first_ball(const Ray& ray, Scratch& s, TraceStats& stats) const;
   // A secondary or shadow ray usually starts on this very surface (its origin is a hit, and
   // tmin a hair past it). Every ball around its start then has a centre root just after tmin
   // that iterates back to the start, leaves the ball and fails. Centre roots within h/10 of
