@@ -3,13 +3,14 @@
 // 1 - distance to the nearest edge / the tile's inradius). Each tiling's geometry, origin and
 // type order were read back from POV-Ray renders of `tiling N` (tests/reference/patterns).
 // Tilings 1 (squares), 2 (hexagons), 3 (triangles), 4 (rhombi, one type), 5 (rhombi, three
-// types) and 6 (herringbone bricks, two types) are built; the others are refused with a clear
-// message until they are measured.
+// types) and 6 (herringbone bricks, two types) are here; the ones from 7 on are lattices of
+// polygons (tiling_tables.cpp); the numbers not built yet are refused with a clear message.
 #include <array>
 #include <cmath>
 #include <string>
 
 #include "core/texture/patterns/patterns.h"
+#include "core/texture/patterns/tiling_polygons.h"
 
 namespace pss {
 namespace {
@@ -116,6 +117,17 @@ double herringbone(P2 p) {
   return ((along_x ? 0 : 1) + 1 - d / 0.5) / 2;
 }
 
+class PolygonTiling final : public PatternFunction {
+ public:
+  explicit PolygonTiling(const PeriodicTiling& tiling) : tiling_(tiling) {}
+  double value(const Vec3& q, const PatternPoint&, const PatternModifiers&, ThreadContext&) const override {
+    return periodic_tiling_value(tiling_, {q.x(), q.z()});
+  }
+
+ private:
+  const PeriodicTiling& tiling_;  // a static table's
+};
+
 class Tiling final : public PatternFunction {
  public:
   explicit Tiling(int number) : number_(number) {}
@@ -135,15 +147,18 @@ class Tiling final : public PatternFunction {
   int number_;
 };
 
+// Said in the refusal of a tiling not built yet.
+const char* const kBuiltTilings = "tilings 1 to 13 and 15 to 20";
+
 }  // namespace
 
 std::shared_ptr<const PatternFunction> make_tiling(const PatternArgs& a) {
   const double n = std::trunc(a.number("number", 0));  // POV-Ray takes tiling 2.5 as 2
   if (!(n >= 1 && n <= 27)) throw PatternError("tiling number must be between 1 and 27");
   const int number = static_cast<int>(n);
-  if (number > 6)
-    throw PatternError("tiling " + std::to_string(number) + " is not supported yet (tilings 1 to 6 are)");
-  return std::make_shared<Tiling>(number);
+  if (number <= 6) return std::make_shared<Tiling>(number);
+  if (const PeriodicTiling* tiling = measured_tiling(number)) return std::make_shared<PolygonTiling>(*tiling);
+  throw PatternError("tiling " + std::to_string(number) + " is not supported yet (" + kBuiltTilings + " are)");
 }
 
 }  // namespace pss
