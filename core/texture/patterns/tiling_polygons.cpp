@@ -26,15 +26,16 @@ bool holds(const TilePolygon& poly, TilePoint p) {
   return true;
 }
 
-double segment_distance(TilePoint p, TilePoint a, TilePoint b) {
+double line_distance(TilePoint p, TilePoint a, TilePoint b) {
   const double ex = b.x - a.x, ez = b.z - a.z;
-  const double t = std::clamp(((p.x - a.x) * ex + (p.z - a.z) * ez) / (ex * ex + ez * ez), 0.0, 1.0);
-  return std::hypot(p.x - a.x - t * ex, p.z - a.z - t * ez);
+  return std::fabs((p.x - a.x) * ez - (p.z - a.z) * ex) / std::hypot(ex, ez);
 }
 
+// Inside a convex polygon the nearest edge point is the foot on an edge's line.
 double edge_distance(const TilePolygon& poly, TilePoint p) {
   double d = kInfinity;
-  for (int i = 0; i < poly.count; ++i) d = std::min(d, segment_distance(p, poly.vertex[i], poly.vertex[(i + 1) % poly.count]));
+  for (int i = 0; i < poly.count; ++i)
+    d = std::min(d, poly.edge_scale[i] * line_distance(p, poly.vertex[i], poly.vertex[(i + 1) % poly.count]));
   return d;
 }
 

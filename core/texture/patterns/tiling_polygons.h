@@ -2,7 +2,9 @@
 // polygons of one cell of the lattice u, v, each with its tile type. A point's value is
 // (type + 1 - min(d / bevel, 1)) / types, d its distance to the nearest edge of the polygon
 // holding it: POV-Ray's ramp, measured on its renders (the bevel is one width for every tile
-// of a tiling, so large tiles have a flat middle at type / types).
+// of a tiling, so large tiles have a flat middle at type / types). An edge may count its
+// distance scaled (edge_scale): tiling 22's dodecagons ramp sqrt3/2 as fast from three of
+// their edges, as measured.
 #pragma once
 
 #include <array>
@@ -18,6 +20,7 @@ struct TilePolygon {
   int type = 0;
   int count = 0;                    // vertices used, 3..kMaxVertices, in order around the polygon
   std::array<TilePoint, 12> vertex{};
+  std::array<double, 12> edge_scale = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};  // edge k: vertex k to k + 1
   static constexpr int kMaxVertices = 12;
 };
 

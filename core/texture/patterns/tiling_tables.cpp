@@ -61,14 +61,14 @@ PeriodicTiling bricks_squares() {
   return t;
 }
 
-// 13: squares of side 2 sqrt2, each a centred square of side sqrt2 (type 0) and four
-// trapezoids, below and above it (1) and beside it (2).
-PeriodicTiling framed_squares() {
+// 13 and 14: squares of side 2 sqrt2, each a centred square of side sqrt2 and four
+// trapezoids; `type` gives the square and the trapezoids below, above, left and right of it.
+PeriodicTiling framed_squares(std::array<int, 5> type, int types) {
   const double s = 2 * kSqrt2, a = kSqrt2 / 2, b = 3 * kSqrt2 / 2;
-  return {{s, 0}, {0, s}, kSqrt2 / 4, 3,
-          {tile_polygon(0, {{a, a}, {b, a}, {b, b}, {a, b}}), tile_polygon(1, {{0, 0}, {s, 0}, {b, a}, {a, a}}),
-           tile_polygon(1, {{0, s}, {a, b}, {b, b}, {s, s}}), tile_polygon(2, {{0, 0}, {a, a}, {a, b}, {0, s}}),
-           tile_polygon(2, {{s, 0}, {s, s}, {b, b}, {b, a}})}};
+  return {{s, 0}, {0, s}, kSqrt2 / 4, types,
+          {tile_polygon(type[0], {{a, a}, {b, a}, {b, b}, {a, b}}), tile_polygon(type[1], {{0, 0}, {s, 0}, {b, a}, {a, a}}),
+           tile_polygon(type[2], {{0, s}, {a, b}, {b, b}, {s, s}}), tile_polygon(type[3], {{0, 0}, {a, a}, {a, b}, {0, s}}),
+           tile_polygon(type[4], {{s, 0}, {s, s}, {b, b}, {b, a}})}};
 }
 
 // 15: squares of side 2 (type 1) and 1 (0), Pythagorean.
@@ -144,6 +144,32 @@ PeriodicTiling snub_hexagons(TilePoint u, TilePoint v, TilePoint hexagon) {
   return t;
 }
 
+// 22: dodecagons of side 1 (type 2, centred at <0, -(1 + sqrt3) / 2>, an edge facing +z) and
+// triangles up (0) and down (1) (3.12.12). The dodecagon's edges facing -x, -z and +x count
+// their distance sqrt3/2 times (measured: its ramp there is wider; the other edges are exact).
+PeriodicTiling dodecagons_triangles() {
+  const double period = 2 + kSqrt3, r = 0.5 / std::sin(kPi / 12);
+  TilePolygon dodecagon = tile_regular(2, 12, {0, -(1 + kSqrt3) / 2}, r, 15);
+  for (int edge : {5, 8, 11}) dodecagon.edge_scale[edge] = kH;
+  return {{period, 0}, {period / 2, period * kH}, kSqrt3 / 6, 3,
+          {dodecagon, tile_polygon(0, {{-0.5, 0.5}, {0.5, 0.5}, {0, 0.5 + kH}}),
+           tile_polygon(1, {{period / 2 - 0.5, 0}, {period / 2 + 0.5, 0}, {period / 2, -kH}})}};
+}
+
+// 23 and 24: dodecagons, hexagons and squares of side 1 (4.6.12), the dodecagon centred at
+// <0, -(1 + sqrt3) / 2>; `type` gives the dodecagon, the hexagons (at 30 and 90 degrees from
+// it) and the squares at 0, 60 and 120 degrees.
+PeriodicTiling dodecagons_hexagons_squares(std::array<int, 6> type, int types) {
+  const double period = 3 + kSqrt3, r = 0.5 / std::sin(kPi / 12);
+  const TilePoint c{0, -(1 + kSqrt3) / 2};
+  PeriodicTiling t{{period, 0}, {period / 2, period * kH}, 0.5, types, {tile_regular(type[0], 12, c, r, 15)}};
+  t.polygons.push_back(tile_regular(type[1], 6, toward(c, 1 + kSqrt3, 30), 1, 0));
+  t.polygons.push_back(tile_regular(type[2], 6, toward(c, 1 + kSqrt3, 90), 1, 0));
+  for (int k = 0; k < 3; ++k)
+    t.polygons.push_back(tile_regular(type[3 + k], 4, toward(c, period / 2, 60 * k), kSqrt2 / 2, 60 * k + 45));
+  return t;
+}
+
 }  // namespace
 
 const PeriodicTiling* measured_tiling(int number) {
@@ -155,13 +181,17 @@ const PeriodicTiling* measured_tiling(int number) {
     t[10] = offset_squares();
     t[11] = pinwheels();
     t[12] = bricks_squares();
-    t[13] = framed_squares();
+    t[13] = framed_squares({0, 1, 1, 2, 2}, 3);
+    t[14] = framed_squares({4, 2, 3, 1, 0}, 5);
     t[15] = two_squares();
     t[16] = hexagons_squares_triangles({0, 0, 0, 1, 1, 2}, 3);
     t[17] = hexagons_squares_triangles({1, 0, 2, 4, 3, 5}, 6);
     t[18] = brick_pairs();
     t[19] = snub_hexagons({2, kSqrt3}, {2.5, -kH}, {-1, 0});
     t[20] = snub_hexagons({2, -kSqrt3}, {0.5, 3 * kH}, {0.5, -kH});
+    t[22] = dodecagons_triangles();
+    t[23] = dodecagons_hexagons_squares({2, 0, 0, 1, 1, 1}, 3);
+    t[24] = dodecagons_hexagons_squares({4, 0, 0, 1, 2, 3}, 5);
     return t;
   }();
   if (number < 0 || number >= static_cast<int>(tilings.size()) || tilings[number].polygons.empty()) return nullptr;
