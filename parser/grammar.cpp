@@ -443,6 +443,7 @@ bool is_povray_reserved(const std::string& word) {
       "nearest_count", "no", "no_bump_scale", "no_image", "no_radiosity", "no_reflection",
       "no_shadow", "noise_generator", "normal", "normal_indices", "normal_map",
       "normal_vectors", "now", "number_of_waves", "object", "octaves", "off", "offset", "omega",
+      "number_of_sides", "number_of_tiles",
       "omnimax", "on", "once", "onion", "open", "orient", "orientation", "orthographic", "ovus",
       "panoramic", "parallel", "parametric", "pass_through", "pattern", "pavement",
       "perspective", "pgm", "phase", "phong", "phong_size", "photons", "pi", "pigment",

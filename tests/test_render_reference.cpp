@@ -118,6 +118,7 @@ constexpr Gate kGates[] = {
     // patterns: spiral2, the object pattern, tiling (25-29)
     {"25_spiral2", 1, 74}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
     {"28_tiling_polygons", 0, 0}, {"29_tiling_lit", 0, 0},  // tilings 7-24
+    {"30_pavement", 0, 0},
     {"32_crackle", 0, 0},  // crackle metrics, form, offset, solid, cells, a crackle normal
     {"37_interior_texture", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
@@ -380,6 +381,7 @@ TEST_CASE("render reference: 26_object_pattern") { check_scene("26_object_patter
 TEST_CASE("render reference: 27_tiling") { check_scene("27_tiling"); }
 TEST_CASE("render reference: 28_tiling_polygons") { check_scene("28_tiling_polygons"); }
 TEST_CASE("render reference: 29_tiling_lit") { check_scene("29_tiling_lit"); }
+TEST_CASE("render reference: 30_pavement") { check_scene("30_pavement"); }
 TEST_CASE("render reference: 32_crackle") { check_scene("32_crackle"); }
 TEST_CASE("render reference: 37_interior_texture") { check_scene("37_interior_texture"); }
 TEST_CASE("render reference: 80_sweeps") { check_scene("80_sweeps"); }

@@ -54,6 +54,11 @@ const std::vector<PatternEntry>& all_patterns() {
       {"cells", {}, {}, &make_cells},
       // Tiles in the x-z plane: tiling N, N from 1 to 27.
       {"tiling", {{"number", P::Expr}}, {}, &make_tiling},
+      // A polyform tile paving the x-z plane.
+      {"pavement", {},
+       {{"number_of_sides", P::Expr}, {"number_of_tiles", P::Expr}, {"pattern", P::Expr}, {"exterior", P::Expr},
+        {"interior", P::Expr}, {"form", P::Expr}},
+       &make_pavement},
       {"facets", {}, {{"coords", P::Expr}, {"size", P::Expr}}, &make_facets},
       // Fractals: interior/exterior TYPE, FACTOR.
       {"mandel", {{"iterations", P::Expr}},

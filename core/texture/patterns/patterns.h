@@ -26,6 +26,7 @@ PatternMaker make_slope, make_aoi;                                             /
 PatternMaker make_density_file;                                                // density_file.cpp
 PatternMaker make_function_pattern;                                            // function.cpp
 PatternMaker make_tiling;                                                      // tiling.cpp
+PatternMaker make_pavement;                                                    // pavement.cpp
 
 // image_pattern { } (and the pattern of image_map and bump_map): made by the parser from the
 // image block, which the registry's parameters cannot express (image_pattern.cpp).

@@ -148,7 +148,7 @@ class Tiling final : public PatternFunction {
 };
 
 // Said in the refusal of a tiling not built yet.
-const char* const kBuiltTilings = "tilings 1 to 20 and 22 to 24";
+const char* const kBuiltTilings = "tilings 1 to 24";
 
 }  // namespace
 

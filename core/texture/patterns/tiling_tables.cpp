@@ -144,6 +144,16 @@ PeriodicTiling snub_hexagons(TilePoint u, TilePoint v, TilePoint hexagon) {
   return t;
 }
 
+// 21: unit squares (types 4 and 5) and triangles (0 to 3), the snub square tiling (3.3.4.3.4):
+// the triangles 0 and 2 share the edge from <0, -1/2> to <0, 1/2>.
+PeriodicTiling snub_squares() {
+  const double a = (1 + kSqrt3) / 2;
+  return {{a, a}, {-a, a}, kSqrt3 / 6, 6,
+          {tile_polygon(4, {{0, 0.5}, {kH, 0}, {a, kH}, {0.5, a}}), tile_polygon(5, {{0, 0.5}, {-0.5, a}, {-a, kH}, {-kH, 0}}),
+           tile_polygon(0, {{0, -0.5}, {kH, 0}, {0, 0.5}}), tile_polygon(2, {{0, -0.5}, {0, 0.5}, {-kH, 0}}),
+           tile_polygon(1, {{0, 0.5}, {0.5, a}, {-0.5, a}}), tile_polygon(3, {{0, -0.5}, {-0.5, -a}, {0.5, -a}})}};
+}
+
 // 22: dodecagons of side 1 (type 2, centred at <0, -(1 + sqrt3) / 2>, an edge facing +z) and
 // triangles up (0) and down (1) (3.12.12). The dodecagon's edges facing -x, -z and +x count
 // their distance sqrt3/2 times (measured: its ramp there is wider; the other edges are exact).
@@ -189,6 +199,7 @@ const PeriodicTiling* measured_tiling(int number) {
     t[18] = brick_pairs();
     t[19] = snub_hexagons({2, kSqrt3}, {2.5, -kH}, {-1, 0});
     t[20] = snub_hexagons({2, -kSqrt3}, {0.5, 3 * kH}, {0.5, -kH});
+    t[21] = snub_squares();
     t[22] = dodecagons_triangles();
     t[23] = dodecagons_hexagons_squares({2, 0, 0, 1, 1, 1}, 3);
     t[24] = dodecagons_hexagons_squares({4, 0, 0, 1, 2, 3}, 5);
