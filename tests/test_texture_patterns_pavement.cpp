@@ -40,6 +40,10 @@ TEST_CASE("patterns: pavement against POV-Ray") {
   check_against_povray("pavement_4_2", pavement(4, 2, 1, 0.6), 1, 0);
   check_against_povray("pavement_4_3_1", pavement(4, 3, 1, 0.5), 1, 0);
   check_against_povray("pavement_4_3_2", pavement(4, 3, 2, 0.5), 1, 0);  // L trominoes: concave corners
+  for (int pattern = 1; pattern <= 5; ++pattern) {  // tetrominoes I, L, T, O, S
+    CAPTURE(pattern);
+    check_against_povray("pavement_4_4_" + std::to_string(pattern), pavement(4, 4, pattern, 0.4), 1, 0);
+  }
   check_against_povray("pavement_6_1", pavement(6, 1, 1, 0.6), 1, 0);
 }
 
@@ -58,7 +62,7 @@ TEST_CASE("patterns: pavement parameters") {
                     "pattern must be between 1 and 2 for number_of_sides 4 number_of_tiles 3");
   CHECK_THROWS_WITH(pavement_with(sides(4).set("exterior", {1})),
                     "exterior 1 is not supported yet (only the default pointy corners, 0, are)");
-  CHECK_THROWS_WITH(pavement_with(sides(4).set("number_of_tiles", {4})),
-                    "number_of_sides 4 number_of_tiles 4 pattern 1 is not supported yet (triangles 1 and 2, squares 1 "
-                    "to 3 and hexagons 1 are)");
+  CHECK_THROWS_WITH(pavement_with(sides(4).set("number_of_tiles", {5})),
+                    "number_of_sides 4 number_of_tiles 5 pattern 1 is not supported yet (triangles 1 and 2, squares 1 "
+                    "to 4 and hexagons 1 are)");
 }

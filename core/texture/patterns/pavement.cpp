@@ -40,6 +40,13 @@ const std::vector<Paving>& pavings() {
       {4, 3, 1, {3, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 3, 1)}},
       {4, 3, 2, {3, 0}, {0, 2}, 0.5,
        {outline({{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {0, 2}}), outline({{1, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}})}},
+      // Tetrominoes: I, L (two, turned half a turn), T, O, S.
+      {4, 4, 1, {4, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 4, 1)}},
+      {4, 4, 2, {4, 0}, {0, 2}, 0.5,
+       {outline({{0, 0}, {1, 0}, {1, 1}, {3, 1}, {3, 2}, {0, 2}}), outline({{1, 0}, {4, 0}, {4, 2}, {3, 2}, {3, 1}, {1, 1}})}},
+      {4, 4, 3, {2, 1}, {2, -1}, 0.5, {outline({{0, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}})}},
+      {4, 4, 4, {2, 0}, {0, 2}, 0.5, {tile_rectangle(0, 0, 0, 2, 2)}},
+      {4, 4, 5, {2, 0}, {1, 2}, 0.5, {outline({{1, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 1}})}},
       {6, 1, 1, {1.5, kH}, {0, 2 * kH}, kH / 3, {tile_regular(0, 6, {1, 0}, 1, 0)}},
   };
   return all;
@@ -138,7 +145,7 @@ std::shared_ptr<const PatternFunction> make_pavement(const PatternArgs& a) {
     if (p.sides == sides && p.tiles == tiles && p.pattern == pattern) return std::make_shared<Pavement>(p);
   throw PatternError("number_of_sides " + std::to_string(sides) + " number_of_tiles " + std::to_string(tiles) +
                      " pattern " + std::to_string(pattern) +
-                     " is not supported yet (triangles 1 and 2, squares 1 to 3 and hexagons 1 are)");
+                     " is not supported yet (triangles 1 and 2, squares 1 to 4 and hexagons 1 are)");
 }
 
 }  // namespace pss
