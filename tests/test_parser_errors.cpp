@@ -60,9 +60,9 @@ TEST_CASE("parser errors: unknown identifier, wrong type, unsupported keyword") 
         "scene.pss:1:1: error: blob: needs at least one component\n"
         "blob { threshold 0.5 }\n"
         "^");
-  CHECK(error_of("sphere { 0, 1 pigment { pavement } }") ==
-        "scene.pss:1:25: error: unsupported keyword 'pavement'\n"
-        "sphere { 0, 1 pigment { pavement } }\n"
+  CHECK(error_of("sphere { 0, 1 pigment { photons } }") ==
+        "scene.pss:1:25: error: unsupported keyword 'photons'\n"
+        "sphere { 0, 1 pigment { photons } }\n"
         "                        ^");
   CHECK(error_of("sphere { 0, 1 pigment { material_map } }") ==  // material_map is a texture's
         "scene.pss:1:25: error: 'material_map' is not allowed inside 'pigment'\n"

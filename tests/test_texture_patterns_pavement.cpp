@@ -36,6 +36,7 @@ const double kTriangleInradius = std::sqrt(3.0) / 6;
 TEST_CASE("patterns: pavement against POV-Ray") {
   check_against_povray("pavement_3_1", pavement(3, 1, 1, 0.7), 1, 0);
   check_against_povray("pavement_3_2", pavement(3, 2, 1, 0.6), 1, 0);  // rhombi
+  check_against_povray("pavement_3_3", pavement(3, 3, 1, 0.5), 1, 0);  // trapezoids
   check_against_povray("pavement_4_1", pavement(4, 1, 1, 0.7), 1, 0);
   check_against_povray("pavement_4_2", pavement(4, 2, 1, 0.6), 1, 0);
   check_against_povray("pavement_4_3_1", pavement(4, 3, 1, 0.5), 1, 0);
@@ -45,6 +46,7 @@ TEST_CASE("patterns: pavement against POV-Ray") {
     check_against_povray("pavement_4_4_" + std::to_string(pattern), pavement(4, 4, pattern, 0.4), 1, 0);
   }
   check_against_povray("pavement_6_1", pavement(6, 1, 1, 0.6), 1, 0);
+  check_against_povray("pavement_6_2", pavement(6, 2, 1, 0.5), 1, 0);  // concave corners of 240 degrees
 }
 
 TEST_CASE("patterns: pavement parameters") {
@@ -63,6 +65,6 @@ TEST_CASE("patterns: pavement parameters") {
   CHECK_THROWS_WITH(pavement_with(sides(4).set("exterior", {1})),
                     "exterior 1 is not supported yet (only the default pointy corners, 0, are)");
   CHECK_THROWS_WITH(pavement_with(sides(4).set("number_of_tiles", {5})),
-                    "number_of_sides 4 number_of_tiles 5 pattern 1 is not supported yet (triangles 1 and 2, squares 1 "
-                    "to 4 and hexagons 1 are)");
+                    "number_of_sides 4 number_of_tiles 5 pattern 1 is not supported yet (triangles 1 to 3, squares 1 "
+                    "to 4 and hexagons 1 and 2 are)");
 }

@@ -35,6 +35,8 @@ const std::vector<Paving>& pavings() {
       {3, 1, 1, {1, 0}, {0.5, kH}, kH / 3,
        {outline({{0, 0}, {1, 0}, {0.5, kH}}), outline({{0.5, kH}, {1, 0}, {1.5, kH}})}},
       {3, 2, 1, {1, 0}, {0.5, kH}, kH / 3, {outline({{0, 0}, {1, 0}, {0.5, kH}, {-0.5, kH}})}},
+      {3, 3, 1, {3, 0}, {1.5, kH}, kH / 3,  // trapezoids, long side down and up
+       {outline({{0, 0}, {2, 0}, {1.5, kH}, {0.5, kH}}), outline({{2, 0}, {3, 0}, {3.5, kH}, {1.5, kH}})}},
       {4, 1, 1, {1, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 1, 1)}},
       {4, 2, 1, {1, 0}, {0, 2}, 0.5, {tile_rectangle(0, 0, 0, 1, 2)}},
       {4, 3, 1, {3, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 3, 1)}},
@@ -48,6 +50,10 @@ const std::vector<Paving>& pavings() {
       {4, 4, 4, {2, 0}, {0, 2}, 0.5, {tile_rectangle(0, 0, 0, 2, 2)}},
       {4, 4, 5, {2, 0}, {1, 2}, 0.5, {outline({{1, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 1}})}},
       {6, 1, 1, {1.5, kH}, {0, 2 * kH}, kH / 3, {tile_regular(0, 6, {1, 0}, 1, 0)}},
+      // Two hexagons of that lattice, centred at <1, 0, 2 sqrt3/2> and <2.5, 0, sqrt3/2>.
+      {6, 2, 1, {0, 2 * kH}, {3, 0}, kH / 3,
+       {outline({{2, 2 * kH}, {1.5, 3 * kH}, {0.5, 3 * kH}, {0, 2 * kH}, {0.5, kH}, {1.5, kH}, {2, 0}, {3, 0}, {3.5, kH},
+                 {3, 2 * kH}})}},
   };
   return all;
 }
@@ -145,7 +151,7 @@ std::shared_ptr<const PatternFunction> make_pavement(const PatternArgs& a) {
     if (p.sides == sides && p.tiles == tiles && p.pattern == pattern) return std::make_shared<Pavement>(p);
   throw PatternError("number_of_sides " + std::to_string(sides) + " number_of_tiles " + std::to_string(tiles) +
                      " pattern " + std::to_string(pattern) +
-                     " is not supported yet (triangles 1 and 2, squares 1 to 4 and hexagons 1 are)");
+                     " is not supported yet (triangles 1 to 3, squares 1 to 4 and hexagons 1 and 2 are)");
 }
 
 }  // namespace pss
