@@ -25,9 +25,11 @@ TEST_CASE("parser textures: pavement and tiling errors") {
   CHECK(error_line37("plane { y, 0 pigment { pavement number_of_sides 4 number_of_tiles 7 } }") ==
         "scene.pss:3:24: error: pavement: number_of_tiles must be between 1 and 6 for number_of_sides 4");
   CHECK(error_line37("plane { y, 0 pigment { pavement number_of_sides 4 number_of_tiles 3 pattern 3 } }") ==
-        "scene.pss:3:24: error: pavement: pattern must be between 1 and 2 for number_of_sides 4 number_of_tiles 3");
+        "scene.pss:3:24: error: pavement: pattern must be between 1 and 2 for number_of_sides 4 "
+        "number_of_tiles 3");
   CHECK(error_line37("plane { y, 0 pigment { pavement form 2 } }") ==
-        "scene.pss:3:24: error: pavement: form 2 is not supported yet (only the default pointy corners, 0, are)");
+        "scene.pss:3:24: error: pavement: form 2 is not supported yet (only the default pointy corners, 0, "
+        "are)");
   CHECK(error_line37("plane { y, 0 pigment { tiling 28 } }") ==
         "scene.pss:3:24: error: tiling: tiling number must be between 1 and 27");
   CHECK(error_line37("plane { y, 0 pigment { tiling 26 } }") ==

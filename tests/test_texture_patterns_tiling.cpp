@@ -30,12 +30,13 @@ TEST_CASE("patterns: tiling against POV-Ray") {
 // centre falls on a shared edge, where POV-Ray's choice of tile is not measured.
 TEST_CASE("patterns: tilings 7 to 24 against POV-Ray") {
   const Vec3 offset(0.05, 0.1, 0);
-  const std::vector<std::pair<int, double>> cases = {{7, 0.6},  {8, 0.7},  {9, 0.6},  {10, 0.7}, {11, 0.5},
-                                                     {12, 0.5}, {13, 0.6}, {14, 0.6}, {15, 0.5}, {16, 0.6}, {17, 0.6},
-                                                     {18, 0.5}, {19, 0.6}, {20, 0.6}, {21, 0.5}, {22, 0.4}, {23, 0.4}, {24, 0.4}};
+  const std::vector<std::pair<int, double>> cases = {
+      {7, 0.6},  {8, 0.7},  {9, 0.6},  {10, 0.7}, {11, 0.5}, {12, 0.5}, {13, 0.6}, {14, 0.6}, {15, 0.5},
+      {16, 0.6}, {17, 0.6}, {18, 0.5}, {19, 0.6}, {20, 0.6}, {21, 0.5}, {22, 0.4}, {23, 0.4}, {24, 0.4}};
   for (auto [number, scale] : cases) {
     CAPTURE(number);
-    check_against_povray("tiling" + std::to_string(number), tiling(number, scaled(scale).then(translated(offset))), 1, 0);
+    const Pattern p = tiling(number, scaled(scale).then(translated(offset)));
+    check_against_povray("tiling" + std::to_string(number), p, 1, 0);
   }
 }
 

@@ -19,8 +19,6 @@
 namespace pss {
 namespace {
 
-const double kH = std::sqrt(3.0) / 2;
-
 struct Paving {
   int sides, tiles, pattern;
   TilePoint u, v;
@@ -32,45 +30,94 @@ TilePolygon outline(std::initializer_list<TilePoint> vertices) { return tile_pol
 
 const std::vector<Paving>& pavings() {
   static const std::vector<Paving> all = {
-      {3, 1, 1, {1, 0}, {0.5, kH}, kH / 3,
-       {outline({{0, 0}, {1, 0}, {0.5, kH}}), outline({{0.5, kH}, {1, 0}, {1.5, kH}})}},
-      {3, 2, 1, {1, 0}, {0.5, kH}, kH / 3, {outline({{0, 0}, {1, 0}, {0.5, kH}, {-0.5, kH}})}},
-      {3, 3, 1, {3, 0}, {1.5, kH}, kH / 3,  // trapezoids, long side down and up
-       {outline({{0, 0}, {2, 0}, {1.5, kH}, {0.5, kH}}), outline({{2, 0}, {3, 0}, {3.5, kH}, {1.5, kH}})}},
+      {3,
+       1,
+       1,
+       {1, 0},
+       {0.5, kTileH},
+       kTileH / 3,
+       {outline({{0, 0}, {1, 0}, {0.5, kTileH}}), outline({{0.5, kTileH}, {1, 0}, {1.5, kTileH}})}},
+      {3,
+       2,
+       1,
+       {1, 0},
+       {0.5, kTileH},
+       kTileH / 3,
+       {outline({{0, 0}, {1, 0}, {0.5, kTileH}, {-0.5, kTileH}})}},
+      {3,
+       3,
+       1,
+       {3, 0},
+       {1.5, kTileH},
+       kTileH / 3,  // trapezoids, long side down and up
+       {outline({{0, 0}, {2, 0}, {1.5, kTileH}, {0.5, kTileH}}),
+        outline({{2, 0}, {3, 0}, {3.5, kTileH}, {1.5, kTileH}})}},
       {4, 1, 1, {1, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 1, 1)}},
       {4, 2, 1, {1, 0}, {0, 2}, 0.5, {tile_rectangle(0, 0, 0, 1, 2)}},
       {4, 3, 1, {3, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 3, 1)}},
-      {4, 3, 2, {3, 0}, {0, 2}, 0.5,
-       {outline({{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {0, 2}}), outline({{1, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}})}},
+      {4,
+       3,
+       2,
+       {3, 0},
+       {0, 2},
+       0.5,
+       {outline({{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {0, 2}}),
+        outline({{1, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1}, {1, 1}})}},
       // Tetrominoes: I, L (two, turned half a turn), T, O, S.
       {4, 4, 1, {4, 0}, {0, 1}, 0.5, {tile_rectangle(0, 0, 0, 4, 1)}},
-      {4, 4, 2, {4, 0}, {0, 2}, 0.5,
-       {outline({{0, 0}, {1, 0}, {1, 1}, {3, 1}, {3, 2}, {0, 2}}), outline({{1, 0}, {4, 0}, {4, 2}, {3, 2}, {3, 1}, {1, 1}})}},
-      {4, 4, 3, {2, 1}, {2, -1}, 0.5, {outline({{0, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}})}},
+      {4,
+       4,
+       2,
+       {4, 0},
+       {0, 2},
+       0.5,
+       {outline({{0, 0}, {1, 0}, {1, 1}, {3, 1}, {3, 2}, {0, 2}}),
+        outline({{1, 0}, {4, 0}, {4, 2}, {3, 2}, {3, 1}, {1, 1}})}},
+      {4,
+       4,
+       3,
+       {2, 1},
+       {2, -1},
+       0.5,
+       {outline({{0, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}})}},
       {4, 4, 4, {2, 0}, {0, 2}, 0.5, {tile_rectangle(0, 0, 0, 2, 2)}},
-      {4, 4, 5, {2, 0}, {1, 2}, 0.5, {outline({{1, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 1}})}},
-      {6, 1, 1, {1.5, kH}, {0, 2 * kH}, kH / 3, {tile_regular(0, 6, {1, 0}, 1, 0)}},
+      {4,
+       4,
+       5,
+       {2, 0},
+       {1, 2},
+       0.5,
+       {outline({{1, 0}, {3, 0}, {3, 1}, {2, 1}, {2, 2}, {0, 2}, {0, 1}, {1, 1}})}},
+      {6, 1, 1, {1.5, kTileH}, {0, 2 * kTileH}, kTileH / 3, {tile_regular(0, 6, {1, 0}, 1, 0)}},
       // Two hexagons of that lattice, centred at <1, 0, 2 sqrt3/2> and <2.5, 0, sqrt3/2>.
-      {6, 2, 1, {0, 2 * kH}, {3, 0}, kH / 3,
-       {outline({{2, 2 * kH}, {1.5, 3 * kH}, {0.5, 3 * kH}, {0, 2 * kH}, {0.5, kH}, {1.5, kH}, {2, 0}, {3, 0}, {3.5, kH},
-                 {3, 2 * kH}})}},
+      {6,
+       2,
+       1,
+       {0, 2 * kTileH},
+       {3, 0},
+       kTileH / 3,
+       {outline({{2, 2 * kTileH},
+                 {1.5, 3 * kTileH},
+                 {0.5, 3 * kTileH},
+                 {0, 2 * kTileH},
+                 {0.5, kTileH},
+                 {1.5, kTileH},
+                 {2, 0},
+                 {3, 0},
+                 {3.5, kTileH},
+                 {3, 2 * kTileH}})}},
   };
   return all;
 }
 
 // Inside a polygon, convex or not (crossings of a ray along +x).
-bool holds(const TilePolygon& poly, TilePoint p) {
+bool holds_polygon(const TilePolygon& poly, TilePoint p) {
   bool inside = false;
   for (int i = 0, j = poly.count - 1; i < poly.count; j = i++) {
     const TilePoint a = poly.vertex[j], b = poly.vertex[i];
     if ((a.z > p.z) != (b.z > p.z) && p.x < a.x + (p.z - a.z) * (b.x - a.x) / (b.z - a.z)) inside = !inside;
   }
   return inside;
-}
-
-double line_distance(TilePoint p, TilePoint a, TilePoint b) {
-  const double ex = b.x - a.x, ez = b.z - a.z;
-  return std::fabs((p.x - a.x) * ez - (p.z - a.z) * ex) / std::hypot(ex, ez);
 }
 
 // The distance with pointy corners: to an edge where the point projects onto it, and at a
@@ -87,9 +134,9 @@ double pointy_distance(const TilePolygon& poly, TilePoint p) {
     const TilePoint a = poly.vertex[(i + n - 1) % n], b = poly.vertex[i], c = poly.vertex[(i + 1) % n];
     const double ex = c.x - b.x, ez = c.z - b.z;
     const double t = ((p.x - b.x) * ex + (p.z - b.z) * ez) / (ex * ex + ez * ez);
-    if (t >= 0 && t <= 1) d = std::min(d, line_distance(p, b, c));
+    if (t >= 0 && t <= 1) d = std::min(d, tile_line_distance(p, b, c));
     const double turn = (b.x - a.x) * (c.z - b.z) - (b.z - a.z) * (c.x - b.x);
-    if (turn * area2 < 0) d = std::min(d, std::max(line_distance(p, a, b), line_distance(p, b, c)));
+    if (turn * area2 < 0) d = std::min(d, std::max(tile_line_distance(p, a, b), tile_line_distance(p, b, c)));
   }
   return d;
 }
@@ -108,7 +155,7 @@ class Pavement final : public PatternFunction {
       for (int j : kOffsets) {
         const TilePoint s{cell.x - i * t.u.x - j * t.v.x, cell.z - i * t.u.z - j * t.v.z};
         for (const TilePolygon& poly : t.outlines)
-          if (holds(poly, s)) return 1 - std::min(pointy_distance(poly, s) / t.bevel, 1.0);
+          if (holds_polygon(poly, s)) return 1 - std::min(pointy_distance(poly, s) / t.bevel, 1.0);
       }
     }
     return 1;  // on an outline exactly
@@ -137,8 +184,8 @@ std::shared_ptr<const PatternFunction> make_pavement(const PatternArgs& a) {
   const int tiles = whole_parameter(a, "number_of_tiles", 1);
   const int most = sides == 6 ? 5 : 6;
   if (tiles < 1 || tiles > most)
-    throw PatternError("number_of_tiles must be between 1 and " + std::to_string(most) + " for number_of_sides " +
-                       std::to_string(sides));
+    throw PatternError("number_of_tiles must be between 1 and " + std::to_string(most) +
+                       " for number_of_sides " + std::to_string(sides));
   const int pattern = whole_parameter(a, "pattern", 1), count = pattern_count(sides, tiles);
   if (pattern < 1 || pattern > count)
     throw PatternError("pattern must be between 1 and " + std::to_string(count) + " for number_of_sides " +
@@ -149,8 +196,8 @@ std::shared_ptr<const PatternFunction> make_pavement(const PatternArgs& a) {
                          " is not supported yet (only the default pointy corners, 0, are)");
   for (const Paving& p : pavings())
     if (p.sides == sides && p.tiles == tiles && p.pattern == pattern) return std::make_shared<Pavement>(p);
-  throw PatternError("number_of_sides " + std::to_string(sides) + " number_of_tiles " + std::to_string(tiles) +
-                     " pattern " + std::to_string(pattern) +
+  throw PatternError("number_of_sides " + std::to_string(sides) + " number_of_tiles " +
+                     std::to_string(tiles) + " pattern " + std::to_string(pattern) +
                      " is not supported yet (triangles 1 to 3, squares 1 to 4 and hexagons 1 and 2 are)");
 }
 

@@ -157,7 +157,8 @@ std::shared_ptr<const PatternFunction> make_tiling(const PatternArgs& a) {
   if (!(n >= 1 && n <= 27)) throw PatternError("tiling number must be between 1 and 27");
   const int number = static_cast<int>(n);
   if (number <= 6) return std::make_shared<Tiling>(number);
-  if (const PeriodicTiling* tiling = measured_tiling(number)) return std::make_shared<PolygonTiling>(*tiling);
+  if (const PeriodicTiling* tiling = measured_tiling(number))
+    return std::make_shared<PolygonTiling>(*tiling);
   throw PatternError("tiling " + std::to_string(number) + " is not supported yet (" + kBuiltTilings + " are)");
 }
 

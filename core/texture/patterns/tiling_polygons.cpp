@@ -13,7 +13,7 @@ namespace pss {
 namespace {
 
 // Inside or on the edge of a convex polygon, in either winding.
-bool holds(const TilePolygon& poly, TilePoint p) {
+bool holds_convex(const TilePolygon& poly, TilePoint p) {
   constexpr double kOnEdge = 1e-9;
   int side = 0;
   for (int i = 0; i < poly.count; ++i) {
@@ -26,20 +26,21 @@ bool holds(const TilePolygon& poly, TilePoint p) {
   return true;
 }
 
-double line_distance(TilePoint p, TilePoint a, TilePoint b) {
-  const double ex = b.x - a.x, ez = b.z - a.z;
-  return std::fabs((p.x - a.x) * ez - (p.z - a.z) * ex) / std::hypot(ex, ez);
-}
-
 // Inside a convex polygon the nearest edge point is the foot on an edge's line.
-double edge_distance(const TilePolygon& poly, TilePoint p) {
+double convex_edge_distance(const TilePolygon& poly, TilePoint p) {
   double d = kInfinity;
   for (int i = 0; i < poly.count; ++i)
-    d = std::min(d, poly.edge_scale[i] * line_distance(p, poly.vertex[i], poly.vertex[(i + 1) % poly.count]));
+    d = std::min(
+        d, poly.edge_scale[i] * tile_line_distance(p, poly.vertex[i], poly.vertex[(i + 1) % poly.count]));
   return d;
 }
 
 }  // namespace
+
+double tile_line_distance(TilePoint p, TilePoint a, TilePoint b) {
+  const double ex = b.x - a.x, ez = b.z - a.z;
+  return std::fabs((p.x - a.x) * ez - (p.z - a.z) * ex) / std::hypot(ex, ez);
+}
 
 double periodic_tiling_value(const PeriodicTiling& t, TilePoint p) {
   const double det = t.u.x * t.v.z - t.u.z * t.v.x;
@@ -51,8 +52,8 @@ double periodic_tiling_value(const PeriodicTiling& t, TilePoint p) {
     for (int j : kOffsets) {
       const TilePoint s{q.x - i * t.u.x - j * t.v.x, q.z - i * t.u.z - j * t.v.z};
       for (const TilePolygon& poly : t.polygons) {
-        if (!holds(poly, s)) continue;
-        return (poly.type + 1 - std::min(edge_distance(poly, s) / t.bevel, 1.0)) / t.types;
+        if (!holds_convex(poly, s)) continue;
+        return (poly.type + 1 - std::min(convex_edge_distance(poly, s) / t.bevel, 1.0)) / t.types;
       }
     }
   }

@@ -8,9 +8,13 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace pss {
+
+inline const double kTileSqrt2 = std::sqrt(2.0), kTileSqrt3 = std::sqrt(3.0);
+inline const double kTileH = kTileSqrt3 / 2;  // the height of a unit triangle
 
 struct TilePoint {
   double x, z;
@@ -18,7 +22,7 @@ struct TilePoint {
 
 struct TilePolygon {
   int type = 0;
-  int count = 0;                    // vertices used, 3..kMaxVertices, in order around the polygon
+  int count = 0;  // vertices used, 3..kMaxVertices, in order around the polygon
   std::array<TilePoint, 12> vertex{};
   std::array<double, 12> edge_scale = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};  // edge k: vertex k to k + 1
   static constexpr int kMaxVertices = 12;
@@ -33,6 +37,9 @@ struct PeriodicTiling {
 
 // The tiling's value at (x, z); -1 if no polygon holds the point (a table error, tested).
 double periodic_tiling_value(const PeriodicTiling& tiling, TilePoint p);
+
+// The distance from p to the line through a and b.
+double tile_line_distance(TilePoint p, TilePoint a, TilePoint b);
 
 // Table builders: a polygon of the listed vertices; a rectangle; a regular n-gon of
 // circumradius r around c with its first vertex at angle a0 (degrees).
