@@ -350,6 +350,7 @@ bool find_rule(Ctx ctx, const std::string& shape_keyword, const std::string& wor
     case Ctx::Background:
     case Ctx::MacroExpr:
     case Ctx::Map:
+    case Ctx::FileWrite:  // #write's values: expressions and directives, no keywords
       return false;
   }
   return false;

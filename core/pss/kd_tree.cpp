@@ -4,7 +4,9 @@
 
 namespace pss {
 
-namespace {
+// A named namespace, not an anonymous one: PointKdTree::Impl holds these types, and GCC warns
+// (-Wsubobject-linkage) when a unity build puts this file's anonymous types in another file's unit.
+namespace kd_tree_detail {
 
 struct Adaptor {
   const std::vector<Vec3>* pts;
@@ -33,7 +35,11 @@ struct IndexCollector {
   double worstDist() const { return radius2; }
 };
 
-}  // namespace
+}  // namespace kd_tree_detail
+
+using kd_tree_detail::Adaptor;
+using kd_tree_detail::IndexCollector;
+using kd_tree_detail::Tree;
 
 struct PointKdTree::Impl {
   Adaptor adaptor;

@@ -15,10 +15,6 @@ constexpr int kMaxResolveDepth = 256;  // the parser's nesting bound: deeper inp
 
 bool is_directive(const Token& t, const char* d) { return t.kind == TokenKind::Directive && t.text == d; }
 
-bool is_if(const Token& t) {
-  return t.kind == TokenKind::Directive && (t.text == "if" || t.text == "ifdef" || t.text == "ifndef");
-}
-
 // A directive closed by its own #end.
 bool opens(const Token& t) {
   if (t.kind != TokenKind::Directive) return false;
@@ -127,7 +123,7 @@ void BranchHoister::match_ends() {
   std::vector<Open> open;
   for (size_t j = 0; j < t_.size(); ++j) {
     const size_t macro = open.empty() ? kNone : open.back().macro;
-    if (is_if(t_[j]) || is_directive(t_[j], "macro")) {
+    if (is_if_directive(t_[j]) || is_directive(t_[j], "macro")) {
       owner_[j] = open.empty() ? kNone : open.back().part;
       macro_around_[j] = macro;
     }
@@ -186,7 +182,7 @@ bool BranchHoister::balanced(size_t from, size_t to) const {
   std::vector<char> open;
   for (size_t j = from; j < to; ++j) {
     const Token& x = t_[j];
-    if (is_if(x) || is_directive(x, "switch") || is_directive(x, "macro")) {
+    if (is_if_directive(x) || is_directive(x, "switch") || is_directive(x, "macro")) {
       if (end_of_[j] == kNone || end_of_[j] >= to) return false;
       j = end_of_[j];
     } else if (x.is_punct("{") || x.is_punct("(")) {
@@ -200,7 +196,7 @@ bool BranchHoister::balanced(size_t from, size_t to) const {
 }
 
 bool BranchHoister::unbalanced_if(size_t i) {
-  if (!is_if(t_[i]) || !if_parts(i, parts_)) return false;
+  if (!is_if_directive(t_[i]) || !if_parts(i, parts_)) return false;
   for (size_t b = 0; b + 1 < parts_.size(); ++b) {
     const size_t h = header_end(parts_[b]);
     if (h == kNone || h > parts_[b + 1]) return false;  // the parser reports it
@@ -272,7 +268,7 @@ bool BranchHoister::hoistable() {
 // A conditional or macro definition, judged on its own.
 bool BranchHoister::opaque(size_t j) const {
   const Token& x = t_[j];
-  return (is_if(x) || is_directive(x, "switch") || is_directive(x, "macro")) && end_of_[j] != kNone;
+  return (is_if_directive(x) || is_directive(x, "switch") || is_directive(x, "macro")) && end_of_[j] != kNone;
 }
 
 // How many braces and parentheses t[from, to) closes that it did not open.
@@ -393,7 +389,7 @@ void BranchHoister::resolve(size_t from, size_t to, const std::vector<Fact>& fac
       continue;
     }
     std::vector<size_t> p;
-    const size_t h = is_if(x) && depth < kMaxResolveDepth ? header_end(j) : kNone;
+    const size_t h = is_if_directive(x) && depth < kMaxResolveDepth ? header_end(j) : kNone;
     const Fact* known = nullptr;
     if (h != kNone && if_parts(j, p) && p.back() < to &&
         (p.size() == 2 || (p.size() == 3 && is_directive(t_[p[1]], "else"))))

@@ -25,6 +25,11 @@ namespace pss {
 // built-ins without side effects, and the body assigns none of those variables, includes no
 // file and calls no macro. A hoist that would make the tokens more than max_tokens is not made.
 // False (out untouched) when there is none.
+// #if, #ifdef or #ifndef: the directives whose branches both passes rewrite.
+inline bool is_if_directive(const Token& t) {
+  return t.kind == TokenKind::Directive && (t.text == "if" || t.text == "ifdef" || t.text == "ifndef");
+}
+
 bool hoist_unbalanced_branches(const std::vector<Token>& tokens, std::vector<Token>& out, size_t max_tokens);
 
 }  // namespace pss

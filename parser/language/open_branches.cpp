@@ -12,10 +12,6 @@ bool opens_directive(const Token& t) {
   return d == "if" || d == "ifdef" || d == "ifndef" || d == "while" || d == "for" || d == "switch" || d == "macro";
 }
 
-bool is_if(const Token& t) {
-  return t.kind == TokenKind::Directive && (t.text == "if" || t.text == "ifdef" || t.text == "ifndef");
-}
-
 // A directive that ends or divides the one around it.
 bool ends_directive(const Token& t) {
   if (t.kind != TokenKind::Directive) return false;
@@ -87,7 +83,7 @@ bool splice_pass(const std::vector<Token>& t, std::vector<Token>& out) {
     out.insert(out.end(), t.begin() + static_cast<std::ptrdiff_t>(from), t.begin() + static_cast<std::ptrdiff_t>(to));
   };
   for (size_t i = 0; i < t.size(); ++i) {
-    if (!is_if(t[i]) || !open_if_at(t, i, s)) continue;
+    if (!is_if_directive(t[i]) || !open_if_at(t, i, s)) continue;
     if (!changed) {
       out.clear();
       out.reserve(t.size() + t.size() / 4);
