@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string error_head(const std::string& text, const std::string& name = "scene.pss",
+std::string first_error_line(const std::string& text, const std::string& name = "scene.pss",
                        const ParseOptions& opt = {}) {
   const std::string e = error_of(text, name, opt);
   return e.substr(0, e.find('\n'));
@@ -63,7 +63,7 @@ TEST_CASE("hoisted branches: a macro builds a mesh2 inline or writes it with #wr
       load_scene_string(scene37("object { #include \"grid.inc\" }\n"), (dir / "r.pov").string(), opt);
   CHECK(back.objects.size() == 1);
   // outside the --allow-write folders the write branch stops with the policy's error
-  CHECK(error_head(scene37(kGrid + "Grid(1, \"" + mesh + "\")\n")) ==
+  CHECK(first_error_line(scene37(kGrid + "Grid(1, \"" + mesh + "\")\n")) ==
         "scene.pss:4:22: error: cannot write #fopen file \"" + mesh +
             "\": it is outside the folders this scene may write (none unless --allow-write DIR gives one)");
   fs::remove_all(dir);
@@ -77,24 +77,24 @@ TEST_CASE("hoisted branches: the branch taken closes the block, in every form of
   CHECK(csg(load37("#declare A = 0;\n" + d), 0).children().size() == 1);
   CHECK(csg(load37("#declare B = 1;\n" + d), 0).children().size() == 2);
   // no branch taken: the copy without the #if does not close the union, and says so there
-  CHECK(error_head(scene37("#declare B = 0;\n" + d)) ==
+  CHECK(first_error_line(scene37("#declare B = 0;\n" + d)) ==
         "scene.pss:4:68: error: expected '}' to close 'union' at 4:1, found '#end'");
 }
 
 TEST_CASE("hoisted branches: not when the body may change the condition, and errors keep their place") {
   // the body sets W before the #if: running the condition first would not be what POV-Ray does
-  CHECK(error_head(
+  CHECK(first_error_line(
             scene37("#declare W = 1;\nunion { #declare W = 0; sphere { 0, 1 } #if (W) } #else } #end\n")) ==
         "scene.pss:4:49: error: expected '#end' to close '#if' at 4:41, found '}'");
   // nor a condition that goes on past its parentheses (it is not one group to copy)
-  CHECK(error_head(scene37("#declare W = 1;\nunion { sphere { 0, 1 } #if (W) | (0) } #else } #end\n")) ==
+  CHECK(first_error_line(scene37("#declare W = 1;\nunion { sphere { 0, 1 } #if (W) | (0) } #else } #end\n")) ==
         "scene.pss:4:39: error: expected '#end' to close '#if' at 4:25, found '}'");
   // a condition with rand() may not move either
-  CHECK(error_head(
+  CHECK(first_error_line(
             scene37("#declare S = seed(1);\nunion { sphere { 0, 1 } #if (rand(S) < 2) } #else } #end\n")) ==
         "scene.pss:4:43: error: expected '#end' to close '#if' at 4:25, found '}'");
   // the taken branch leaves the union open: the error is where the text as written ends it
-  CHECK(error_head(
+  CHECK(first_error_line(
             scene37("#declare W = 1;\nunion { sphere { 0, 1 } #if (W) sphere { x, 1 } #else } #end\n")) ==
         "scene.pss:4:49: error: expected '}' to close 'union' at 4:1, found '#else'");
 }
@@ -111,9 +111,9 @@ TEST_CASE("#write: directives among its values, and a file closed while its #wri
               "#write (F #if (0) \"no\" #else \"yes\" #end uint8 65)\n#fclose F\n"),
       "t.pov", opt);
   CHECK(file_text(out) == "1,2,3,\nyesA");
-  CHECK(error_head(scene37("#fopen F \"" + out + "\" write\n#write (F, \"a\" #fclose F)\n"), "t.pov", opt) ==
+  CHECK(first_error_line(scene37("#fopen F \"" + out + "\" write\n#write (F, \"a\" #fclose F)\n"), "t.pov", opt) ==
         "t.pov:4:1: error: 'F' was closed while its #write ran");
-  CHECK(error_head(scene37("#fopen F \"" + out + "\" write\n#write (F, #while (1) \"a\" }\n"), "t.pov",
+  CHECK(first_error_line(scene37("#fopen F \"" + out + "\" write\n#write (F, #while (1) \"a\" }\n"), "t.pov",
                    opt) == "t.pov:4:27: error: expected '#end' to close '#while' at 4:12, found '}'");
   fs::remove_all(dir);
 }
