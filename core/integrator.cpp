@@ -142,8 +142,21 @@ RGB Integrator::shade_texture(const Texture& tex, const SurfacePoint& s, const D
   return RGB::Zero();
 }
 
+// POV-Ray traces no reflection of a surface where the light it transmits reflects totally:
+// that mirror ray is its reflection (measured: a glass prism's totally reflecting face shows
+// the same light with reflection 0.3 or fresnel reflection as without, transparent or half
+// so). Tracing both doubled the light there and the rays at every such bounce. The layers are
+// shaded leaving those reflections out; if nothing is transmitted after all, again with them.
 RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const Depth& depth,
                              InteriorStack& stack, RenderContext& ctx) const {
+  bool redo = false;
+  const RGB c = shade_layers(tex, s, depth, stack, ctx, false, redo);
+  return redo ? shade_layers(tex, s, depth, stack, ctx, true, redo) : c;
+}
+
+RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const Depth& depth,
+                             InteriorStack& stack, RenderContext& ctx, bool keep_reflections,
+                             bool& redo) const {
   const GlobalSettings& g = scene_.globals;
   const bool legacy = g.language_version < 3.7;
   const size_t layers = tex.kind == Texture::Kind::Layered ? tex.list.size() : 1;
@@ -151,6 +164,8 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
   RGB filter = RGB::Ones();          // what the layers above let through
   RGB last_reflectivity = RGB::Zero();
   bool reflected = false;
+  bool total = false;                // the transmitted ray would reflect totally
+  bool left_out = false;             // a reflection was left out for it
   Vec3 top_normal = s.raw_normal;
   for (size_t i = 0; i < layers && grey(filter) > g.adc_bailout; ++i) {
     const Texture& layer = layers == 1 ? tex : resolve_layer(*tex.list[layers - 1 - i], s.at, ctx);
@@ -158,7 +173,10 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
     // A perturbed normal that turns away from the viewer stays turned away, as POV-Ray's does
     // (measured: a bump across a pattern's step can flip it; lit from behind, it shades dark).
     Vec3 n = layer.normal ? layer.normal->perturb(s.raw_normal, s.at, ctx) : s.raw_normal;
-    if (i == 0) top_normal = n;
+    if (i == 0) {
+      top_normal = n;
+      total = !keep_reflections && bend_at(s, n, stack).total();
+    }
     const Color pc = layer.pigment->eval(s.at, ctx);
     // Share of the surface's own colour; the rest of the light passes through.
     const double alpha = legacy ? 1.0 - (pc.filter * pc.rgb.maxCoeff() + pc.transmit) : 1.0 - pc.filter - pc.transmit;
@@ -168,8 +186,10 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
     if (has_reflection(f)) {
       const RGB r = reflectivity(f, -s.d.dot(n), s.ior_ratio, pc.rgb);
       const Depth child{depth.level + 1, depth.weight * reflection_weight(f, r)};
-      if (child.weight >= g.adc_bailout && (r != 0).any())
-        color += r * reflect(s, n, f.reflection_exponent, child, stack, ctx);
+      if (child.weight >= g.adc_bailout && (r != 0).any()) {
+        if (total) left_out = true;
+        else color += r * reflect(s, n, f.reflection_exponent, child, stack, ctx);
+      }
       last_reflectivity = r;
       reflected = true;
     }
@@ -178,7 +198,12 @@ RGB Integrator::shade_layers(const Texture& tex, const SurfacePoint& s, const De
     if (f.conserve_energy && reflected) filter *= (RGB::Ones() - last_reflectivity).cwiseMin(1.0);
   }
   // Transmission: the light passing through is multiplied by the layers' rgb*filter + transmit.
-  if (grey(filter) > g.adc_bailout)
+  const bool transmits = grey(filter) > g.adc_bailout;
+  if (left_out && !transmits) {
+    redo = true;
+    return RGB::Zero();
+  }
+  if (transmits)
     color += s.fade * transmit(s, top_normal, filter, {depth.level, depth.weight * filter.maxCoeff()}, stack, ctx);
   return color;
 }
@@ -204,20 +229,29 @@ RGB Integrator::reflect(const SurfacePoint& s, const Vec3& n, double exponent, c
   return c.max(0.0).pow(1.0 / exponent);  // POV-Ray raises to 1/exponent (measured)
 }
 
+Integrator::Bend Integrator::bend_at(const SurfacePoint& s, const Vec3& n, const InteriorStack& stack) const {
+  Bend b;
+  b.f = interface_at(*s.crossing->prim, stack);
+  b.eta = b.f.ior_from / b.f.ior_to;
+  b.continued = std::abs(b.eta - 1.0) < 1e-9;
+  // Heckbert's refraction formula; n faces the incoming ray.
+  b.c1 = -s.d.dot(n);
+  b.k = 1.0 - b.eta * b.eta * (1.0 - b.c1 * b.c1);
+  return b;
+}
+
 // The ray continuing through a transparent surface: refracted when the ior changes, else
 // straight on without using up a trace level (POV-Ray's "continued" ray). n is the top
 // layer's normal, facing the incoming ray.
 RGB Integrator::transmit(const SurfacePoint& s, const Vec3& n, const RGB& pass, const Depth& depth,
                          InteriorStack& stack, RenderContext& ctx) const {
   const Primitive& prim = *s.crossing->prim;
-  const Interface f = interface_at(prim, stack);
+  const Bend b = bend_at(s, n, stack);
+  const Interface& f = b.f;
   const Vec3& d = s.d;
-  const double eta = f.ior_from / f.ior_to;
-  const bool continued = std::abs(eta - 1.0) < 1e-9;
-  // Heckbert's refraction formula; n faces the incoming ray.
-  const double c1 = -d.dot(n);
-  const double k = 1.0 - eta * eta * (1.0 - c1 * c1);
-  if (!continued && k < 0) {
+  const double eta = b.eta, c1 = b.c1, k = b.k;
+  const bool continued = b.continued;
+  if (b.total()) {
     // Total internal reflection: a mirror ray, added unfiltered; the ray stays inside.
     ++ctx.stats.reflected_rays;
     const Vec3 r = d + 2.0 * c1 * n;

@@ -77,6 +77,10 @@ class Integrator {
   // A plain or layered texture: the layers from the top down, each filtered by those above.
   RGB shade_layers(const Texture& tex, const SurfacePoint& s, const Depth& depth,
                    InteriorStack& stack, RenderContext& ctx) const;
+  // keep_reflections false: the layers' reflections are left out where the transmitted ray
+  // reflects totally; `redo` is set when one was left out but nothing is transmitted.
+  RGB shade_layers(const Texture& tex, const SurfacePoint& s, const Depth& depth, InteriorStack& stack,
+                   RenderContext& ctx, bool keep_reflections, bool& redo) const;
   // One layer's ambient, diffuse and highlights (lighting.cpp).
   RGB direct_light(const Finish& f, const Color& pc, double alpha, const Vec3& n,
                    const SurfacePoint& s, RenderContext& ctx) const;
@@ -88,6 +92,15 @@ class Integrator {
   RGB reflect(const SurfacePoint& s, const Vec3& n, double exponent, const Depth& depth,
               InteriorStack& stack, RenderContext& ctx) const;
   Interface interface_at(const Primitive& prim, const InteriorStack& stack) const;
+  // How the transmitted ray leaves the surface at s for the top layer's normal n (facing the
+  // incoming ray): straight on (continued), refracted, or totally reflected.
+  struct Bend {
+    Interface f;
+    double eta = 1, c1 = 0, k = 1;  // ior_from / ior_to, cos of incidence, Heckbert's k
+    bool continued = false;         // no change of ior
+    bool total() const { return !continued && k < 0; }
+  };
+  Bend bend_at(const SurfacePoint& s, const Vec3& n, const InteriorStack& stack) const;
   // Light arriving through the surface, already scaled by `pass` (rgb*filter + transmit)
   // except after total internal reflection, whose mirror ray POV-Ray adds unfiltered.
   // Every ray leaving the surface (here and below) carries the crossing `from` it leaves.
