@@ -16,6 +16,9 @@ constexpr double kHeightUnits = 65536;
 // POV-Ray counts every point below the surface as inside, however deep (measured with its
 // inside()); a floor this far down keeps the bounds finite for the scene's BVH.
 constexpr double kFloor = -1e4;
+// Cells per side of a block: a ray whose height over a block stays clear of the block's range
+// of heights crosses nothing there and skips it whole (POV-Ray's fields have such blocks too).
+constexpr int kBlock = 8;
 
 class HeightField final : public Shape {
  public:
@@ -33,6 +36,9 @@ class HeightField final : public Shape {
   std::vector<Eigen::Vector3f> normals_;  // smooth: object-space unit normals of the grid points
   double water_, top_;
   double sx_, sz_;  // object to grid: x * sx, z * sz
+  int block_cols_ = 0;
+  std::vector<std::pair<float, float>> block_range_;  // [bz * block_cols_ + bx]: lowest, highest height
+  struct Walk;
 
   double at(int x, int z) const { return h_[static_cast<size_t>(z) * static_cast<size_t>(cols_) + static_cast<size_t>(x)]; }
   // The surface height over cell (i, j) at fractions (fx, fz), and its triangle's grid-space
@@ -41,6 +47,7 @@ class HeightField final : public Shape {
   Vec3 normal_at(int i, int j, double fx, double fz, bool lower) const;
   void smooth_normals();
   Vec3 vertex_normal(int x, int z) const;
+  void make_blocks();
 };
 
 HeightField::HeightField(const HeightFieldParams& p)
@@ -50,6 +57,25 @@ HeightField::HeightField(const HeightFieldParams& p)
   for (float v : h_) top_ = std::max(top_, double(v));
   top_ += 0.001;  // POV-Ray's HFIELD_OFFSET above the highest point
   if (p.smooth) smooth_normals();
+  make_blocks();
+}
+
+// Each block's range over its grid points, its far edges included (they are the next
+// block's near edges too).
+void HeightField::make_blocks() {
+  block_cols_ = (cols_ - 2) / kBlock + 1;
+  const int block_rows = (rows_ - 2) / kBlock + 1;
+  block_range_.resize(static_cast<size_t>(block_cols_) * static_cast<size_t>(block_rows));
+  for (int bz = 0; bz < block_rows; ++bz)
+    for (int bx = 0; bx < block_cols_; ++bx) {
+      float lo = kInfinity, hi = -kInfinity;
+      for (int z = bz * kBlock; z <= std::min(bz * kBlock + kBlock, rows_ - 1); ++z)
+        for (int x = bx * kBlock; x <= std::min(bx * kBlock + kBlock, cols_ - 1); ++x) {
+          const float v = h_[static_cast<size_t>(z) * static_cast<size_t>(cols_) + static_cast<size_t>(x)];
+          lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+      block_range_[static_cast<size_t>(bz) * static_cast<size_t>(block_cols_) + static_cast<size_t>(bx)] = {lo, hi};
+    }
 }
 
 double HeightField::surface(int i, int j, double fx, double fz, bool lower) const {
@@ -113,7 +139,107 @@ bool HeightField::inside(const Vec3& p) const {
 // Walks the cells the ray crosses inside the bounding box. Along the ray the surface is
 // linear between breakpoints (cell edges and each cell's diagonal), so y - surface is too:
 // its value at each breakpoint is computed once and carried on, and a crossing lies where it
-// changes sign. That keeps the list alternating across shared triangle edges.
+// changes sign. That keeps the list alternating across shared triangle edges. A block the
+// ray passes clear above or below is skipped; y - surface is computed afresh after it, its
+// sign certain (the ray is clear of the heights there).
+struct HeightField::Walk {
+  const HeightField& hf;
+  const Ray& ray;
+  double tmin, tmax;
+  std::vector<LocalCrossing>& out;
+  double oX, oZ, dX, dZ;  // the ray in grid units
+  int i = 0, j = 0;       // the cell
+  int block_x = -1, block_z = -1;  // the block last tried for a skip
+  bool state = false, inside_start = false;
+
+  Walk(const HeightField& f, const Ray& r, double t_min, double t_max, std::vector<LocalCrossing>& o)
+      : hf(f), ray(r), tmin(t_min), tmax(t_max), out(o), oX(r.origin.x() * f.sx_), oZ(r.origin.z() * f.sz_),
+        dX(r.dir.x() * f.sx_), dZ(r.dir.z() * f.sz_) {}
+
+  void emit(double t, const Vec3& n, bool seen) {
+    state = !state;
+    if (t <= tmin) inside_start = state;
+    else if (t < tmax) out.push_back({t, n, state, 0, seen});
+  }
+  double g_at(double t, bool lower) const {
+    const double fx = std::clamp(oX + t * dX - i, 0.0, 1.0), fz = std::clamp(oZ + t * dZ - j, 0.0, 1.0);
+    return ray.origin.y() + t * ray.dir.y() - hf.surface(i, j, fx, fz, lower);
+  }
+  bool is_lower(double t) const { return (oX + t * dX - i) + (oZ + t * dZ - j) <= 1; }
+
+  // One cell from ta: its crossings, then the next cell. False when the walk ends.
+  bool cell(double& ta, double& ga, double t1);
+  // Skips the rest of the cell's block when the ray is clear of it there (once per block).
+  enum class Skip { No, Yes, End };
+  Skip skip_block(double& ta, double& ga, double t1);
+  // The cell along one axis that the ray is in at ta, near the guess c, within [lo, hi].
+  static int cell_at(double guess, int lo, int hi, double o, double d, double ta);
+};
+
+bool HeightField::Walk::cell(double& ta, double& ga, double t1) {
+  const double tx = dX > 0 ? (i + 1 - oX) / dX : dX < 0 ? (i - oX) / dX : kInfinity;
+  const double tz = dZ > 0 ? (j + 1 - oZ) / dZ : dZ < 0 ? (j - oZ) / dZ : kInfinity;
+  const double tc = std::min({tx, tz, t1});
+  double breaks[2] = {tc, tc};
+  int nb = 1;
+  if (dX + dZ != 0) {
+    const double td = (i + j + 1 - (oX + oZ)) / (dX + dZ);
+    if (td > ta && td < tc) breaks[0] = td, nb = 2;
+  }
+  for (int b = 0; b < nb; ++b) {
+    const double tb = breaks[b];
+    const bool lower = is_lower(0.5 * (ta + tb));
+    const double gb = g_at(tb, lower);
+    if ((ga < 0) != (gb < 0)) {
+      const double t = std::clamp(ta + (tb - ta) * ga / (ga - gb), ta, tb);
+      const double fx = std::clamp(oX + t * dX - i, 0.0, 1.0), fz = std::clamp(oZ + t * dZ - j, 0.0, 1.0);
+      emit(t, hf.normal_at(i, j, fx, fz, lower), ray.origin.y() + t * ray.dir.y() >= hf.water_);
+    }
+    ta = tb, ga = gb;
+  }
+  if (tc >= t1) return false;
+  if (tx <= tc) i += dX > 0 ? 1 : -1;
+  if (tz <= tc) j += dZ > 0 ? 1 : -1;
+  return i >= 0 && j >= 0 && i <= hf.cols_ - 2 && j <= hf.rows_ - 2;
+}
+
+int HeightField::Walk::cell_at(double guess, int lo, int hi, double o, double d, double ta) {
+  int c = std::clamp(static_cast<int>(std::floor(guess)), lo, hi);
+  // As cell() steps: past a cell once the ray reaches its far edge.
+  if (d > 0) {
+    while (c < hi && (c + 1 - o) / d <= ta) ++c;
+    while (c > lo && (c - o) / d > ta) --c;
+  } else if (d < 0) {
+    while (c > lo && (c - o) / d <= ta) --c;
+    while (c < hi && (c + 1 - o) / d > ta) ++c;
+  }
+  return c;
+}
+
+HeightField::Walk::Skip HeightField::Walk::skip_block(double& ta, double& ga, double t1) {
+  const int bx = i / kBlock, bz = j / kBlock;
+  if (bx == block_x && bz == block_z) return Skip::No;
+  block_x = bx, block_z = bz;
+  const int ilo = bx * kBlock, ihi = std::min(ilo + kBlock, hf.cols_ - 1);  // the block's edges
+  const int jlo = bz * kBlock, jhi = std::min(jlo + kBlock, hf.rows_ - 1);
+  const double tx = dX > 0 ? (ihi - oX) / dX : dX < 0 ? (ilo - oX) / dX : kInfinity;
+  const double tz = dZ > 0 ? (jhi - oZ) / dZ : dZ < 0 ? (jlo - oZ) / dZ : kInfinity;
+  const double te = std::min({tx, tz, t1});
+  const double ya = ray.origin.y() + ta * ray.dir.y(), yb = ray.origin.y() + te * ray.dir.y();
+  const auto [lo, hi] = hf.block_range_[static_cast<size_t>(bz) * static_cast<size_t>(hf.block_cols_) + static_cast<size_t>(bx)];
+  constexpr double kClear = 1e-9;  // heights lie in [0, 1)
+  if (!(std::min(ya, yb) > hi + kClear || std::max(ya, yb) < lo - kClear)) return Skip::No;
+  if (te >= t1) return Skip::End;
+  ta = te;
+  if (tx <= te) i = dX > 0 ? ihi : ilo - 1;
+  else if (dX != 0) i = cell_at(oX + te * dX, ilo, ihi - 1, oX, dX, te);
+  if (tz <= te) j = dZ > 0 ? jhi : jlo - 1;
+  else if (dZ != 0) j = cell_at(oZ + te * dZ, jlo, jhi - 1, oZ, dZ, te);
+  if (i < 0 || j < 0 || i > hf.cols_ - 2 || j > hf.rows_ - 2) return Skip::End;
+  ga = g_at(ta, is_lower(ta));
+  return Skip::Yes;
+}
+
 bool HeightField::intersect(const Ray& ray, double tmin, double tmax, std::vector<LocalCrossing>& out,
                             ThreadContext&) const {
   double t0 = -kInfinity, t1 = kInfinity;
@@ -132,57 +258,24 @@ bool HeightField::intersect(const Ray& ray, double tmin, double tmax, std::vecto
     if (tb < t1) t1 = tb, face1 = fb;
   }
   if (!(t0 < t1) || !(t1 > tmin) || !(t0 < tmax)) return false;  // the box is all before or after the range
-  const double oX = ray.origin.x() * sx_, oZ = ray.origin.z() * sz_;
-  const double dX = ray.dir.x() * sx_, dZ = ray.dir.z() * sz_;
   auto face_normal = [](int face) {
     Vec3 n = Vec3::Zero();
     n[face / 2] = (face & 1) ? 1.0 : -1.0;
     return n;
   };
-  bool state = false, inside_start = false;
-  auto emit = [&](double t, const Vec3& n, bool seen) {
-    state = !state;
-    if (t <= tmin) inside_start = state;
-    else if (t < tmax) out.push_back({t, n, state, 0, seen});
-  };
+  Walk w(*this, ray, tmin, tmax, out);
   const Vec3 p0 = ray.at(t0);
-  int i = std::clamp(static_cast<int>(std::floor(p0.x() * sx_)), 0, cols_ - 2);
-  int j = std::clamp(static_cast<int>(std::floor(p0.z() * sz_)), 0, rows_ - 2);
-  auto g_at = [&](double t, bool lower) {
-    const double fx = std::clamp(oX + t * dX - i, 0.0, 1.0), fz = std::clamp(oZ + t * dZ - j, 0.0, 1.0);
-    return ray.origin.y() + t * ray.dir.y() - surface(i, j, fx, fz, lower);
-  };
-  auto is_lower = [&](double t) { return (oX + t * dX - i) + (oZ + t * dZ - j) <= 1; };
-  double ta = t0, ga = g_at(t0, is_lower(t0));
-  if (ga < 0) emit(t0, face_normal(face0), false);
+  w.i = std::clamp(static_cast<int>(std::floor(p0.x() * sx_)), 0, cols_ - 2);
+  w.j = std::clamp(static_cast<int>(std::floor(p0.z() * sz_)), 0, rows_ - 2);
+  double ta = t0, ga = w.g_at(t0, w.is_lower(t0));
+  if (ga < 0) w.emit(t0, face_normal(face0), false);
   for (int steps = 0; steps < cols_ + rows_ + 4 && ta < t1; ++steps) {
-    const double tx = dX > 0 ? (i + 1 - oX) / dX : dX < 0 ? (i - oX) / dX : kInfinity;
-    const double tz = dZ > 0 ? (j + 1 - oZ) / dZ : dZ < 0 ? (j - oZ) / dZ : kInfinity;
-    const double tc = std::min({tx, tz, t1});
-    double breaks[2] = {tc, tc};
-    int nb = 1;
-    if (dX + dZ != 0) {
-      const double td = (i + j + 1 - (oX + oZ)) / (dX + dZ);
-      if (td > ta && td < tc) breaks[0] = td, nb = 2;
-    }
-    for (int b = 0; b < nb; ++b) {
-      const double tb = breaks[b];
-      const bool lower = is_lower(0.5 * (ta + tb));
-      const double gb = g_at(tb, lower);
-      if ((ga < 0) != (gb < 0)) {
-        const double t = std::clamp(ta + (tb - ta) * ga / (ga - gb), ta, tb);
-        const double fx = std::clamp(oX + t * dX - i, 0.0, 1.0), fz = std::clamp(oZ + t * dZ - j, 0.0, 1.0);
-        emit(t, normal_at(i, j, fx, fz, lower), ray.origin.y() + t * ray.dir.y() >= water_);
-      }
-      ta = tb, ga = gb;
-    }
-    if (tc >= t1) break;
-    if (tx <= tc) i += dX > 0 ? 1 : -1;
-    if (tz <= tc) j += dZ > 0 ? 1 : -1;
-    if (i < 0 || j < 0 || i > cols_ - 2 || j > rows_ - 2) break;
+    const Walk::Skip skip = w.skip_block(ta, ga, t1);
+    if (skip == Walk::Skip::End) break;
+    if (skip == Walk::Skip::No && !w.cell(ta, ga, t1)) break;
   }
-  if (state) emit(t1, face_normal(face1), false);
-  return inside_start;
+  if (w.state) w.emit(t1, face_normal(face1), false);
+  return w.inside_start;
 }
 
 }  // namespace
