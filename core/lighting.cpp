@@ -98,6 +98,10 @@ void Integrator::add_light(const Light& light, int index, const Finish& f, const
   const bool back = n_dot_l < kEpsilon;
   const double back_diffuse = s.crossing->prim->visibility.double_illuminate ? f.diffuse : f.diffuse_back;
   if (back && back_diffuse == 0) return;
+  // Nothing of this light shows without diffuse or a highlight, so it needs no shadow ray
+  // (POV-Ray shoots none: a diffuse 0 sky sphere's shadow ray count is 0).
+  const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
+  if (!(diffuse > 0) && (back || !(f.phong > 0 || f.specular > 0))) return;
   RGB lc = light.color * light.attenuation(dist);
   if (light.kind != Light::Kind::Point) {
     const double beam = light.beam(s.p);
@@ -113,7 +117,6 @@ void Integrator::add_light(const Light& light, int index, const Finish& f, const
     lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
   if ((lc == 0).all()) return;  // negative lights darken, as in POV-Ray
   if (f.irid > 0) lc *= iridescence(f, n_dot_l, d.dot(n), s.p);
-  const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
   if (diffuse > 0) {
     const double c = std::abs(n_dot_l);
     const double intensity = f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c;
