@@ -77,6 +77,9 @@ class Object {
   // Whether every surface in this subtree is opaque and casts shadows (no no_shadow), so a
   // shadow ray may stop at any hit. Evaluated once per top-level object when rendering starts.
   virtual bool blocks_all_light() const = 0;
+  // Whether any surface in this subtree casts a shadow (not no_shadow): shadow rays skip a
+  // subtree without one. Evaluated once per top-level object when rendering starts.
+  virtual bool casts_shadow() const = 0;
   // Flip inside and outside (POV-Ray `inverse`), in place.
   virtual void invert() = 0;
 };
@@ -96,6 +99,7 @@ class Primitive final : public Object {
   bool inside(const Vec3& p) const override;
   AABB bounds() const override;
   bool blocks_all_light() const override;
+  bool casts_shadow() const override { return !no_shadow; }
   void invert() override {
     inverted_ = !inverted_;
     update_bounds();

@@ -14,14 +14,14 @@ SceneBvh::SceneBvh(const std::vector<std::unique_ptr<Object>>& objects) {
       boxes_.push_back(b);
     } else {
       unbounded_.push_back(o.get());
-      unbounded_blocks_.push_back(o->blocks_all_light());
+      unbounded_blocks_.push_back(shadow_of(*o));
     }
   }
   if (!bounded_.empty()) {
     nodes_.reserve(2 * bounded_.size());
     build(0, static_cast<int>(bounded_.size()), 0);
   }
-  for (const Object* o : bounded_) bounded_blocks_.push_back(o->blocks_all_light());
+  for (const Object* o : bounded_) bounded_blocks_.push_back(shadow_of(*o));
 }
 
 // Builds a node over [first, first+count) and returns its index: median split on the longest

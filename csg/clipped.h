@@ -29,6 +29,7 @@ class ClippedObject final : public Object {
   bool inside(const Vec3& p) const override;
   AABB bounds() const override { return bounds_; }
   bool blocks_all_light() const override { return object_->blocks_all_light(); }
+  bool casts_shadow() const override { return object_->casts_shadow(); }  // clips add no surface
   // inverse on a clipped object inverts the object; the clipping stays.
   void invert() override;
 
@@ -53,6 +54,7 @@ class BoundedObject final : public Object {
   bool inside(const Vec3& p) const override { return object_->inside(p); }
   AABB bounds() const override { return bounds_; }
   bool blocks_all_light() const override { return object_->blocks_all_light(); }
+  bool casts_shadow() const override { return object_->casts_shadow(); }
   void invert() override;
 
  private:

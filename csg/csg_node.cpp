@@ -47,6 +47,14 @@ void CsgNode::intersect(const Ray& ray, double tmin, double tmax, CrossingList& 
       l.clear(false);
     else
       child->intersect(ray, tmin, tmax, l, ctx);
+    if (op_ == CsgOp::Intersection && l.crossings.empty() && !l.inside_at_start) {
+      // A child the ray stays outside of: the intersection has nothing on the ray either
+      // (what the sweep would find), so the later children need not be asked.
+      out.clear(false);
+      lists.resize(base);
+      ctx.lists.release(ctx.lists.mark() - mark);
+      return;
+    }
     lists.push_back(&l);
   }
   combine_crossings(op_, std::span<const CrossingList* const>(lists.data() + base, children_.size()), out,
@@ -70,6 +78,12 @@ bool CsgNode::blocks_all_light() const {
   for (const auto& c : children_)
     if (!c->blocks_all_light()) return false;
   return true;
+}
+
+bool CsgNode::casts_shadow() const {
+  for (const auto& c : children_)
+    if (c->casts_shadow()) return true;
+  return false;
 }
 
 void CsgNode::invert() {

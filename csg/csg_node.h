@@ -19,6 +19,7 @@ class CsgNode final : public Object {
   bool inside(const Vec3& p) const override;
   AABB bounds() const override { return bounds_; }
   bool blocks_all_light() const override;
+  bool casts_shadow() const override;
   // De Morgan, as POV-Ray does: inverse(union/merge) = intersection of inverted children,
   // inverse(intersection) = merge of inverted children.
   void invert() override;
