@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "core/shapes/shapes.h"
 #include "csg/combine.h"
 #include "csg/csg_node.h"
 
@@ -226,4 +227,71 @@ TEST_CASE("random slab CSG trees: inside() and the spans agree with the tree eva
       CHECK(node->inside(ray.at(t)) == expected);
     }
   }
+}
+
+namespace {
+
+// 40 overlapping spheres (child 39 repeats child 3: crossings at equal t), for the nodes with
+// a hierarchy over their children; the oracle combines every child's list, met or not.
+std::vector<std::unique_ptr<Object>> many_spheres() {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3, 3), r(0.2, 0.9);
+  std::vector<std::unique_ptr<Object>> kids;
+  Vec3 c3 = Vec3::Zero();
+  for (int i = 0; i < 39; ++i) {
+    const Vec3 c(u(rng), u(rng), u(rng));
+    if (i == 3) c3 = c;
+    kids.push_back(std::make_unique<Primitive>(make_sphere(c, i == 3 ? 0.7 : r(rng))));
+  }
+  kids.push_back(std::make_unique<Primitive>(make_sphere(c3, 0.7)));
+  return kids;
+}
+
+CrossingList all_children(const CsgNode& node, const Ray& ray, double tmax, RenderContext& ctx) {
+  std::vector<CrossingList> lists(node.children().size());
+  for (size_t i = 0; i < lists.size(); ++i) node.children()[i]->intersect(ray, 1e-4, tmax, lists[i], ctx);
+  return run(node.op(), lists);
+}
+
+}  // namespace
+
+TEST_CASE("many children: the hierarchy, nearest, occludes and the intersection's early end change no answer") {
+  std::vector<std::unique_ptr<CsgNode>> nodes;
+  for (CsgOp op : {CsgOp::Union, CsgOp::Merge, CsgOp::Intersection})
+    nodes.push_back(std::make_unique<CsgNode>(op, many_spheres()));
+  std::vector<std::unique_ptr<Object>> pair;
+  pair.push_back(std::make_unique<Primitive>(make_sphere(Vec3::Zero(), 1)));
+  pair.push_back(std::make_unique<Primitive>(make_sphere(Vec3(0.5, 0, 0), 1)));
+  nodes.push_back(std::make_unique<CsgNode>(CsgOp::Intersection, std::move(pair)));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-4, 4);
+  RenderContext ctx;
+  int crossings = 0, ties = 0;
+  for (const auto& node : nodes)
+    for (int k = 0; k < 300; ++k) {
+      const Ray ray{Vec3(u(rng), u(rng), -6), Vec3(0.1 * u(rng), 0.1 * u(rng), 1).normalized()};
+      const double tmax = k % 3 ? kInfinity : 7.0;
+      const CrossingList want = all_children(*node, ray, tmax, ctx);
+      CrossingList got;
+      node->intersect(ray, 1e-4, tmax, got, ctx);
+      REQUIRE(got.crossings.size() == want.crossings.size());
+      CHECK(got.inside_at_start == want.inside_at_start);
+      for (size_t i = 0; i < got.crossings.size(); ++i) {
+        CHECK(got.crossings[i].t == want.crossings[i].t);
+        CHECK(got.crossings[i].prim == want.crossings[i].prim);
+        CHECK(got.crossings[i].inside_after == want.crossings[i].inside_after);
+      }
+      crossings += int(want.crossings.size());
+      Crossing first;
+      const bool found = node->nearest(ray, 1e-4, tmax, RaySight::All, first, ctx);
+      REQUIRE(found == !want.crossings.empty());
+      if (found) {
+        CHECK(first.t == want.crossings[0].t);
+        CHECK(first.prim == want.crossings[0].prim);  // at equal t the lower child, as in the list
+        ties += want.crossings.size() > 1 && want.crossings[1].t == want.crossings[0].t;
+      }
+      CHECK(node->occludes(ray, 1e-4, tmax, ctx) == !want.crossings.empty());
+    }
+  CHECK(crossings > 500);
+  CHECK(ties > 3);
 }

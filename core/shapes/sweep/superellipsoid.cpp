@@ -62,7 +62,9 @@ class Superellipsoid final : public Shape {
   double value(const Vec3& p) const {
     const double ax = std::abs(p.x()), ay = std::abs(p.y()), az = std::abs(p.z());
     if (ax > 1 || ay > 1 || az > 1) return 1;  // also keeps the powers finite
-    return std::pow(std::pow(ax, pxy_) + std::pow(ay, pxy_), pr_) + std::pow(az, pz_) - 1;
+    const double sxy = std::pow(ax, pxy_) + std::pow(ay, pxy_);
+    // e = n (the usual case) makes the outer power 1, which pow returns exactly anyway.
+    return (pr_ == 1 ? sxy : std::pow(sxy, pr_)) + std::pow(az, pz_) - 1;
   }
 
   Vec3 gradient(const Vec3& p) const {
