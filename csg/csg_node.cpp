@@ -117,13 +117,15 @@ bool CsgNode::nearest(const Ray& ray, double tmin, double tmax, RaySight sight, 
   if (op_ != CsgOp::Union) return Object::nearest(ray, tmin, tmax, sight, out, ctx);
   // The union's list is its children's merged by t, a lower child first at equal t: so the
   // nearest child crossing wins, at equal t the lower child's.
-  double limit = tmax;  // the children's range: up to and including the best t so far
+  // Each child is asked over the whole (tmin, tmax), as inside the union's intersect() (a
+  // point set's list may depend on tmax); only the boxes are culled by the best t so far.
+  double limit = tmax;  // boxes up to and including the best t so far
   double best = tmax;
   int best_child = -1;
   const size_t mark = ctx.lists.mark();
   CrossingList& list = ctx.lists.acquire();
   for_each_child_met(ray, tmin, limit, [&](int i) {
-    children_[static_cast<size_t>(i)]->intersect(ray, tmin, limit, list, ctx);
+    children_[static_cast<size_t>(i)]->intersect(ray, tmin, tmax, list, ctx);
     const Crossing* c = first_visible(list, sight);
     if (c && (c->t < best || (c->t == best && i < best_child))) {
       out = *c;
