@@ -102,10 +102,11 @@ class Integrator {
   struct AreaSamples {
     const Crossing* from = nullptr;
     Light::AreaAxes axes;  // the light's axes as the lit point sees them
+    uint64_t jitter_seed = 0;  // under jitter: Light::jitter_seed of the point and the light
     std::vector<RGB> grid;
     std::vector<char> done;
   };
-  RGB area_light_visibility(const Crossing& from, const Vec3& p, const Light& light,
+  RGB area_light_visibility(const Crossing& from, const Vec3& p, const Light& light, int light_index,
                             RenderContext& ctx) const;
   RGB area_subset(const Vec3& p, const Light& light, int u1, int v1, int u2, int v2, int depth,
                   AreaSamples& s, RenderContext& ctx) const;

@@ -1,6 +1,7 @@
 #include "core/light.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace pss {
@@ -13,6 +14,16 @@ double cubic_spline(double low, double high, double pos) {
   if (pos >= high) return 1.0;
   pos = (pos - low) / (high - low);
   return (3 - 2 * pos) * pos * pos;
+}
+
+// SplitMix64's finaliser: every input bit changes about half the output bits.
+uint64_t mix64(uint64_t h) {
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  h ^= h >> 31;
+  return h;
 }
 
 }  // namespace
@@ -71,9 +82,20 @@ Light::AreaAxes Light::area_axes(const Vec3& lit) const {
   return {n.cross(along) * length, along * length};
 }
 
-Vec3 Light::grid_point(int u, int v, const AreaAxes& axes) const {
-  double fu = size1 > 1 ? double(u) / (size1 - 1) - 0.5 : 0.0;
-  double fv = size2 > 1 ? double(v) / (size2 - 1) - 0.5 : 0.0;
+uint64_t Light::jitter_seed(const Vec3& lit, int light_index) {
+  uint64_t h = mix64(uint64_t(uint32_t(light_index)) + 0x9e3779b97f4a7c15ull);
+  for (int k = 0; k < 3; ++k) h = mix64(h ^ std::bit_cast<uint64_t>(lit[k] + 0.0));  // -0 as +0
+  return h;
+}
+
+double Light::sample_jitter(uint64_t seed, int u, int v, int axis) const {
+  const uint64_t sample = (uint64_t(uint32_t(v)) * uint64_t(size1) + uint64_t(uint32_t(u))) * 2 + uint64_t(axis);
+  return double(mix64(seed + sample * 0x9e3779b97f4a7c15ull) >> 11) * 0x1p-53 - 0.5;
+}
+
+Vec3 Light::grid_point(int u, int v, const AreaAxes& axes, double du, double dv) const {
+  double fu = size1 > 1 ? (u + du) / (size1 - 1) - 0.5 : 0.0;
+  double fv = size2 > 1 ? (v + dv) / (size2 - 1) - 0.5 : 0.0;
   if (circular && (fu != 0 || fv != 0)) {
     // The square ring through the sample onto the circle of the same half-width (measured:
     // the grid's corners land at 45 degrees, its edge middles stay).

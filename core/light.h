@@ -2,6 +2,7 @@
 // lights, optional fading and area-light shadows.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -42,6 +43,12 @@ struct Light {
   // orient (the parser makes such a light circular, as POV-Ray does): the axes turned to face
   // each lit point.
   bool circular = false, orient = false;
+  // jitter: each sample moved within its grid cell, anywhere up to half a grid step either
+  // way along each axis of more than one sample (measured on POV-Ray 3.7 with a pinhole:
+  // uniform over the whole cell), before circular pulls it onto the circle. POV-Ray draws a
+  // new random offset for every shadow test; ours are hashed (jitter_seed, sample_jitter) so
+  // that images do not depend on the thread count.
+  bool jitter = false;
   // projected_through { object }: light reaches a point only along rays that cross this
   // object (in world space, not in the scene); only what lies between the point and the
   // object's nearest crossing casts shadows (POV-Ray 3.7). Null: none.
@@ -64,8 +71,14 @@ struct Light {
     Vec3 axis1, axis2;
   };
   AreaAxes area_axes(const Vec3& lit) const;
-  // Sample (u, v) of the grid, 0 <= u < size1, 0 <= v < size2.
-  Vec3 grid_point(int u, int v, const AreaAxes& axes) const;
+  // Sample (u, v) of the grid, 0 <= u < size1, 0 <= v < size2, moved by (du, dv) grid steps
+  // (jitter; each in [-0.5, 0.5)).
+  Vec3 grid_point(int u, int v, const AreaAxes& axes, double du = 0, double dv = 0) const;
+  // jitter's random numbers: a seed for the shadow tests of one lit point from one light (a
+  // hash of the point and the light's index), and from it the offset of sample (u, v) along
+  // axis 0 or 1, in [-0.5, 0.5).
+  static uint64_t jitter_seed(const Vec3& lit, int light_index);
+  double sample_jitter(uint64_t seed, int u, int v, int axis) const;
 };
 
 // light_group { }: its lights light only its objects (which Primitive::light_group names), and

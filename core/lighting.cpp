@@ -106,7 +106,7 @@ void Integrator::add_light(const Light& light, int index, const Finish& f, const
   }
   if (shadowed || light.projected_through) {  // shadowless: only the projected_through test
     ++ctx.stats.shadow_rays;
-    lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, ctx)
+    lc *= light.is_area() && !light.parallel ? area_light_visibility(*s.crossing, s.p, light, index, ctx)
                                              : light_visibility(*s.crossing, s.p, shadow_target, light, ctx);
   }
   if (light.media_attenuation && !scene_.fogs.empty())
@@ -168,11 +168,12 @@ RGB Integrator::light_visibility(const Crossing& from, const Vec3& p, const Vec3
   return blocked ? RGB::Zero() : filter;
 }
 
-RGB Integrator::area_light_visibility(const Crossing& from, const Vec3& p, const Light& light,
+RGB Integrator::area_light_visibility(const Crossing& from, const Vec3& p, const Light& light, int light_index,
                                       RenderContext& ctx) const {
   AreaSamples& s = ctx.scratch.get<AreaSamples>();
   s.from = &from;
   s.axes = light.area_axes(p);
+  s.jitter_seed = light.jitter ? Light::jitter_seed(p, light_index) : 0;
   s.grid.assign(size_t(light.size1) * size_t(light.size2), RGB::Zero());
   s.done.assign(s.grid.size(), 0);
   return area_subset(p, light, 0, 0, light.size1 - 1, light.size2 - 1, 0, s, ctx);
@@ -204,7 +205,10 @@ RGB Integrator::area_subset(const Vec3& p, const Light& light, int u1, int v1, i
   auto sample = [&](int u, int v) -> const RGB& {
     const size_t i = size_t(v) * size_t(light.size1) + size_t(u);
     if (!s.done[i]) {
-      s.grid[i] = light_visibility(*s.from, p, light.grid_point(u, v, s.axes), light, ctx);
+      const Vec3 at = light.jitter ? light.grid_point(u, v, s.axes, light.sample_jitter(s.jitter_seed, u, v, 0),
+                                                      light.sample_jitter(s.jitter_seed, u, v, 1))
+                                   : light.grid_point(u, v, s.axes);
+      s.grid[i] = light_visibility(*s.from, p, at, light, ctx);
       s.done[i] = 1;
     }
     return s.grid[i];

@@ -96,7 +96,7 @@ void Evaluator::light_item(ObjectDesc& d, const Item& it) {
   } else if (w == "orient") {
     l.orient = true;
   } else if (w == "jitter") {
-    warn(it.loc, "'jitter' is ignored (area lights sample a regular grid)");
+    l.jitter = true;
   } else if (w == "media_attenuation") {
     l.media_attenuation = !it.has_arg || eval_float(*it.args[0]) != 0;
   } else if (w == "media_interaction" || w == "area_illumination") {
