@@ -112,7 +112,7 @@ void Integrator::add_light(const Light& light, int index, const Finish& f, const
   if (light.media_attenuation && !scene_.fogs.empty())
     lc *= fog_transmittance(scene_.fogs, {s.p, to_light}, light.parallel ? dist : (shadow_target - s.p).norm());
   if ((lc == 0).all()) return;  // negative lights darken, as in POV-Ray
-  if (f.irid > 0) lc *= iridescence(f, n_dot_l, d.dot(n), s.p);
+  if (f.irid > 0) lc *= iridescence(f, scene_.globals.irid_wavelength, n_dot_l, d.dot(n), s.p);
   const double diffuse = (back ? back_diffuse : f.diffuse) * diffuse_scale(f);
   if (diffuse > 0) {
     const double c = std::abs(n_dot_l);

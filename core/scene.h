@@ -23,6 +23,8 @@ struct GlobalSettings {
   bool legacy_gamma = false;   // true: write values un-encoded
   double assumed_gamma = 1.0;  // 3.7 scenes: display gamma = sRGB; assumed_gamma 2.2 writes raw
   double language_version = 3.62;
+  // irid's wavelengths for red, green and blue (POV-Ray's default, r3_4 3.4.1.5; measured).
+  RGB irid_wavelength = RGB(0.70, 0.52, 0.48);
 };
 
 struct Scene {

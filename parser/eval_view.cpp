@@ -184,7 +184,8 @@ Color Evaluator::eval_background(const Block& b) {
 }
 
 // global_settings -> '{' { max_trace_level n | adc_bailout f | assumed_gamma f
-//                          | ambient_light colour | noise_generator n } '}'
+//                          | ambient_light colour | noise_generator n | charset w
+//                          | hf_gray_16 [b] | number_of_waves n | irid_wavelength colour } '}'
 void Evaluator::eval_globals(const Block& b) {
   GlobalSettings& g = desc_.globals;
   walk(b.items, [&](const Item& it) {
@@ -221,6 +222,11 @@ void Evaluator::eval_globals(const Block& b) {
       if (n > kMaxWaves) throw_error(it.args[0]->loc, "number_of_waves must be at most 1000");
       if (n < 1) warn(it.args[0]->loc, "number_of_waves must be greater than 0; 1 is used");
       number_of_waves_ = n < 1 ? 1 : static_cast<int>(n);
+    } else if (w == "irid_wavelength") {  // only rgb matters (POV-Ray ignores filter and transmit)
+      const RGB wl = require_finite(eval_rgb_or_float(*it.args[0]), it.args[0]->loc, "irid_wavelength");
+      // irid divides by it; POV-Ray blackens a channel of wavelength 0 without a word.
+      if ((wl == 0).any()) throw_error(it.args[0]->loc, "irid_wavelength must have no component equal to 0");
+      g.irid_wavelength = wl;
     } else {
       not_allowed(it, "global_settings");
     }

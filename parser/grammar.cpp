@@ -137,7 +137,8 @@ const Entry kGlobals[] = {{"max_trace_level", Arg::Expr},
                           {"noise_generator", Arg::Expr},
                           {"charset", Arg::Word},
                           {"hf_gray_16", Arg::OptExpr},
-                          {"number_of_waves", Arg::Expr}};
+                          {"number_of_waves", Arg::Expr},
+                          {"irid_wavelength", Arg::Expr}};
 
 const Entry kTexture[] = {{"pigment", Arg::Block, Ctx::Pigment},
                           {"normal", Arg::Block, Ctx::Normal},

@@ -58,6 +58,9 @@ sphere { 0, 1 finish { diffuse 0.5 phong 0.3 } }
   CHECK(b.irid == 0.35);
   CHECK(b.irid_thickness == 0.4);
   CHECK(b.irid_turbulence == 0.2);
+  CHECK((s.globals.irid_wavelength == RGB(0.70, 0.52, 0.48)).all());  // POV-Ray's default
+  Scene w = load37("global_settings { irid_wavelength rgbf <0.35, 0.6, 1.1, 0.5> }");
+  CHECK((w.globals.irid_wavelength == RGB(0.35, 0.6, 1.1)).all());  // filter is ignored
   const Finish& c = prim(s, 2).texture->finish;
   CHECK(c.diffuse_back == 0);
   CHECK(!c.phong_albedo);
@@ -96,6 +99,8 @@ TEST_CASE("parser finish and interior: errors") {
   CHECK(err("sphere { 0, 1 finish { irid { 0.2 0.3 } } }").find("f.pov:3:35: error: irid takes one amount") == 0);
   CHECK(err("sphere { 0, 1 finish { irid { 0.2 falloff 1 } } }").find(
             "f.pov:3:35: error: 'falloff' is not allowed inside 'irid'") == 0);
+  CHECK(err("global_settings { irid_wavelength rgb <0.7, 0, 0.5> }").find(
+            "f.pov:3:35: error: irid_wavelength must have no component equal to 0") == 0);
   CHECK(err("sphere { 0, 1 interior { fade_power -2 } }").find(
             "f.pov:3:37: error: fade_power must not be negative") == 0);
   CHECK(err("sphere { 0, 1 interior { dispersion 0 } }").find("f.pov:3:37: error: dispersion must be positive") == 0);

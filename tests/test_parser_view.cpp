@@ -87,8 +87,9 @@ light_source { <0, 5, 0>, rgb 1 area_light x, z, 2, 2 jitter }
   CHECK(s.lights[3].orient);
   CHECK(s.lights[4].adaptive == Light::kFullGrid);  // no adaptive: every sample
   CHECK(!s.lights[4].circular);
-  REQUIRE(s.warnings.size() == 1);
-  CHECK(s.warnings[0] == "t.pss:8:55: warning: 'jitter' is ignored (area lights sample a regular grid)");
+  CHECK(s.lights[4].jitter);
+  CHECK(!s.lights[3].jitter);
+  CHECK(s.warnings.empty());
   Scene neg = load37("light_source { 0, rgb 1 area_light x, z, 3, 3 adaptive -2 }");
   CHECK(neg.lights[0].adaptive == 0);
   REQUIRE(neg.warnings.size() == 1);
@@ -117,6 +118,27 @@ TEST_CASE("area light axes: circular rings onto the circle, orient faces the lit
   CHECK(l.grid_point(3, 3, flat).isApprox(Vec3(0.5 * h, 4, 0.5 * h)));  // the inner ring
   CHECK(l.grid_point(2, 4, flat).isApprox(Vec3(0, 4, 1)));
   CHECK(l.grid_point(3, 4, flat).isApprox(Vec3(1 / std::sqrt(5.0), 4, 2 / std::sqrt(5.0))));  // along its ray
+  // jitter: half a step (0.25 of the 0.5 spacing) out from the corner, before circular.
+  CHECK(l.grid_point(4, 4, flat, 0.5, 0.5).isApprox(Vec3(1.25 * h, 4, 1.25 * h)));
+  const double ring = 0.125 / std::hypot(0.125, 0.0625);  // the square ring at 0.125 onto the circle
+  CHECK(l.grid_point(2, 2, flat, -0.5, 0.25).isApprox(Vec3(-0.25 * ring, 4, 0.125 * ring)));
+  // Its offsets: in [-0.5, 0.5), even over many points (mean and variance of a uniform),
+  // the same for the same point and light, others for another sample, axis, point or light.
+  double sum = 0, sum_sq = 0, lowest = 1, highest = -1;
+  for (int i = 0; i < 4000; ++i) {
+    const double j = l.sample_jitter(Light::jitter_seed(Vec3(0.001 * i, 0, 1), 0), i % 5, 2, i % 2);
+    sum += j, sum_sq += j * j, lowest = std::min(lowest, j), highest = std::max(highest, j);
+  }
+  CHECK(lowest >= -0.5);
+  CHECK(highest < 0.5);
+  CHECK(std::abs(sum / 4000) < 0.015);
+  CHECK(std::abs(sum_sq / 4000 - 1.0 / 12) < 0.006);
+  const uint64_t seed = Light::jitter_seed(Vec3(1, 2, 3), 1);
+  CHECK(seed == Light::jitter_seed(Vec3(1, 2, 3), 1));
+  CHECK(seed != Light::jitter_seed(Vec3(1, 2, 3), 2));
+  CHECK(seed != Light::jitter_seed(Vec3(1, 2, 3.000001), 1));
+  CHECK(l.sample_jitter(seed, 1, 2, 0) != l.sample_jitter(seed, 1, 2, 1));
+  CHECK(l.sample_jitter(seed, 1, 2, 0) != l.sample_jitter(seed, 2, 1, 0));
   l.orient = true;
   const Vec3 lit(-4, 0, 0);  // down and to the side: the light tilts to face it
   const Light::AreaAxes turned = l.area_axes(lit);

@@ -41,9 +41,9 @@ std::unique_ptr<pss::Primitive> primitive(std::shared_ptr<const pss::Shape> shap
 }
 
 // Every per-thread path at once: a glass point-set bunny with a sphere cut out (CSG scratch,
-// rays leaving point-set crossings, refraction), a 3 x 3 area light (its sample grid), a
-// mirror floor (reflection). Built in code, not parsed, so that the TSan step of .ci/run
-// builds no parser.
+// rays leaving point-set crossings, refraction), a jittered 3 x 3 area light (its sample grid
+// and hashed offsets), a mirror floor (reflection). Built in code, not parsed, so that the
+// TSan step of .ci/run builds no parser.
 pss::Scene threads_scene() {
   using namespace pss;
   Scene scene;
@@ -64,6 +64,7 @@ pss::Scene threads_scene() {
   light.axis1 = Vec3(1, 0, 0);
   light.axis2 = Vec3(0, 0, 1);
   light.size1 = light.size2 = 3;
+  light.jitter = true;  // its hashed sample offsets too must not depend on the thread
   light.prepare();
   scene.lights.push_back(light);
 

@@ -6,8 +6,7 @@
 
 namespace pss {
 
-RGB iridescence(const Finish& f, double cos_light, double cos_eye, const Vec3& p) {
-  static constexpr double kWavelength[3] = {0.70, 0.52, 0.48};  // measured (r3_4 says 0.25, 0.18, 0.14)
+RGB iridescence(const Finish& f, const RGB& wavelength, double cos_light, double cos_eye, const Vec3& p) {
   double thickness = f.irid_thickness;
   if (f.irid_turbulence != 0) {
     // POV-Ray's fixed turbulence for irid: 5 octaves, omega 0.5, lambda 2; the thickness
@@ -21,7 +20,7 @@ RGB iridescence(const Finish& f, double cos_light, double cos_eye, const Vec3& p
   }
   const double path = 2 * kPi * thickness * (std::abs(cos_light) + std::abs(cos_eye));
   RGB out;
-  for (int k = 0; k < 3; ++k) out[k] = 1 + f.irid * std::cos(path / kWavelength[k]);
+  for (int k = 0; k < 3; ++k) out[k] = 1 + f.irid * std::cos(path / wavelength[k]);
   return out;
 }
 
