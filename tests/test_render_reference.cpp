@@ -119,6 +119,7 @@ constexpr Gate kGates[] = {
     {"25_spiral2", 1, 74}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
     {"32_crackle", 0, 0},  // crackle metrics, form, offset, solid, cells, a crackle normal
     {"37_interior_texture", 0, 0},
+    {"34_area_light_jitter", 10, 1124},  // jitter's random samples: 53.5 dB, as POV-Ray vs POV-Ray
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
     // finishes and interiors (40-49)
@@ -367,6 +368,7 @@ TEST_CASE("render reference: 77_mesh_camera") { check_scene("77_mesh_camera"); }
 TEST_CASE("render reference: 78_projected_through") { check_scene("78_projected_through"); }
 TEST_CASE("render reference: 79_area_light_even") { check_scene("79_area_light_even"); }
 TEST_CASE("render reference: 82_area_light_adaptive") { check_scene("82_area_light_adaptive"); }
+TEST_CASE("render reference: 34_area_light_jitter") { check_scene("34_area_light_jitter"); }
 TEST_CASE("render reference: 83_area_light_circular_orient") { check_scene("83_area_light_circular_orient"); }
 TEST_CASE("render reference: 75_rainbow") { check_scene("75_rainbow"); }
 TEST_CASE("render reference: 20_noise_gen3") { check_scene("20_noise_gen3"); }
