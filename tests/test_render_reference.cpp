@@ -118,8 +118,8 @@ constexpr Gate kGates[] = {
     // patterns: spiral2, the object pattern, tiling (25-29)
     {"25_spiral2", 1, 74}, {"26_object_pattern", 0, 0}, {"27_tiling", 0, 0},
     {"32_crackle", 0, 0},  // crackle metrics, form, offset, solid, cells, a crackle normal
-    {"37_interior_texture", 0, 0},
     {"34_area_light_jitter", 10, 1124},  // jitter's random samples: 53.5 dB, as POV-Ray vs POV-Ray
+    {"37_interior_texture", 0, 0},
     // average of textures, material_map, function images (38); irid (39)
     {"38_average_material", 124, 43}, {"39_irid", 1, 1},  // 38: README
     // finishes and interiors (40-49)
