@@ -88,8 +88,8 @@ uint64_t Light::jitter_seed(const Vec3& lit, int light_index) {
   return h;
 }
 
-double Light::sample_jitter(uint64_t seed, int u, int v, int axis) const {
-  const uint64_t sample = (uint64_t(uint32_t(v)) * uint64_t(size1) + uint64_t(uint32_t(u))) * 2 + uint64_t(axis);
+double Light::sample_jitter(uint64_t seed, int u, int v, int along) const {
+  const uint64_t sample = (uint64_t(uint32_t(v)) * uint64_t(size1) + uint64_t(uint32_t(u))) * 2 + uint64_t(along);
   return double(mix64(seed + sample * 0x9e3779b97f4a7c15ull) >> 11) * 0x1p-53 - 0.5;
 }
 

@@ -78,7 +78,7 @@ struct Light {
   // hash of the point and the light's index), and from it the offset of sample (u, v) along
   // axis 0 or 1, in [-0.5, 0.5).
   static uint64_t jitter_seed(const Vec3& lit, int light_index);
-  double sample_jitter(uint64_t seed, int u, int v, int axis) const;
+  double sample_jitter(uint64_t seed, int u, int v, int along) const;
 };
 
 // light_group { }: its lights light only its objects (which Primitive::light_group names), and
