@@ -61,16 +61,16 @@ class Isosurface final : public Shape {
 // nearer half first. A root is reported at the far end of the first span shorter than the
 // accuracy whose end is on the other side (g < 0). Iterative, with a fixed stack.
 bool Isosurface::first_root(Search& s, double t1, double t2, double& root) const {
-  struct Span {
+  struct RootSpan {
     Sample a, b;
     int depth;
   };
-  Span stack[kMaxDepth + 2];
+  RootSpan stack[kMaxDepth + 2];
   int n = 0;
   stack[n++] = {{t1, value(s, t1)}, {t2, value(s, t2)}, 0};
   if (p_.evaluate && s.maxg > p_.eval[0]) s.maxg *= p_.eval[2];
   while (n > 0) {
-    const Span sp = stack[--n];
+    const RootSpan sp = stack[--n];
     const double len = sp.b.t - sp.a.t;
     const double quotient = std::abs(sp.b.g - sp.a.g) / (s.dlen * len);
     if (quotient > s.gradient) s.gradient = quotient;
