@@ -29,11 +29,9 @@
 #include "parser/load_scene.h"
 #include "tests/test_support.h"
 
-// stb_image is only linked privately into core; its functions are made static here so that
-// this file's copy cannot clash with anyone else's.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
+// stb_image comes from Debian's libstb, which the tests link (CMakeLists.txt). No copy of its
+// implementation here: in a unity build a copy compiled after another file's plain
+// #include <stb_image.h> is not static, and its PNG-only decoder then replaces libstb's.
 #if __has_include(<stb_image.h>)
 #include <stb_image.h>
 #else

@@ -8,9 +8,7 @@
 #include "parser/texture/pattern_registry.h"
 #include "tests/test_support.h"
 
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
+// stb_image: Debian's libstb, linked (see test_render_reference.cpp on why no copy here).
 #if __has_include(<stb_image.h>)
 #include <stb_image.h>
 #else
